@@ -1,0 +1,67 @@
+// window.rvh: the automation API used by the e2e tests and the evaluation tools (docs/automation.md).
+import type { Side } from '../body/roles';
+import type { Vec3 } from '../control/vec';
+import type { TouchedPair } from '../physics/contact-log';
+import type { Settings } from './settings';
+import type { WorldState } from './sim-alpha';
+
+export interface RvhApi {
+  /** Resolves when the engine and the model are loaded and the first frame is drawn; rejects on failure. */
+  ready: Promise<void>;
+  readonly seed: number;
+  readonly manualClock: boolean;
+  /** Advance Sim α n steps; the VH–avatar body pairs that touched meanwhile. */
+  step(n: number): TouchedPair[];
+  state(): WorldState;
+  reset(): void;
+  punch(p: { hand: Side; target: Vec3; duration?: number }): { arriveS: number };
+  /** Read any key; write a key (validated; the model regenerates for scene keys). Assign an object to patch several. */
+  settings: Settings;
+  /** CSS pixel position of a MuJoCo world point in the current view. */
+  screenPoint(p: Vec3): { x: number; y: number };
+}
+
+export interface AutomationHost {
+  seed: number;
+  manualClock: boolean;
+  step(n: number): TouchedPair[];
+  state(): WorldState;
+  reset(): void;
+  punch(p: { hand: Side; target: Vec3; duration?: number }): { arriveS: number };
+  getSettings(): Settings;
+  applySettings(patch: Partial<Settings>): void;
+  screenPoint(p: Vec3): { x: number; y: number };
+}
+
+export function installAutomation(host: AutomationHost, ready: Promise<void>): RvhApi {
+  const settingsProxy = new Proxy({} as Settings, {
+    get: (_t, key) => host.getSettings()[key as keyof Settings],
+    set: (_t, key, value) => {
+      host.applySettings({ [key]: value } as Partial<Settings>);
+      return true;
+    },
+    ownKeys: () => Reflect.ownKeys(host.getSettings()),
+    getOwnPropertyDescriptor: (_t, key) => ({ enumerable: true, configurable: true, value: host.getSettings()[key as keyof Settings] }),
+  });
+  const api: RvhApi = {
+    ready,
+    seed: host.seed,
+    manualClock: host.manualClock,
+    step: (n) => {
+      if (!Number.isInteger(n) || n < 0) throw new Error(`rvh.step(n) needs a whole number of steps, got ${n}`);
+      return host.step(n);
+    },
+    state: () => host.state(),
+    reset: () => host.reset(),
+    punch: (p) => host.punch(p),
+    get settings() {
+      return settingsProxy;
+    },
+    set settings(patch: Settings) {
+      host.applySettings({ ...patch });
+    },
+    screenPoint: (p) => host.screenPoint(p),
+  };
+  (window as unknown as { rvh: RvhApi }).rvh = api;
+  return api;
+}

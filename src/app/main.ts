@@ -1,0 +1,263 @@
+// The page: loads MuJoCo with progress, builds Sim α and the view, runs the real-time (or manual) clock,
+// wires the mouse, the HUD and the settings, and installs window.rvh.
+import wasmUrl from '@mujoco/mujoco/mujoco.wasm?url';
+import { layout } from '../body/layout';
+import type { Side } from '../body/roles';
+import { add, toVec3, type Vec3 } from '../control/vec';
+import { MouseSource, type MouseGeometry } from '../input/mouse-source';
+import { fetchWithProgress, loadMujocoFromBytes, type Mujoco } from '../physics/load-mujoco';
+import { DivergenceError, ModelError } from '../physics/sim';
+import { toThree } from '../render/frames';
+import { View } from '../render/view';
+import { RateMeter, formatHud } from '../ui/hud';
+import { loadingDone, loadingProgress, notify, showFatal } from '../ui/messages';
+import { buildSettingsForm } from '../ui/settings-form';
+import { installAutomation } from './automation';
+import { advanceAccumulator } from './clock';
+import { loadSettings, patchSettings, saveSettings, SCENE_KEYS, type Settings } from './settings';
+import { SimAlpha } from './sim-alpha';
+import { parseUrlOptions } from './url-options';
+
+/** A click-punch aims this far beyond the surface point, so the fist lands rather than stops at the skin, m. */
+const PUNCH_FOLLOW_THROUGH_M = 0.05;
+/** The user camera sits this far behind the avatar's head (along +x, away from the VH), m. */
+const USER_VIEW_BEHIND_HEAD_M = 0.3;
+
+class App {
+  world!: SimAlpha;
+  view!: View;
+  mouse!: MouseSource;
+  private accumulatorS = 0;
+  private droppedS = 0;
+  private lastFrameMs = performance.now();
+  private readonly fps = new RateMeter();
+  private readonly simRate = new RateMeter();
+  private refreshForm: () => void = () => {};
+
+  constructor(
+    private readonly mj: Mujoco,
+    public settings: Settings,
+    readonly manualClock: boolean,
+  ) {}
+
+  start(): void {
+    this.view = new View(document.getElementById('view') as HTMLCanvasElement, { shadows: this.settings.shadows, camera: this.settings.camera });
+    this.buildWorld();
+    this.wireInput();
+    this.refreshForm = buildSettingsForm(document.getElementById('settings-form') as HTMLFormElement, () => this.settings, (p) => this.applySettings(p));
+    requestAnimationFrame((t) => this.frame(t));
+  }
+
+  private sceneOptions() {
+    const s = this.settings;
+    return { heightM: s.heightM, weightKg: s.weightKg, distanceM: s.distanceM ?? undefined, upperBody: s.upperBody, timestepS: s.timestepMs / 1000 };
+  }
+
+  /** (Re)generate the model from the settings and build Sim α, the meshes and the mouse geometry. */
+  private buildWorld(): void {
+    const next = new SimAlpha(this.mj, this.sceneOptions());
+    this.world?.dispose();
+    this.world = next;
+    const geometry = this.mouseGeometry();
+    if (this.mouse) this.mouse.setGeometry(geometry);
+    else this.mouse = new MouseSource(geometry, this.settings.activeHand, this.settings.mouseDepthM);
+    this.world.input = this.mouse;
+    this.view.setOptions({ shadows: this.settings.shadows, camera: this.settings.camera });
+    this.view.build(this.world.sim, this.avatarEye(), this.world.bodyPos('vh', 'chest'));
+    this.view.update(this.world.sim);
+    this.accumulatorS = 0;
+  }
+
+  /** The user's viewpoint: the avatar's eye height, a little behind its head so its own arms are in view. */
+  private avatarEye(): [number, number, number] {
+    const head = this.world.bodyPos('avatar', 'head');
+    return [head[0] + USER_VIEW_BEHIND_HEAD_M, head[1], head[2] + 0.03];
+  }
+
+  private mouseGeometry(): MouseGeometry {
+    const sim = this.world.sim;
+    const shoulder = (side: Side): Vec3 => toVec3(sim.origin(sim.bodyId('avatar', `${side}_upper_arm`), new Float64Array(3)));
+    const lay = layout(this.settings.heightM);
+    return {
+      avatarX: this.world.bodyPos('avatar', 'waist')[0],
+      shoulders: { left: shoulder('left'), right: shoulder('right') },
+      reachM: 0.95 * (lay.armLengthM - lay.place.hand.geomPos[2] * -1),
+    };
+  }
+
+  applySettings(patch: Partial<Settings>): void {
+    const next = patchSettings(this.settings, patch);
+    const rebuild = Object.keys(patch).some((k) => SCENE_KEYS.has(k as keyof Settings) && next[k as keyof Settings] !== this.settings[k as keyof Settings]);
+    const previous = this.settings;
+    this.settings = next;
+    try {
+      if (rebuild) this.buildWorld();
+      else this.view.setOptions({ shadows: next.shadows, camera: next.camera });
+      if (patch.camera !== undefined && patch.camera !== previous.camera) this.view.build(this.world.sim, this.avatarEye(), this.world.bodyPos('vh', 'chest'));
+    } catch (e) {
+      this.settings = previous;
+      this.buildWorld();
+      throw e instanceof ModelError ? e : new Error(`settings not applied: ${(e as Error).message}`);
+    }
+    this.mouse.activeHand = next.activeHand;
+    this.mouse.depthM = next.mouseDepthM;
+    saveSettings(localStorage, next);
+    this.refreshForm();
+    this.updateHandButton();
+  }
+
+  /** Step Sim α; a divergence is reported, both humans are reset, and the app runs on. */
+  step(n: number) {
+    try {
+      return this.world.step(n);
+    } catch (e) {
+      if (!(e instanceof DivergenceError)) throw e;
+      notify(`${e.message}; both humans were reset to guard.`, 'error');
+      this.world.reset();
+      throw e;
+    }
+  }
+
+  private frame(nowMs: number): void {
+    const elapsedS = (nowMs - this.lastFrameMs) / 1000;
+    this.lastFrameMs = nowMs;
+    this.fps.add(nowMs, 1);
+    if (!this.manualClock) {
+      const dt = this.world.sim.timestep;
+      const adv = advanceAccumulator(this.accumulatorS, elapsedS, dt, this.settings.maxLagPerFrameMs / 1000);
+      this.accumulatorS = adv.accumulatorS;
+      this.droppedS += adv.droppedS;
+      try {
+        this.step(adv.steps);
+      } catch (e) {
+        if (!(e instanceof DivergenceError)) notify(`simulation error: ${(e as Error).message}`, 'error');
+      }
+      this.simRate.add(nowMs, adv.steps * dt);
+    }
+    this.view.update(this.world.sim);
+    this.view.render();
+    this.drawHud();
+    requestAnimationFrame((t) => this.frame(t));
+  }
+
+  private drawHud(): void {
+    const st = this.world.stepMicros.summary();
+    const hud = document.getElementById('hud');
+    if (!hud) return;
+    hud.textContent = formatHud({
+      fps: this.fps.rate(),
+      stepMeanUs: st.mean,
+      stepP99Us: st.p99,
+      realTimeFactor: this.manualClock ? 0 : this.simRate.rate(),
+      droppedS: this.droppedS,
+      clock: this.manualClock ? 'manual' : 'real time',
+      simTimeS: this.world.time,
+      input: `${this.world.input.name} (${this.mouse.activeHand} hand, plane ${this.mouse.depthM.toFixed(2)} m)`,
+    });
+  }
+
+  private ndc(ev: MouseEvent): [number, number] {
+    const r = this.view.canvas.getBoundingClientRect();
+    return [((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1];
+  }
+
+  private updateHandButton(): void {
+    const b = document.getElementById('switch-hand');
+    if (b) b.textContent = `Active hand: ${this.mouse.activeHand}`;
+  }
+
+  private wireInput(): void {
+    const canvas = this.view.canvas;
+    canvas.addEventListener('pointermove', (ev) => {
+      const ray = this.view.pointerRay(...this.ndc(ev));
+      this.mouse.pointerMoved(ray.origin, ray.dir);
+    });
+    canvas.addEventListener('pointerleave', () => this.mouse.release());
+    canvas.addEventListener('pointerdown', (ev) => {
+      if (ev.button !== 0) return;
+      const [x, y] = this.ndc(ev);
+      const picked = this.view.pickVh(x, y);
+      const ray = this.view.pointerRay(x, y);
+      const target = picked ? add(picked.point, picked.dir.map((d) => d * PUNCH_FOLLOW_THROUGH_M) as Vec3) : this.mouse.planePoint(ray.origin, ray.dir);
+      if (!target) return;
+      this.world.punch({ hand: this.mouse.activeHand, target, peakSpeedMps: this.settings.punchPeakSpeedMps });
+    });
+    canvas.addEventListener(
+      'wheel',
+      (ev) => {
+        ev.preventDefault();
+        this.applySettings({ mouseDepthM: this.mouse.changeDepth(ev.deltaY > 0 ? -0.02 : 0.02) });
+      },
+      { passive: false },
+    );
+    const switchHand = () => this.applySettings({ activeHand: this.mouse.switchHand() });
+    document.getElementById('switch-hand')?.addEventListener('click', switchHand);
+    document.getElementById('reset')?.addEventListener('click', () => this.world.reset());
+    window.addEventListener('keydown', (ev) => {
+      if (ev.target instanceof HTMLInputElement || ev.target instanceof HTMLSelectElement) return;
+      const key = ev.key.toLowerCase();
+      if (key === 'h') switchHand();
+      else if (key === 'r') this.world.reset();
+      else if (key === 'v') this.applySettings({ camera: this.settings.camera === 'user' ? 'side' : 'user' });
+    });
+    this.updateHandButton();
+  }
+
+  screenPoint(p: Vec3): { x: number; y: number } {
+    const v = toThree(p).project(this.view.camera);
+    const r = this.view.canvas.getBoundingClientRect();
+    return { x: r.left + ((v.x + 1) / 2) * r.width, y: r.top + ((1 - v.y) / 2) * r.height };
+  }
+}
+
+async function boot(): Promise<App> {
+  const url = parseUrlOptions(location.search);
+  for (const e of url.errors) notify(e, 'error');
+  const stored = loadSettings(localStorage);
+  if (stored.warning) notify(stored.warning, 'error');
+  loadingProgress('Loading the MuJoCo physics engine…', 0);
+  const bytes = await fetchWithProgress(wasmUrl, (loaded, total) =>
+    loadingProgress(`Loading the MuJoCo physics engine… ${(loaded / 1e6).toFixed(1)}${total ? ` / ${(total / 1e6).toFixed(1)}` : ''} MB`, total ? loaded / total : undefined),
+  );
+  loadingProgress('Compiling the physics engine…');
+  const mj = await loadMujocoFromBytes(bytes);
+  loadingProgress('Building the two humans…');
+  const app = new App(mj, stored.settings, url.manualClock);
+  app.start();
+  loadingDone();
+  return app;
+}
+
+const url = parseUrlOptions(location.search);
+let app: App | undefined;
+const ready = boot().then(
+  (a) => {
+    app = a;
+  },
+  (e: unknown) => {
+    const msg = e instanceof Error ? e.message : String(e);
+    showFatal(`The virtual human could not start.\n\n${msg}\n\nReload the page to try again; if it keeps failing, check that the server is running (npm start).`);
+    throw e;
+  },
+);
+const need = (): App => {
+  if (!app) throw new Error('rvh is not ready yet: await rvh.ready');
+  return app;
+};
+installAutomation(
+  {
+    seed: url.seed,
+    manualClock: url.manualClock,
+    step: (n) => need().step(n),
+    state: () => need().world.state(),
+    reset: () => need().world.reset(),
+    punch: (p) => {
+      const punch = need().world.punch({ hand: p.hand, target: p.target, duration: p.duration, peakSpeedMps: need().settings.punchPeakSpeedMps });
+      return { arriveS: punch.startS + punch.durationS };
+    },
+    getSettings: () => ({ ...need().settings }),
+    applySettings: (patch) => need().applySettings(patch),
+    screenPoint: (p) => need().screenPoint(p),
+  },
+  ready,
+);

@@ -1,0 +1,27 @@
+// Mean and percentiles over the last N samples (step times for the HUD and the benchmark).
+export class RollingStats {
+  private readonly buf: Float64Array;
+  private n = 0;
+  private at = 0;
+
+  constructor(capacity: number) {
+    this.buf = new Float64Array(capacity);
+  }
+
+  push(x: number): void {
+    this.buf[this.at] = x;
+    this.at = (this.at + 1) % this.buf.length;
+    this.n = Math.min(this.n + 1, this.buf.length);
+  }
+
+  get count(): number {
+    return this.n;
+  }
+
+  summary(): { mean: number; median: number; p99: number } {
+    if (this.n === 0) return { mean: 0, median: 0, p99: 0 };
+    const xs = Array.from(this.buf.subarray(0, this.n)).sort((a, b) => a - b);
+    const pick = (q: number) => xs[Math.min(xs.length - 1, Math.floor(q * xs.length))];
+    return { mean: xs.reduce((s, x) => s + x, 0) / xs.length, median: pick(0.5), p99: pick(0.99) };
+  }
+}

@@ -1,0 +1,106 @@
+// User settings: defaults, validation (a bad value is refused with a message, never half-applied), and
+// persistence in localStorage so a researcher's set-up survives a reload.
+import type { Side } from '../body/roles';
+
+export interface Settings {
+  /** Body height, m (the model regenerates). */
+  heightM: number;
+  /** Body weight, kg (the model regenerates). */
+  weightKg: number;
+  /** VH–avatar distance, m; null = the avatar's straight arm reaches the VH's head. */
+  distanceM: number | null;
+  /** The paper's experiment: upper bodies, pelvis held. */
+  upperBody: boolean;
+  /** Sim α step Δt0, ms. */
+  timestepMs: number;
+  /** Peak hand speed of a click-punch, m/s. */
+  punchPeakSpeedMps: number;
+  /** Distance of the mouse hand's plane in front of the avatar's pelvis, m (the wheel changes it). */
+  mouseDepthM: number;
+  /** Hand the mouse drives. */
+  activeHand: Side;
+  /** Sim α may fall behind real time by at most this much per frame before time is dropped, ms. */
+  maxLagPerFrameMs: number;
+  camera: 'user' | 'side';
+  shadows: boolean;
+}
+
+export const DEFAULT_SETTINGS: Settings = {
+  heightM: 1.7,
+  weightKg: 65,
+  distanceM: null,
+  upperBody: false,
+  timestepMs: 1,
+  punchPeakSpeedMps: 5,
+  mouseDepthM: 0.35,
+  activeHand: 'right',
+  maxLagPerFrameMs: 50,
+  camera: 'user',
+  shadows: true,
+};
+
+type Rule = (v: unknown) => string | undefined;
+const num = (lo: number, hi: number, unit: string): Rule => (v) =>
+  typeof v === 'number' && Number.isFinite(v) && v >= lo && v <= hi ? undefined : `must be a number from ${lo} to ${hi} ${unit}`;
+const oneOf = (...xs: unknown[]): Rule => (v) => (xs.includes(v) ? undefined : `must be one of ${xs.map(String).join(', ')}`);
+
+const RULES: Record<keyof Settings, Rule> = {
+  heightM: num(1.2, 2.2, 'm'),
+  weightKg: num(30, 150, 'kg'),
+  distanceM: (v) => (v === null ? undefined : num(0.4, 2, 'm')(v)),
+  upperBody: oneOf(true, false),
+  timestepMs: num(0.25, 5, 'ms'),
+  punchPeakSpeedMps: num(0.5, 12, 'm/s'),
+  mouseDepthM: num(0.1, 0.8, 'm'),
+  activeHand: oneOf('left', 'right'),
+  maxLagPerFrameMs: num(5, 1000, 'ms'),
+  camera: oneOf('user', 'side'),
+  shadows: oneOf(true, false),
+};
+
+/** Settings that change the MuJoCo model, so the world is rebuilt when one changes. */
+export const SCENE_KEYS: ReadonlySet<keyof Settings> = new Set(['heightM', 'weightKg', 'distanceM', 'upperBody', 'timestepMs']);
+
+export class SettingsError extends Error {}
+
+/** Apply a patch to settings: every key is checked first; on any error nothing changes. */
+export function patchSettings(current: Settings, patch: Record<string, unknown>): Settings {
+  const errors: string[] = [];
+  for (const [k, v] of Object.entries(patch)) {
+    const rule = RULES[k as keyof Settings];
+    if (!rule) errors.push(`unknown setting "${k}"`);
+    else {
+      const e = rule(v);
+      if (e) errors.push(`${k} ${e} (got ${JSON.stringify(v)})`);
+    }
+  }
+  if (errors.length) throw new SettingsError(errors.join('; '));
+  return { ...current, ...(patch as Partial<Settings>) };
+}
+
+const STORAGE_KEY = 'rvh.settings.v1';
+
+/** Stored settings merged over the defaults; keys that no longer validate fall back to their default. */
+export function loadSettings(storage: Pick<Storage, 'getItem'> | undefined): { settings: Settings; warning?: string } {
+  const text = storage?.getItem(STORAGE_KEY);
+  if (!text) return { settings: { ...DEFAULT_SETTINGS } };
+  let settings = { ...DEFAULT_SETTINGS };
+  const dropped: string[] = [];
+  try {
+    const stored = JSON.parse(text) as Record<string, unknown>;
+    for (const [k, v] of Object.entries(stored)) {
+      try {
+        settings = patchSettings(settings, { [k]: v });
+      } catch {
+        dropped.push(k);
+      }
+    }
+  } catch {
+    return { settings, warning: 'stored settings were unreadable; using defaults' };
+  }
+  return { settings, warning: dropped.length ? `stored settings ignored: ${dropped.join(', ')}` : undefined };
+}
+
+export function saveSettings(storage: Pick<Storage, 'setItem'> | undefined, s: Settings): void {
+  storage?.setItem(STORAGE_KEY, JSON.stringify(s));
+}

@@ -1,0 +1,134 @@
+// Sim α: the real-time world. Each step: input source → avatar hand targets, controllers of both humans,
+// one MuJoCo step, cross-human contacts logged (DESIGN.md §1).
+import { generateSceneMjcf, type SceneOptions } from '../body/mjcf';
+import { HUMANS, SIDES, hand, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
+import { buildRig, controlHuman, type BodyTarget, type HumanCommand, type HumanRig } from '../control/human-controller';
+import { durationForPeakSpeed } from '../control/min-jerk';
+import { dist, toVec3, type Vec3 } from '../control/vec';
+import { PUNCH_RETURN_S, punchEndS, punchTarget, type Punch } from '../input/punch';
+import { IDLE_SOURCE, type InputSource } from '../input/source';
+import { ContactLog, type TouchedPair } from '../physics/contact-log';
+import type { Mujoco } from '../physics/load-mujoco';
+import { Sim, type HumanContact } from '../physics/sim';
+import { RollingStats } from './rolling-stats';
+
+export interface BodyState {
+  pos: Vec3;
+  vel: Vec3;
+  quat: [number, number, number, number];
+}
+
+export interface WorldState {
+  time: number;
+  vh: Record<string, BodyState>;
+  avatar: Record<string, BodyState>;
+  contacts: { vh: Role; avatar: Role; pos: Vec3; normalForceN: number }[];
+}
+
+export interface PunchRequest {
+  hand: Side;
+  target: Vec3;
+  /** Seconds from now until the fist arrives; default from the peak speed. */
+  duration?: number;
+  peakSpeedMps?: number;
+}
+
+export const DEFAULT_PUNCH_PEAK_SPEED_MPS = 5;
+
+export class SimAlpha {
+  readonly sim: Sim;
+  private readonly rigs: Record<HumanId, HumanRig>;
+  private readonly roles: Role[];
+  /** Guard hand positions of each human, world, from the reset pose. */
+  readonly guardHands: Record<HumanId, Record<Side, Vec3>>;
+  private punches: Punch[] = [];
+  input: InputSource = IDLE_SOURCE;
+  readonly stepMicros = new RollingStats(4096);
+  private readonly tmp = { p: new Float64Array(3), v: new Float64Array(3), q: new Float64Array(4) };
+
+  constructor(
+    mj: Mujoco,
+    readonly scene: SceneOptions,
+  ) {
+    this.sim = new Sim(mj, generateSceneMjcf(scene));
+    const rigOpts = { upperBody: scene.upperBody, heightM: scene.heightM, weightKg: scene.weightKg, gravityMps2: this.sim.gravityMps2 };
+    this.rigs = { vh: buildRig(this.sim, 'vh', rigOpts), avatar: buildRig(this.sim, 'avatar', rigOpts) };
+    this.roles = humanRoles(scene.upperBody);
+    const handsOf = (h: HumanId) => ({ left: this.bodyPos(h, 'left_hand'), right: this.bodyPos(h, 'right_hand') });
+    this.guardHands = { vh: handsOf('vh'), avatar: handsOf('avatar') };
+  }
+
+  get time(): number {
+    return this.sim.time;
+  }
+
+  bodyPos(human: HumanId, role: Role): Vec3 {
+    return toVec3(this.sim.pos(this.sim.bodyId(human, role), this.tmp.p));
+  }
+
+  reset(): void {
+    this.sim.reset();
+    this.punches = [];
+  }
+
+  /** The avatar's command: each hand follows a running punch, else the input source, else its guard. */
+  private avatarCommand(t: number): HumanCommand {
+    const bodyTargets: BodyTarget[] = [];
+    for (const side of SIDES) {
+      const punch = this.punches.find((p) => p.hand === side);
+      const target = (punch && punchTarget(punch, t)) ?? this.input.handTarget(side, t) ?? { pos: this.guardHands.avatar[side], vel: [0, 0, 0] as Vec3 };
+      bodyTargets.push({ role: hand(side), ...target });
+    }
+    return { bodyTargets };
+  }
+
+  /** One Sim α step; returns the cross-human contacts it found. */
+  stepOnce(): readonly HumanContact[] {
+    const t0 = performance.now();
+    const t = this.sim.time;
+    this.punches = this.punches.filter((p) => t <= punchEndS(p));
+    this.sim.clearWrenches();
+    controlHuman(this.sim, this.rigs.vh, { bodyTargets: [] });
+    controlHuman(this.sim, this.rigs.avatar, this.avatarCommand(t));
+    this.sim.step();
+    this.stepMicros.push((performance.now() - t0) * 1000);
+    return this.sim.contacts;
+  }
+
+  /** Advance n steps; the body pairs of the two humans that touched meanwhile. */
+  step(n: number): TouchedPair[] {
+    const log = new ContactLog();
+    for (let i = 0; i < n; i++) log.record(this.sim.time, this.stepOnce());
+    return log.touched();
+  }
+
+  /** Throw a minimum-jerk punch with the avatar's hand at a world point (replacing one already running). */
+  punch(req: PunchRequest): Punch {
+    const from = this.bodyPos('avatar', hand(req.hand));
+    const durationS = req.duration ?? durationForPeakSpeed(dist(from, req.target), req.peakSpeedMps ?? DEFAULT_PUNCH_PEAK_SPEED_MPS);
+    if (!(durationS > 0) || !req.target.every(Number.isFinite)) throw new Error('a punch needs a finite target and a positive duration');
+    const p: Punch = { hand: req.hand, from, target: [...req.target], home: this.guardHands.avatar[req.hand], startS: this.sim.time, durationS, returnS: PUNCH_RETURN_S };
+    this.punches = [...this.punches.filter((q) => q.hand !== req.hand), p];
+    return p;
+  }
+
+  state(): WorldState {
+    const out: WorldState = { time: this.sim.time, vh: {}, avatar: {}, contacts: [] };
+    const { p, v, q } = this.tmp;
+    for (const human of HUMANS) {
+      for (const role of this.roles) {
+        const b = this.sim.bodyId(human, role);
+        this.sim.pos(b, p);
+        this.sim.vel(b, v);
+        this.sim.quat(b, q);
+        out[human][role] = { pos: toVec3(p), vel: toVec3(v), quat: [q[0], q[1], q[2], q[3]] };
+      }
+    }
+    out.contacts = this.sim.contacts.map((c) => ({ vh: c.vhRole, avatar: c.avatarRole, pos: c.pos, normalForceN: c.normalForceN }));
+    return out;
+  }
+
+  dispose(): void {
+    this.sim.dispose();
+  }
+}

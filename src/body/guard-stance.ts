@@ -1,0 +1,14 @@
+// The boxing guard stance both humans hold (degrees, + as in the parameter table), by joint and dof.
+import type { JointName } from './params';
+
+export const GUARD_STANCE_DEG: Record<JointName, Record<string, number>> = {
+  waist: { flexion: 4, lateral_bend: 0, rotation: 0 },
+  neck: { flexion: -4, lateral_bend: 0, rotation: 0 },
+  shoulder: { horizontal_adduction: 15, flexion: 20, internal_rotation: 0 },
+  elbow: { flexion: 130, pronation: 0 },
+  wrist: { flexion: 0, radial_deviation: 0 },
+  hip: { flexion: 0, abduction: 5, internal_rotation: 0 },
+  knee: { flexion: 0 },
+  ankle: { plantar_flexion: 0, inversion: 5, adduction: 0 },
+  toe: { flexion: 0 },
+};

@@ -1,0 +1,39 @@
+// Small 3-vector and quaternion helpers (pure; arrays in, arrays out).
+export type Vec3 = [number, number, number];
+export type Quat = [number, number, number, number];
+
+export const add = (a: ArrayLike<number>, b: ArrayLike<number>): Vec3 => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+export const sub = (a: ArrayLike<number>, b: ArrayLike<number>): Vec3 => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+export const scale = (a: ArrayLike<number>, s: number): Vec3 => [a[0] * s, a[1] * s, a[2] * s];
+export const dot = (a: ArrayLike<number>, b: ArrayLike<number>): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+export const norm = (a: ArrayLike<number>): number => Math.sqrt(dot(a, a));
+export const dist = (a: ArrayLike<number>, b: ArrayLike<number>): number => norm(sub(a, b));
+export const lerp = (a: ArrayLike<number>, b: ArrayLike<number>, s: number): Vec3 => [a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s];
+export const toVec3 = (a: ArrayLike<number>): Vec3 => [a[0], a[1], a[2]];
+
+/** Clamp a vector's length to at most max. */
+export function clampNorm(a: Vec3, max: number): Vec3 {
+  const n = norm(a);
+  return n > max ? scale(a, max / n) : a;
+}
+
+/** Rotation vector (axis × angle, shortest way) that takes orientation q to orientation target (w x y z). */
+export function quatErrorVec(target: ArrayLike<number>, q: ArrayLike<number>): Vec3 {
+  // e = target * conj(q), expressed in the world frame.
+  const [tw, tx, ty, tz] = [target[0], target[1], target[2], target[3]];
+  const [qw, qx, qy, qz] = [q[0], -q[1], -q[2], -q[3]];
+  let ew = tw * qw - tx * qx - ty * qy - tz * qz;
+  let ex = tw * qx + tx * qw + ty * qz - tz * qy;
+  let ey = tw * qy - tx * qz + ty * qw + tz * qx;
+  let ez = tw * qz + tx * qy - ty * qx + tz * qw;
+  if (ew < 0) {
+    ew = -ew;
+    ex = -ex;
+    ey = -ey;
+    ez = -ez;
+  }
+  const s = Math.sqrt(ex * ex + ey * ey + ez * ez);
+  if (s < 1e-12) return [0, 0, 0];
+  const angle = 2 * Math.atan2(s, ew);
+  return [(ex / s) * angle, (ey / s) * angle, (ez / s) * angle];
+}

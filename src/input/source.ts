@@ -1,0 +1,17 @@
+// The input-source interface: per hand, a target position and velocity at time t (mouse, SPIDAR-H, script).
+import type { Side } from '../body/roles';
+import type { Vec3 } from '../control/vec';
+
+export interface HandTarget {
+  pos: Vec3;
+  vel: Vec3;
+}
+
+export interface InputSource {
+  readonly name: string;
+  /** The user's hand target at simulation time t, world frame; undefined = hold the guard position. */
+  handTarget(hand: Side, t: number): HandTarget | undefined;
+}
+
+/** No user input: both hands stay in guard. */
+export const IDLE_SOURCE: InputSource = { name: 'idle', handTarget: () => undefined };

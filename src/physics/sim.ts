@@ -1,0 +1,322 @@
+// The physics boundary: the one module that owns MuJoCo objects (model, data, buffers) and talks to the
+// bindings. Everything else sees BodyView, plain typed arrays and plain objects (DESIGN.md §7).
+import type { MjData, MjModel } from '@mujoco/mujoco';
+import { HUMANS, type HumanId, type Role } from '../body/roles';
+import type { BodyView, V3 } from './body-view';
+import type { Mujoco } from './load-mujoco';
+
+/** A contact between the two humans, read after one step. */
+export interface HumanContact {
+  vhRole: Role;
+  avatarRole: Role;
+  /** World position, m. */
+  pos: [number, number, number];
+  /** Normal force, N. */
+  normalForceN: number;
+}
+
+export interface BodyRef {
+  human: HumanId;
+  role: Role;
+}
+
+/** Thrown for a model MuJoCo cannot compile, with MuJoCo's own message. */
+export class ModelError extends Error {}
+
+/** Thrown when the state stops being finite (e.g. a controller gain too high for the time step). */
+export class DivergenceError extends Error {}
+
+export class Sim implements BodyView {
+  private readonly model: MjModel;
+  private readonly data: MjData;
+  private readonly stateSpec: number;
+  private readonly stateBuffer: InstanceType<Mujoco['DoubleBuffer']>;
+  private readonly forceBuffer: InstanceType<Mujoco['DoubleBuffer']>;
+  private readonly bodyIds = new Map<string, number>();
+  private readonly bodyRefs: (BodyRef | undefined)[] = [];
+  private readonly geomHuman: (BodyRef | undefined)[] = [];
+  private readonly actuatorIds = new Map<string, number>();
+  private readonly massKg: Record<HumanId, number>;
+  private readonly guardKey: number;
+  private views!: {
+    xipos: Float64Array;
+    xpos: Float64Array;
+    xquat: Float64Array;
+    cvel: Float64Array;
+    subtreeCom: Float64Array;
+    xfrc: Float64Array;
+    ctrl: Float64Array;
+    qpos: Float64Array;
+    qvel: Float64Array;
+    geomXpos: Float64Array;
+    geomXmat: Float64Array;
+  };
+  private readonly rootId: Int32Array;
+  private readonly actuatorQposAdr: Int32Array;
+  /** Cross-human contacts found by the last step. */
+  contacts: HumanContact[] = [];
+
+  constructor(
+    private readonly mj: Mujoco,
+    xml: string,
+  ) {
+    try {
+      this.model = mj.MjModel.from_xml_string(xml);
+    } catch (e) {
+      throw new ModelError(`MuJoCo could not load the model: ${errorText(mj, e)}`);
+    }
+    this.data = new mj.MjData(this.model);
+    this.stateSpec = mj.mjtState.mjSTATE_INTEGRATION.value;
+    this.stateBuffer = new mj.DoubleBuffer(mj.mj_stateSize(this.model, this.stateSpec));
+    this.forceBuffer = new mj.DoubleBuffer(6);
+    const m = this.model;
+    const bodyObj = mj.mjtObj.mjOBJ_BODY.value;
+    this.rootId = Int32Array.from(m.body_rootid as Int32Array);
+    for (let b = 0; b < m.nbody; b++) {
+      const name = mj.mj_id2name(m, bodyObj, b);
+      const ref = parseBodyName(name);
+      this.bodyRefs.push(ref);
+      if (ref) this.bodyIds.set(name, b);
+    }
+    const geomBody = m.geom_bodyid as Int32Array;
+    for (let g = 0; g < m.ngeom; g++) this.geomHuman.push(this.bodyRefs[geomBody[g]]);
+    const actObj = mj.mjtObj.mjOBJ_ACTUATOR.value;
+    for (let a = 0; a < m.nu; a++) this.actuatorIds.set(mj.mj_id2name(m, actObj, a), a);
+    const trn = m.actuator_trnid as Int32Array;
+    const qadr = m.jnt_qposadr as Int32Array;
+    this.actuatorQposAdr = Int32Array.from({ length: m.nu }, (_, a) => qadr[trn[2 * a]]);
+    const subtreeMass = m.body_subtreemass as Float64Array;
+    this.massKg = { vh: subtreeMass[this.bodyId('vh', 'waist')], avatar: subtreeMass[this.bodyId('avatar', 'waist')] };
+    this.guardKey = mj.mj_name2id(m, mj.mjtObj.mjOBJ_KEY.value, 'guard');
+    this.acquireViews();
+    this.reset();
+  }
+
+  /** Views into the WASM heap go stale (length 0) when it grows; take them again. */
+  private acquireViews(): void {
+    const d = this.data;
+    this.views = {
+      xipos: d.xipos,
+      xpos: d.xpos,
+      xquat: d.xquat,
+      cvel: d.cvel,
+      subtreeCom: d.subtree_com,
+      xfrc: d.xfrc_applied,
+      ctrl: d.ctrl,
+      qpos: d.qpos,
+      qvel: d.qvel,
+      geomXpos: d.geom_xpos,
+      geomXmat: d.geom_xmat,
+    };
+  }
+
+  private get v() {
+    if (this.views.xipos.length === 0) this.acquireViews();
+    return this.views;
+  }
+
+  get time(): number {
+    return this.data.time;
+  }
+  get timestep(): number {
+    return this.model.opt.timestep;
+  }
+  get nbody(): number {
+    return this.model.nbody;
+  }
+  get stateSize(): number {
+    return this.stateBuffer.GetElementCount();
+  }
+
+  /** Both humans in the guard stance at time 0, nothing applied. */
+  reset(): void {
+    if (this.guardKey >= 0) this.mj.mj_resetDataKeyframe(this.model, this.data, this.guardKey);
+    else this.mj.mj_resetData(this.model, this.data);
+    this.mj.mj_forward(this.model, this.data);
+    this.contacts = [];
+  }
+
+  bodyId(human: HumanId, role: Role): number {
+    const id = this.bodyIds.get(`${human}/${role}`);
+    if (id === undefined) throw new Error(`no body ${human}/${role} in this model`);
+    return id;
+  }
+  hasBody(human: HumanId, role: Role): boolean {
+    return this.bodyIds.has(`${human}/${role}`);
+  }
+  bodyRef(body: number): BodyRef | undefined {
+    return this.bodyRefs[body];
+  }
+  humanMassKg(human: HumanId): number {
+    return this.massKg[human];
+  }
+  actuatorId(name: string): number {
+    const id = this.actuatorIds.get(name);
+    if (id === undefined) throw new Error(`no actuator ${name} in this model`);
+    return id;
+  }
+
+  pos(body: number, out: Float64Array): Float64Array {
+    const x = this.v.xipos;
+    out[0] = x[3 * body];
+    out[1] = x[3 * body + 1];
+    out[2] = x[3 * body + 2];
+    return out;
+  }
+  /** World position of a body's frame origin (the joint to its parent). */
+  origin(body: number, out: Float64Array): Float64Array {
+    const x = this.v.xpos;
+    out[0] = x[3 * body];
+    out[1] = x[3 * body + 1];
+    out[2] = x[3 * body + 2];
+    return out;
+  }
+  quat(body: number, out: Float64Array): Float64Array {
+    const q = this.v.xquat;
+    for (let i = 0; i < 4; i++) out[i] = q[4 * body + i];
+    return out;
+  }
+  angVel(body: number, out: Float64Array): Float64Array {
+    const c = this.v.cvel;
+    out[0] = c[6 * body];
+    out[1] = c[6 * body + 1];
+    out[2] = c[6 * body + 2];
+    return out;
+  }
+  /** cvel holds [ω, v] with v taken at the subtree centre of mass of the body's tree root; shift it. */
+  vel(body: number, out: Float64Array): Float64Array {
+    const { cvel: c, xipos: x, subtreeCom: s } = this.v;
+    const r = this.rootId[body];
+    const dx = x[3 * body] - s[3 * r];
+    const dy = x[3 * body + 1] - s[3 * r + 1];
+    const dz = x[3 * body + 2] - s[3 * r + 2];
+    const wx = c[6 * body];
+    const wy = c[6 * body + 1];
+    const wz = c[6 * body + 2];
+    out[0] = c[6 * body + 3] + wy * dz - wz * dy;
+    out[1] = c[6 * body + 4] + wz * dx - wx * dz;
+    out[2] = c[6 * body + 5] + wx * dy - wy * dx;
+    return out;
+  }
+  addWrench(body: number, force: V3, torque: V3): void {
+    const f = this.v.xfrc;
+    for (let i = 0; i < 3; i++) {
+      f[6 * body + i] += force[i];
+      f[6 * body + 3 + i] += torque[i];
+    }
+  }
+  actuatorAngle(actuator: number): number {
+    return this.v.qpos[this.actuatorQposAdr[actuator]];
+  }
+  get gravityMps2(): number {
+    const g = this.model.opt.gravity as Float64Array;
+    return Math.hypot(g[0], g[1], g[2]);
+  }
+  setCtrl(actuator: number, value: number): void {
+    this.v.ctrl[actuator] = value;
+  }
+
+  /** Zero the applied wrenches; controllers then add theirs for the coming step. */
+  clearWrenches(): void {
+    this.v.xfrc.fill(0);
+  }
+
+  /**
+   * One physics step. MuJoCo resets the data when accelerations blow up (mjWARN_BADQACC); time then jumps
+   * back, which is how we notice without copying the warning vector every step.
+   */
+  step(): void {
+    const before = this.data.time;
+    this.mj.mj_step(this.model, this.data);
+    if (this.data.time <= before) {
+      throw new DivergenceError(`the simulation diverged at t=${before.toFixed(3)} s; MuJoCo reset it`);
+    }
+    this.readContacts();
+  }
+
+  private readContacts(): void {
+    this.contacts = [];
+    if (this.data.ncon === 0) return;
+    const vec = this.data.contact;
+    try {
+      const n = vec.size();
+      for (let i = 0; i < n; i++) {
+        const c = vec.get(i);
+        if (!c) continue;
+        const a = this.geomHuman[c.geom1];
+        const b = this.geomHuman[c.geom2];
+        if (a && b && a.human !== b.human) {
+          this.mj.mj_contactForce(this.model, this.data, i, this.forceBuffer);
+          const p = c.pos as Float64Array;
+          const [vhRef, avRef] = a.human === 'vh' ? [a, b] : [b, a];
+          this.contacts.push({ vhRole: vhRef.role, avatarRole: avRef.role, pos: [p[0], p[1], p[2]], normalForceN: this.forceBuffer.GetView()[0] });
+        }
+        c.delete();
+      }
+    } finally {
+      vec.delete();
+    }
+  }
+
+  /** Full integration state (mjSTATE_INTEGRATION), copied out. */
+  getState(): Float64Array {
+    this.mj.mj_getState(this.model, this.data, this.stateBuffer, this.stateSpec);
+    return Float64Array.from(this.stateBuffer.GetView() as Float64Array);
+  }
+  setState(state: Float64Array): void {
+    if (state.length !== this.stateSize) throw new Error(`state has ${state.length} numbers, the model needs ${this.stateSize}`);
+    this.mj.mj_setState(this.model, this.data, state as unknown as number[], this.stateSpec);
+    this.mj.mj_forward(this.model, this.data);
+  }
+
+  /** Geoms for the renderer: static description. */
+  geoms(): { type: number; size: Float64Array; rgba: Float32Array; body: BodyRef | undefined; name: string }[] {
+    const m = this.model;
+    const types = m.geom_type as Int32Array;
+    const sizes = m.geom_size as Float64Array;
+    const rgba = m.geom_rgba as Float32Array;
+    const geomObj = this.mj.mjtObj.mjOBJ_GEOM.value;
+    const out = [];
+    for (let g = 0; g < m.ngeom; g++) {
+      out.push({
+        type: types[g],
+        size: sizes.slice(3 * g, 3 * g + 3),
+        rgba: rgba.slice(4 * g, 4 * g + 4),
+        body: this.geomHuman[g],
+        name: this.mj.mj_id2name(m, geomObj, g),
+      });
+    }
+    return out;
+  }
+  /** Live geom poses (positions 3/geom, rotation matrices 9/geom, row-major). */
+  geomPoses(): { xpos: Float64Array; xmat: Float64Array } {
+    return { xpos: this.v.geomXpos, xmat: this.v.geomXmat };
+  }
+
+  get geomTypePlane(): number {
+    return this.mj.mjtGeom.mjGEOM_PLANE.value;
+  }
+  get geomTypeEllipsoid(): number {
+    return this.mj.mjtGeom.mjGEOM_ELLIPSOID.value;
+  }
+
+  dispose(): void {
+    this.stateBuffer.delete();
+    this.forceBuffer.delete();
+    this.data.delete();
+    this.model.delete();
+  }
+}
+
+function parseBodyName(name: string): BodyRef | undefined {
+  const [human, role] = name.split('/');
+  return (HUMANS as readonly string[]).includes(human) && role ? { human: human as HumanId, role: role as Role } : undefined;
+}
+
+/** Emscripten throws numbers (pointers) or Errors; turn either into text. */
+function errorText(mj: Mujoco, e: unknown): string {
+  if (e instanceof Error) return e.message;
+  const withMsg = mj as unknown as { getExceptionMessage?: (p: unknown) => [string, string] };
+  if (typeof e === 'number' && withMsg.getExceptionMessage) return withMsg.getExceptionMessage(e).join(': ');
+  return String(e);
+}

@@ -1,0 +1,158 @@
+// The three.js view: one mesh per MuJoCo geom (ellipsoids, floor), posed from geom_xpos/xmat every frame.
+import * as THREE from 'three';
+import type { HumanId, Role } from '../body/roles';
+import type { Sim } from '../physics/sim';
+import { fromThree, mujocoFrameGroup, toThree } from './frames';
+
+export interface ViewOptions {
+  shadows: boolean;
+  camera: 'user' | 'side';
+}
+
+export interface PickedPoint {
+  human: HumanId;
+  role: Role;
+  /** MuJoCo world point on the surface. */
+  point: [number, number, number];
+  /** Unit ray direction (MuJoCo world). */
+  dir: [number, number, number];
+}
+
+export class View {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly scene = new THREE.Scene();
+  readonly camera = new THREE.PerspectiveCamera(70, 1, 0.02, 50);
+  private readonly world = mujocoFrameGroup();
+  private meshes: { mesh: THREE.Mesh; geom: number; size: Float64Array }[] = [];
+  private readonly raycaster = new THREE.Raycaster();
+  private readonly sun: THREE.DirectionalLight;
+  private readonly m4 = new THREE.Matrix4();
+
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    private opts: ViewOptions,
+  ) {
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    this.renderer.shadowMap.type = THREE.PCFSoftShadowMap;
+    this.scene.background = new THREE.Color(0x20242b);
+    this.scene.add(new THREE.HemisphereLight(0xdfe8ff, 0x40382f, 1.1));
+    this.sun = new THREE.DirectionalLight(0xffffff, 2.2);
+    this.sun.position.set(1.5, 4, 2.5);
+    this.sun.target.position.set(0.4, 0.8, 0);
+    this.sun.shadow.mapSize.set(1024, 1024);
+    Object.assign(this.sun.shadow.camera, { left: -2, right: 2, top: 2, bottom: -2, near: 0.5, far: 10 });
+    this.scene.add(this.sun, this.sun.target, this.world);
+    this.setOptions(opts);
+  }
+
+  setOptions(opts: ViewOptions): void {
+    this.opts = opts;
+    this.renderer.shadowMap.enabled = opts.shadows;
+    this.sun.castShadow = opts.shadows;
+    this.scene.traverse((o) => {
+      if (o instanceof THREE.Mesh) (o.material as THREE.Material).needsUpdate = true;
+    });
+  }
+
+  /** Build meshes for the sim's geoms (on load and whenever the model is regenerated). */
+  build(sim: Sim, avatarEyeM: [number, number, number], vhChestM: [number, number, number]): void {
+    for (const { mesh } of this.meshes) {
+      this.world.remove(mesh);
+      mesh.geometry.dispose();
+      (mesh.material as THREE.Material).dispose();
+    }
+    this.meshes = [];
+    const sphere = new THREE.SphereGeometry(1, 32, 20);
+    sim.geoms().forEach((g, i) => {
+      const colour = new THREE.Color(g.rgba[0], g.rgba[1], g.rgba[2]);
+      let mesh: THREE.Mesh;
+      if (g.type === sim.geomTypePlane) {
+        mesh = new THREE.Mesh(new THREE.PlaneGeometry(2 * g.size[0], 2 * g.size[1]), new THREE.MeshStandardMaterial({ color: colour, roughness: 0.95 }));
+        mesh.receiveShadow = true;
+      } else {
+        const ownView = g.body?.human === 'avatar';
+        const material = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.6, transparent: ownView, opacity: ownView ? 0.55 : 1 });
+        mesh = new THREE.Mesh(sphere, material);
+        mesh.castShadow = true;
+        mesh.receiveShadow = !ownView;
+        mesh.userData = { human: g.body?.human, role: g.body?.role };
+        // From the avatar's eyes its own head and chest would fill the screen; the user sees their arms.
+        mesh.visible = !(ownView && (g.body?.role === 'head' || g.body?.role === 'chest') && this.opts.camera === 'user');
+      }
+      mesh.matrixAutoUpdate = false;
+      this.world.add(mesh);
+      this.meshes.push({ mesh, geom: i, size: g.type === sim.geomTypePlane ? new Float64Array([1, 1, 1]) : g.size });
+    });
+    this.placeCamera(avatarEyeM, vhChestM);
+  }
+
+  private placeCamera(avatarEye: [number, number, number], vhChest: [number, number, number]): void {
+    if (this.opts.camera === 'user') {
+      this.camera.position.copy(toThree(avatarEye));
+      this.camera.lookAt(toThree([vhChest[0], vhChest[1], (vhChest[2] + avatarEye[2]) / 2]));
+    } else {
+      const mid = toThree([(avatarEye[0] + vhChest[0]) / 2, 0, 1.1]);
+      this.camera.position.copy(mid.clone().add(new THREE.Vector3(0, 0.4, 2.6)));
+      this.camera.lookAt(mid);
+    }
+  }
+
+  /** Pose every mesh from the sim's current geom poses. */
+  update(sim: Sim): void {
+    const { xpos, xmat } = sim.geomPoses();
+    for (const { mesh, geom, size } of this.meshes) {
+      const p = 3 * geom;
+      const r = 9 * geom;
+      const [sx, sy, sz] = size;
+      this.m4.set(
+        xmat[r] * sx, xmat[r + 1] * sy, xmat[r + 2] * sz, xpos[p],
+        xmat[r + 3] * sx, xmat[r + 4] * sy, xmat[r + 5] * sz, xpos[p + 1],
+        xmat[r + 6] * sx, xmat[r + 7] * sy, xmat[r + 8] * sz, xpos[p + 2],
+        0, 0, 0, 1,
+      );
+      mesh.matrix.copy(this.m4);
+    }
+    this.world.updateMatrixWorld(true);
+  }
+
+  resize(): void {
+    const w = this.canvas.clientWidth;
+    const h = this.canvas.clientHeight;
+    if (this.canvas.width !== Math.floor(w * this.renderer.getPixelRatio()) || this.canvas.height !== Math.floor(h * this.renderer.getPixelRatio())) {
+      this.renderer.setSize(w, h, false);
+      this.camera.aspect = w / Math.max(h, 1);
+      this.camera.updateProjectionMatrix();
+    }
+  }
+
+  render(): void {
+    this.resize();
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  /** The pointer's ray in MuJoCo world coordinates (ndc in [-1, 1]²). */
+  pointerRay(ndcX: number, ndcY: number): { origin: [number, number, number]; dir: [number, number, number] } {
+    this.raycaster.setFromCamera(new THREE.Vector2(ndcX, ndcY), this.camera);
+    const { origin, direction } = this.raycaster.ray;
+    const o = fromThree(origin);
+    const tip = fromThree(origin.clone().add(direction));
+    return { origin: o, dir: [tip[0] - o[0], tip[1] - o[1], tip[2] - o[2]] };
+  }
+
+  /** The VH body under the pointer, if any. */
+  pickVh(ndcX: number, ndcY: number): PickedPoint | undefined {
+    this.raycaster.setFromCamera(new THREE.Vector2(ndcX, ndcY), this.camera);
+    const hits = this.raycaster.intersectObjects(this.meshes.filter((m) => m.mesh.userData.human === 'vh').map((m) => m.mesh), false);
+    const hit = hits[0];
+    if (!hit) return undefined;
+    const o = fromThree(this.raycaster.ray.origin);
+    const p = fromThree(hit.point);
+    const len = Math.hypot(p[0] - o[0], p[1] - o[1], p[2] - o[2]);
+    return { human: 'vh', role: hit.object.userData.role as Role, point: p, dir: [(p[0] - o[0]) / len, (p[1] - o[1]) / len, (p[2] - o[2]) / len] };
+  }
+
+  dispose(): void {
+    this.renderer.dispose();
+  }
+}

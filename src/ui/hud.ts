@@ -1,0 +1,36 @@
+// The performance HUD: fps, Sim α step time (mean, p99), real-time factor, dropped time.
+export interface HudFigures {
+  fps: number;
+  stepMeanUs: number;
+  stepP99Us: number;
+  realTimeFactor: number;
+  droppedS: number;
+  clock: 'real time' | 'manual';
+  simTimeS: number;
+  input: string;
+}
+
+export function formatHud(f: HudFigures): string {
+  return [
+    `fps ${f.fps.toFixed(0)}   clock ${f.clock}   t ${f.simTimeS.toFixed(2)} s`,
+    `Sim α step ${f.stepMeanUs.toFixed(0)} µs mean, ${f.stepP99Us.toFixed(0)} µs p99`,
+    `real-time factor ${f.realTimeFactor.toFixed(2)}   dropped ${f.droppedS.toFixed(2)} s`,
+    `input ${f.input}`,
+  ].join('\n');
+}
+
+/** Frames (or sim seconds) per wall second over a sliding window. */
+export class RateMeter {
+  private samples: { t: number; x: number }[] = [];
+  constructor(private readonly windowMs = 1000) {}
+  add(nowMs: number, amount: number): void {
+    this.samples.push({ t: nowMs, x: amount });
+    while (this.samples.length > 2 && nowMs - this.samples[0].t > this.windowMs) this.samples.shift();
+  }
+  rate(): number {
+    if (this.samples.length < 2) return 0;
+    const span = this.samples[this.samples.length - 1].t - this.samples[0].t;
+    const total = this.samples.slice(1).reduce((s, x) => s + x.x, 0);
+    return span > 0 ? (total * 1000) / span : 0;
+  }
+}

@@ -1,0 +1,71 @@
+// The settings panel: one field per setting; a refused value shows why and changes nothing.
+import { type Settings } from '../app/settings';
+
+interface Field {
+  key: keyof Settings;
+  label: string;
+  kind: 'number' | 'bool' | 'choice';
+  step?: number;
+  choices?: string[];
+  /** Empty input means null (e.g. distance = automatic). */
+  nullable?: boolean;
+}
+
+const FIELDS: Field[] = [
+  { key: 'heightM', label: 'Height (m)', kind: 'number', step: 0.01 },
+  { key: 'weightKg', label: 'Weight (kg)', kind: 'number', step: 1 },
+  { key: 'distanceM', label: 'Distance (m, empty = auto)', kind: 'number', step: 0.01, nullable: true },
+  { key: 'upperBody', label: 'Upper bodies only', kind: 'bool' },
+  { key: 'timestepMs', label: 'Sim α Δt0 (ms)', kind: 'number', step: 0.25 },
+  { key: 'punchPeakSpeedMps', label: 'Punch peak speed (m/s)', kind: 'number', step: 0.5 },
+  { key: 'mouseDepthM', label: 'Hand plane depth (m)', kind: 'number', step: 0.01 },
+  { key: 'maxLagPerFrameMs', label: 'Max lag per frame (ms)', kind: 'number', step: 5 },
+  { key: 'camera', label: 'Camera', kind: 'choice', choices: ['user', 'side'] },
+  { key: 'shadows', label: 'Shadows', kind: 'bool' },
+];
+
+export function buildSettingsForm(form: HTMLFormElement, get: () => Settings, apply: (patch: Partial<Settings>) => void): () => void {
+  form.replaceChildren();
+  const hint = document.createElement('div');
+  hint.className = 'hint';
+  const inputs = new Map<keyof Settings, HTMLInputElement | HTMLSelectElement>();
+  for (const f of FIELDS) {
+    const label = document.createElement('label');
+    label.textContent = f.label;
+    let input: HTMLInputElement | HTMLSelectElement;
+    if (f.kind === 'choice') {
+      input = document.createElement('select');
+      for (const c of f.choices ?? []) input.add(new Option(c, c));
+    } else {
+      input = document.createElement('input');
+      input.type = f.kind === 'bool' ? 'checkbox' : 'number';
+      if (f.step) input.step = String(f.step);
+    }
+    input.name = f.key;
+    input.addEventListener('change', () => {
+      const raw = input instanceof HTMLInputElement && input.type === 'checkbox' ? input.checked : input.value;
+      const value = f.kind === 'number' ? (raw === '' && f.nullable ? null : Number(raw)) : raw;
+      try {
+        apply({ [f.key]: value } as Partial<Settings>);
+        hint.textContent = '';
+      } catch (e) {
+        hint.textContent = (e as Error).message;
+        refresh();
+      }
+    });
+    label.appendChild(input);
+    form.appendChild(label);
+    inputs.set(f.key, input);
+  }
+  form.appendChild(hint);
+  const refresh = () => {
+    const s = get();
+    for (const [key, input] of inputs) {
+      const v = s[key];
+      if (input instanceof HTMLInputElement && input.type === 'checkbox') input.checked = Boolean(v);
+      else input.value = v === null ? '' : String(v);
+    }
+  };
+  refresh();
+  return refresh;
+}

@@ -1,0 +1,13 @@
+import { defineConfig } from 'vite';
+
+// Cross-origin isolation lets the page use SharedArrayBuffer (MuJoCo's /mt build, precise timers);
+// every asset is served by the project itself, so the lab PC works offline.
+const isolation = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' };
+
+export default defineConfig({
+  server: { headers: isolation, strictPort: true },
+  preview: { headers: isolation },
+  optimizeDeps: { exclude: ['@mujoco/mujoco'] },
+  build: { target: 'es2022' },
+  worker: { format: 'es' },
+});
