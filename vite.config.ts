@@ -1,3 +1,4 @@
+/// <reference types="vitest/config" />
 import { defineConfig } from 'vite';
 
 // Cross-origin isolation lets the page use SharedArrayBuffer (MuJoCo's /mt build, precise timers);
@@ -10,4 +11,9 @@ export default defineConfig({
   optimizeDeps: { exclude: ['@mujoco/mujoco'] },
   build: { target: 'es2022' },
   worker: { format: 'es' },
+  test: {
+    include: ['src/**/*.test.ts', 'models/**/*.test.ts'],
+    testTimeout: 60_000,
+    pool: 'forks',
+  },
 });

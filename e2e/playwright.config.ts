@@ -1,4 +1,5 @@
 import { existsSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from '@playwright/test';
 
 // Never download a browser: RVH_CHROMIUM (or CHROMIUM_PATH), else Debian's /usr/bin/chromium, else a
@@ -7,7 +8,7 @@ const chromium = [process.env.RVH_CHROMIUM, process.env.CHROMIUM_PATH, '/usr/bin
 const PORT = Number(process.env.RVH_E2E_PORT ?? 5174);
 
 export default defineConfig({
-  testDir: 'e2e',
+  testDir: '.',
   timeout: 120_000,
   expect: { timeout: 30_000 },
   workers: 1,
@@ -22,6 +23,7 @@ export default defineConfig({
   },
   webServer: {
     command: `npx vite --host 127.0.0.1 --port ${PORT} --strictPort`,
+    cwd: fileURLToPath(new URL('..', import.meta.url)),
     url: `http://127.0.0.1:${PORT}`,
     reuseExistingServer: !process.env.CI,
     timeout: 120_000,

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Idempotent set-up behind the README's commands: npm packages from the lockfile, and (with --browser)
+# Debian's Chromium for the e2e tests unless RVH_CHROMIUM names another. Never downloads a browser itself.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+if [[ ! -f node_modules/.package-lock.json || package-lock.json -nt node_modules/.package-lock.json ]]; then
+  echo "setup: installing npm packages (npm ci)"
+  npm ci --no-audit --no-fund
+fi
+
+apt_install() {
+  local sudo=""
+  [[ $(id -u) -eq 0 ]] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "$@"
+}
+
+if [[ " $* " == *" --browser "* ]]; then
+  if [[ -z "${RVH_CHROMIUM:-}" && ! -x /usr/bin/chromium ]]; then
+    echo "setup: installing Debian's chromium for the browser tests"
+    apt_install chromium
+  fi
+fi

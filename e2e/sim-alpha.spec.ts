@@ -1,0 +1,136 @@
+import { expect, test } from '@playwright/test';
+import { distance, openApp } from './helpers';
+
+test.beforeEach(async ({ page }) => {
+  await page.addInitScript(() => {
+    if (!sessionStorage.getItem('keep-settings')) localStorage.clear();
+  });
+});
+
+test('loads with no console errors and draws the scene', async ({ page }) => {
+  const errors = await openApp(page);
+  const pairs = await page.evaluate(() => window.rvh.step(10));
+  expect(pairs).toEqual([]);
+  const s = await page.evaluate(() => window.rvh.state());
+  expect(Object.keys(s.vh)).toHaveLength(17);
+  expect(Object.keys(s.avatar)).toHaveLength(17);
+  await expect(page.locator('#hud')).toContainText('Sim α step');
+  await expect(page.locator('#controls')).toContainText('Click: punch');
+  expect(errors).toEqual([]);
+});
+
+test('both humans stand in guard for 10 s of simulated time', async ({ page }) => {
+  await openApp(page);
+  const result = await page.evaluate(() => {
+    const start = window.rvh.state();
+    let worst = 0;
+    for (let i = 0; i < 20; i++) {
+      window.rvh.step(500);
+      const s = window.rvh.state();
+      for (const h of ['vh', 'avatar'] as const) worst = Math.max(worst, Math.abs(s[h].head.pos[2] - start[h].head.pos[2]));
+    }
+    const end = window.rvh.state();
+    return { worst, time: end.time, vhHand: end.vh.right_hand.pos[2], avHand: end.avatar.left_hand.pos[2], chest: end.vh.chest.pos[2] };
+  });
+  expect(result.time).toBeCloseTo(10, 6);
+  expect(result.worst).toBeLessThan(0.05);
+  // Arms up in guard: the hands stay above the chest's centre.
+  expect(result.vhHand).toBeGreaterThan(result.chest);
+  expect(result.avHand).toBeGreaterThan(result.chest);
+});
+
+test('a mouse move brings the avatar’s active hand towards the pointer', async ({ page }) => {
+  await openApp(page);
+  const aim = await page.evaluate(() => {
+    const s = window.rvh.state();
+    const depth = window.rvh.settings.mouseDepthM;
+    const p: [number, number, number] = [s.avatar.waist.pos[0] - depth, s.avatar.right_hand.pos[1] - 0.12, s.avatar.right_hand.pos[2] + 0.12];
+    return { p, screen: window.rvh.screenPoint(p), before: s.avatar.right_hand.pos };
+  });
+  await page.mouse.move(aim.screen.x, aim.screen.y);
+  const after = await page.evaluate(() => {
+    window.rvh.step(600);
+    return window.rvh.state().avatar.right_hand.pos;
+  });
+  const d0 = distance(aim.before, aim.p);
+  const d1 = distance(after, aim.p);
+  expect(d0).toBeGreaterThan(0.1);
+  expect(d1).toBeLessThan(0.03);
+});
+
+test('rvh.punch arrives at its target within 3 cm at the set time', async ({ page }) => {
+  await openApp(page);
+  for (const [hand, duration] of [['left', 0.25], ['right', 0.15]] as const) {
+    const r = await page.evaluate(
+      ({ hand, duration }) => {
+        window.rvh.reset();
+        window.rvh.step(200);
+        const s = window.rvh.state();
+        const h = s.avatar[`${hand}_hand`].pos;
+        const target: [number, number, number] = [h[0] - 0.25, h[1] * 0.5, h[2] + 0.1];
+        const { arriveS } = window.rvh.punch({ hand, target, duration });
+        window.rvh.step(Math.round(duration * 1000));
+        const at = window.rvh.state();
+        return { target, arriveS, time: at.time, pos: at.avatar[`${hand}_hand`].pos, start: h };
+      },
+      { hand, duration },
+    );
+    expect(r.time).toBeCloseTo(r.arriveS, 6);
+    expect(distance(r.start, r.target)).toBeGreaterThan(0.2);
+    expect(distance(r.pos, r.target)).toBeLessThan(0.03);
+  }
+});
+
+test('a click-punch from the mouse lands on the VH', async ({ page }) => {
+  await openApp(page);
+  const head = await page.evaluate(() => {
+    const s = window.rvh.state();
+    return window.rvh.screenPoint(s.vh.head.pos);
+  });
+  await page.mouse.move(head.x, head.y);
+  await page.mouse.down();
+  await page.mouse.up();
+  const pairs = await page.evaluate(() => window.rvh.step(400));
+  const onVh = pairs.filter((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === 'right_hand');
+  expect(onVh.length).toBeGreaterThan(0);
+  expect(onVh[0].peakNormalForceN).toBeGreaterThan(1);
+});
+
+test('settings are validated, regenerate the model and persist across a reload', async ({ page }) => {
+  await openApp(page);
+  const refused = await page.evaluate(() => {
+    try {
+      window.rvh.settings.weightKg = -5;
+      return 'accepted';
+    } catch (e) {
+      return (e as Error).message;
+    }
+  });
+  expect(refused).toMatch(/weightKg/);
+  const heights = await page.evaluate(() => {
+    const before = window.rvh.state().vh.head.pos[2];
+    window.rvh.settings.heightM = 1.85;
+    return { before, after: window.rvh.state().vh.head.pos[2], setting: window.rvh.settings.heightM };
+  });
+  expect(heights.setting).toBe(1.85);
+  expect(heights.after - heights.before).toBeGreaterThan(0.1);
+  await page.evaluate(() => sessionStorage.setItem('keep-settings', '1'));
+  await page.reload();
+  await page.evaluate(() => window.rvh.ready);
+  expect(await page.evaluate(() => window.rvh.settings.heightM)).toBe(1.85);
+  const upper = await page.evaluate(() => {
+    window.rvh.settings.upperBody = true;
+    window.rvh.step(1000);
+    return Object.keys(window.rvh.state().vh).length;
+  });
+  expect(upper).toBe(9);
+});
+
+test('a physics engine that fails to load shows an error on the page', async ({ page }) => {
+  // The engine binary itself (not Vite's `?import&url` module that names it).
+  await page.route((url) => url.pathname.endsWith('mujoco.wasm') && !url.search.includes('import'), (route) => route.fulfill({ status: 404, body: 'missing' }));
+  await page.goto('/?clock=manual');
+  await expect(page.locator('#error')).toBeVisible();
+  await expect(page.locator('#error')).toContainText('could not start');
+  await expect(page.locator('#error')).toContainText('404');
+});

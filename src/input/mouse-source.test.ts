@@ -1,0 +1,43 @@
+import { describe, expect, it } from 'vitest';
+import { MouseSource } from './mouse-source';
+import { punchTarget, type Punch } from './punch';
+
+const geometry = { avatarX: 0.75, shoulders: { left: [0.75, -0.2, 1.33] as [number, number, number], right: [0.75, 0.2, 1.33] as [number, number, number] }, reachM: 0.6 };
+
+describe('mouse source', () => {
+  it('puts the active hand where the pointer ray meets the plane in front of the avatar', () => {
+    const m = new MouseSource(geometry, 'right', 0.3);
+    m.pointerMoved([1.2, 0.1, 1.5], [-1, 0, 0]);
+    const [x, y, z] = m.handTarget('right')!.pos;
+    expect(x).toBeCloseTo(0.45, 12);
+    expect([y, z]).toEqual([0.1, 1.5]);
+    expect(m.handTarget('left')).toBeUndefined();
+  });
+  it('keeps the target within the arm’s reach and moves the plane with the wheel', () => {
+    const m = new MouseSource(geometry, 'right', 0.3);
+    m.pointerMoved([1.2, 3, 1.5], [-1, 0, 0]);
+    const p = m.handTarget('right')!.pos;
+    expect(Math.hypot(p[0] - 0.75, p[1] - 0.2, p[2] - 1.33)).toBeCloseTo(0.6, 9);
+    m.pointerMoved([1.2, 0.2, 1.33], [-1, 0, 0]);
+    expect(m.changeDepth(0.1)).toBeCloseTo(0.4, 12);
+    expect(m.handTarget('right')!.pos[0]).toBeCloseTo(0.35, 12);
+    expect(m.changeDepth(5)).toBe(0.8);
+  });
+  it('switches hands and ignores rays that never reach the plane', () => {
+    const m = new MouseSource(geometry, 'right', 0.3);
+    expect(m.switchHand()).toBe('left');
+    m.pointerMoved([1.2, 0, 1.5], [1, 0, 0]);
+    expect(m.handTarget('left')).toBeUndefined();
+  });
+});
+
+describe('scripted punch', () => {
+  const p: Punch = { hand: 'left', from: [0.5, 0, 1.3], target: [0.1, 0, 1.5], home: [0.45, 0, 1.3], startS: 1, durationS: 0.2, returnS: 0.3 };
+  it('arrives at the target at start + duration, returns home, then ends', () => {
+    expect(punchTarget(p, 1)!.pos).toEqual([0.5, 0, 1.3]);
+    expect(punchTarget(p, 1.2)!.pos.map((x) => +x.toFixed(12))).toEqual([0.1, 0, 1.5]);
+    expect(punchTarget(p, 1.5)!.pos.map((x) => +x.toFixed(12))).toEqual([0.45, 0, 1.3]);
+    expect(punchTarget(p, 1.51)).toBeUndefined();
+    expect(punchTarget(p, 0.9)).toBeUndefined();
+  });
+});
