@@ -71,14 +71,14 @@ export class View {
         mesh = new THREE.Mesh(new THREE.PlaneGeometry(2 * g.size[0], 2 * g.size[1]), new THREE.MeshStandardMaterial({ color: colour, roughness: 0.95 }));
         mesh.receiveShadow = true;
       } else {
-        const ownView = g.body?.human === 'avatar';
+        const ownView = g.body?.human === 'avatar' && this.opts.camera === 'user';
         const material = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.6, transparent: ownView, opacity: ownView ? 0.55 : 1 });
         mesh = new THREE.Mesh(sphere, material);
         mesh.castShadow = true;
         mesh.receiveShadow = !ownView;
         mesh.userData = { human: g.body?.human, role: g.body?.role };
         // From the avatar's eyes its own head and chest would fill the screen; the user sees their arms.
-        mesh.visible = !(ownView && (g.body?.role === 'head' || g.body?.role === 'chest') && this.opts.camera === 'user');
+        mesh.visible = !(ownView && (g.body?.role === 'head' || g.body?.role === 'chest'));
       }
       mesh.matrixAutoUpdate = false;
       this.world.add(mesh);
