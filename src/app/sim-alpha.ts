@@ -2,7 +2,9 @@
 // one MuJoCo step, cross-human contacts logged (DESIGN.md §1).
 import { generateSceneMjcf, type SceneOptions } from '../body/mjcf';
 import { HUMANS, SIDES, hand, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
-import { buildRig, controlHuman, type BodyTarget, type HumanCommand, type HumanRig } from '../control/human-controller';
+import type { BodyTarget, HumanCommand } from '../control/human-controller';
+import { controlBoth, rigHumans, type Rigs } from '../control/humans';
+import { reachTargets } from '../control/reach';
 import { durationForPeakSpeed } from '../control/min-jerk';
 import { dist, toVec3, type Vec3 } from '../control/vec';
 import { PUNCH_RETURN_S, punchEndS, punchTarget, type Punch } from '../input/punch';
@@ -10,6 +12,7 @@ import { IDLE_SOURCE, type InputSource } from '../input/source';
 import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
 import { Sim, type HumanContact } from '../physics/sim';
+import type { Mind, MindSnapshot, MindWorld } from '../mind/mind';
 import { RollingStats } from './rolling-stats';
 
 export interface BodyState {
@@ -23,6 +26,7 @@ export interface WorldState {
   vh: Record<string, BodyState>;
   avatar: Record<string, BodyState>;
   contacts: { vh: Role; avatar: Role; pos: Vec3; normalForceN: number }[];
+  mind?: MindSnapshot;
 }
 
 export interface PunchRequest {
@@ -35,9 +39,11 @@ export interface PunchRequest {
 
 export const DEFAULT_PUNCH_PEAK_SPEED_MPS = 5;
 
-export class SimAlpha {
+export class SimAlpha implements MindWorld {
   readonly sim: Sim;
-  private readonly rigs: Record<HumanId, HumanRig>;
+  private readonly rigs: Rigs;
+  /** The VH's mind; without one the VH only holds its guard. */
+  mind: Mind | undefined;
   private readonly roles: Role[];
   /** Guard hand positions of each human, world, from the reset pose. */
   readonly guardHands: Record<HumanId, Record<Side, Vec3>>;
@@ -51,8 +57,7 @@ export class SimAlpha {
     readonly scene: SceneOptions,
   ) {
     this.sim = new Sim(mj, generateSceneMjcf(scene));
-    const rigOpts = { upperBody: scene.upperBody, heightM: scene.heightM, weightKg: scene.weightKg, gravityMps2: this.sim.gravityMps2 };
-    this.rigs = { vh: buildRig(this.sim, 'vh', rigOpts), avatar: buildRig(this.sim, 'avatar', rigOpts) };
+    this.rigs = rigHumans(this.sim, scene);
     this.roles = humanRoles(scene.upperBody);
     const handsOf = (h: HumanId) => ({ left: this.bodyPos(h, 'left_hand'), right: this.bodyPos(h, 'right_hand') });
     this.guardHands = { vh: handsOf('vh'), avatar: handsOf('avatar') };
@@ -61,14 +66,30 @@ export class SimAlpha {
   get time(): number {
     return this.sim.time;
   }
+  get timestep(): number {
+    return this.sim.timestep;
+  }
+  get contacts(): readonly HumanContact[] {
+    return this.sim.contacts;
+  }
 
   bodyPos(human: HumanId, role: Role): Vec3 {
     return toVec3(this.sim.pos(this.sim.bodyId(human, role), this.tmp.p));
+  }
+  bodyVel(human: HumanId, role: Role): Vec3 {
+    return toVec3(this.sim.vel(this.sim.bodyId(human, role), this.tmp.v));
+  }
+  vhCentreOfMass(): Vec3 {
+    return toVec3(this.sim.centreOfMass('vh', this.tmp.p));
+  }
+  getState(): Float64Array {
+    return this.sim.getState();
   }
 
   reset(): void {
     this.sim.reset();
     this.punches = [];
+    this.mind?.reset();
   }
 
   /** The avatar's command: each hand follows a running punch, else the input source, else its guard. */
@@ -87,9 +108,8 @@ export class SimAlpha {
     const t0 = performance.now();
     const t = this.sim.time;
     this.punches = this.punches.filter((p) => t <= punchEndS(p));
-    this.sim.clearWrenches();
-    controlHuman(this.sim, this.rigs.vh, { bodyTargets: [] });
-    controlHuman(this.sim, this.rigs.avatar, this.avatarCommand(t));
+    const vhReaches = this.mind ? this.mind.update(this) : [];
+    controlBoth(this.sim, this.rigs, { bodyTargets: reachTargets(vhReaches, t) }, this.avatarCommand(t));
     this.sim.step();
     this.stepMicros.push((performance.now() - t0) * 1000);
     return this.sim.contacts;
@@ -124,6 +144,7 @@ export class SimAlpha {
         out[human][role] = { pos: toVec3(p), vel: toVec3(v), quat: [q[0], q[1], q[2], q[3]] };
       }
     }
+    out.mind = this.mind?.snapshot();
     out.contacts = this.sim.contacts.map((c) => ({ vh: c.vhRole, avatar: c.avatarRole, pos: c.pos, normalForceN: c.normalForceN }));
     return out;
   }

@@ -36,6 +36,12 @@ export interface TaskGains {
 /** Pelvis hold: small gains give the waist some freedom (paper 3.1). */
 export const PELVIS_HOLD: TaskGains = { kp: 3000, kd: 300, kr: 600, kw: 40, maxForceN: 1500 };
 
+/** Head reaching (the dodge, paper 3.6): about 30 rad/s for the 4.5 kg head. */
+export const HEAD_REACH: TaskGains = { kp: 4000, kd: 180, kr: 0, kw: 0, maxForceN: 600 };
+
+/** Chest reaching (the dodge): about 27 rad/s for the 20 kg chest against the pelvis hold. */
+export const CHEST_REACH: TaskGains = { kp: 15000, kd: 700, kr: 0, kw: 0, maxForceN: 2000 };
+
 /** Hand tracking / reaching (paper 3.1, 3.7). */
 export const HAND_TRACK: TaskGains = { kp: 4000, kd: 120, kr: 0, kw: 0, maxForceN: 350 };
 

@@ -1,9 +1,9 @@
 // The controller of one human, a pure step function of (view, rig, command): pelvis hold, posture hold and
 // task-space PD on commanded bodies (paper 3.1, 3.7). The same code drives Sim α and Sim β.
 import { hinges } from '../body/mjcf';
-import { SIDES, type HumanId, type Role, type Side } from '../body/roles';
+import { SIDES, type HumanId, type Role } from '../body/roles';
 import type { BodyView } from '../physics/body-view';
-import { HAND_TRACK, PELVIS_HOLD, scaleFor, type TaskGains } from './gains';
+import { CHEST_REACH, HAND_TRACK, HEAD_REACH, PELVIS_HOLD, scaleFor, type TaskGains } from './gains';
 import { pdForce, pdTorque } from './pd';
 import type { Quat, Vec3 } from './vec';
 
@@ -30,13 +30,24 @@ export interface HumanRig {
   carryWeightN: number;
   pelvisGains: TaskGains;
   handGains: TaskGains;
+  headGains: TaskGains;
+  chestGains: TaskGains;
   bodies: Map<Role, number>;
-  /** Posture actuators with their guard angles. */
-  posture: { actuator: number; guardRad: number; side?: Side; arm: boolean }[];
+  /** Posture actuators with their guard angles and the group a task target relaxes. */
+  posture: { actuator: number; guardRad: number; group: PostureGroup }[];
 }
 
-/** Share of an arm's posture stiffness kept while its hand tracks a target, so the task spring wins. */
-export const TRACKED_ARM_POSTURE_SHARE = 0.15;
+/** Joints a task target relaxes: an arm for its hand or forearm, the trunk (waist, neck) for head or chest. */
+type PostureGroup = 'left_arm' | 'right_arm' | 'trunk' | 'legs';
+
+/** Share of a group's posture stiffness kept while one of its bodies tracks a target, so the task spring wins. */
+export const TRACKED_POSTURE_SHARE = 0.15;
+
+function groupOfTarget(role: Role): PostureGroup | undefined {
+  if (role === 'head' || role === 'chest') return 'trunk';
+  if (role.endsWith('_hand') || role.endsWith('_forearm')) return role.startsWith('left') ? 'left_arm' : 'right_arm';
+  return undefined;
+}
 
 export function buildRig(view: BodyView, human: HumanId, opts: { upperBody: boolean; heightM: number; weightKg: number; gravityMps2: number }): HumanRig {
   const waist = view.bodyId(human, 'waist');
@@ -50,6 +61,7 @@ export function buildRig(view: BodyView, human: HumanId, opts: { upperBody: bool
   bodies.set('chest', view.bodyId(human, 'chest'));
   bodies.set('waist', waist);
   const armJoints = new Set(['shoulder', 'elbow', 'wrist']);
+  const trunkJoints = new Set(['waist', 'neck']);
   return {
     human,
     waist,
@@ -58,8 +70,14 @@ export function buildRig(view: BodyView, human: HumanId, opts: { upperBody: bool
     carryWeightN: opts.upperBody ? view.humanMassKg(human) * opts.gravityMps2 : 0,
     pelvisGains: scaleGains(PELVIS_HOLD),
     handGains: scaleGains(HAND_TRACK),
+    headGains: scaleGains(HEAD_REACH),
+    chestGains: scaleGains(CHEST_REACH),
     bodies,
-    posture: hinges(human, opts.upperBody).map((h) => ({ actuator: view.actuatorId(h.name), guardRad: h.guardRad, side: h.side, arm: armJoints.has(h.joint) })),
+    posture: hinges(human, opts.upperBody).map((h) => ({
+      actuator: view.actuatorId(h.name),
+      guardRad: h.guardRad,
+      group: armJoints.has(h.joint) ? (`${h.side}_arm` as PostureGroup) : trunkJoints.has(h.joint) ? 'trunk' : 'legs',
+    })),
   };
 }
 
@@ -78,21 +96,22 @@ export function controlHuman(view: BodyView, rig: HumanRig, cmd: HumanCommand): 
   f[2] += rig.carryWeightN;
   view.addWrench(rig.waist, f, pdTorque(q, w, rig.pelvisQuat, ZERO, g.kr, g.kw));
 
-  const trackedSides = new Set<Side>();
+  const relaxedGroups = new Set<PostureGroup>();
   for (const t of cmd.bodyTargets) {
     const body = rig.bodies.get(t.role);
     if (body === undefined) continue;
-    const gains = rig.handGains;
+    const group = groupOfTarget(t.role);
+    const gains = t.role === 'head' ? rig.headGains : t.role === 'chest' ? rig.chestGains : rig.handGains;
     view.pos(body, x);
     view.vel(body, v);
     view.addWrench(body, pdForce(x, v, t.pos, t.vel, gains.kp, gains.kd, gains.maxForceN), ZERO);
-    if (t.role.endsWith('_hand') || t.role.endsWith('_forearm')) trackedSides.add(t.role.startsWith('left') ? 'left' : 'right');
+    if (group) relaxedGroups.add(group);
   }
 
   for (const p of rig.posture) {
-    const relaxed = p.arm && p.side !== undefined && trackedSides.has(p.side);
+    const relaxed = relaxedGroups.has(p.group);
     // A position actuator pulls with kp·(ctrl − q); moving ctrl towards q scales its spring down.
     const now = relaxed ? view.actuatorAngle(p.actuator) : p.guardRad;
-    view.setCtrl(p.actuator, now + (relaxed ? TRACKED_ARM_POSTURE_SHARE : 1) * (p.guardRad - now));
+    view.setCtrl(p.actuator, now + (relaxed ? TRACKED_POSTURE_SHARE : 1) * (p.guardRad - now));
   }
 }

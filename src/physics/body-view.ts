@@ -20,6 +20,8 @@ export interface BodyView {
   angVel(body: number, out: Float64Array): Float64Array;
   /** Add a force (N) at the body's centre of mass and a torque (N·m), world frame. */
   addWrench(body: number, force: V3, torque: V3): void;
+  /** Zero every applied wrench (before the controllers add this step's). */
+  clearWrenches(): void;
   /** Set a posture actuator's target (joint angle, rad). */
   setCtrl(actuator: number, value: number): void;
   actuatorId(name: string): number;

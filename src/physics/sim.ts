@@ -163,6 +163,15 @@ export class Sim implements BodyView {
     out[2] = x[3 * body + 2];
     return out;
   }
+  /** Centre of mass of a whole human (its tree under the waist). */
+  centreOfMass(human: HumanId, out: Float64Array): Float64Array {
+    const s = this.v.subtreeCom;
+    const b = this.bodyId(human, 'waist');
+    out[0] = s[3 * b];
+    out[1] = s[3 * b + 1];
+    out[2] = s[3 * b + 2];
+    return out;
+  }
   /** World position of a body's frame origin (the joint to its parent). */
   origin(body: number, out: Float64Array): Float64Array {
     const x = this.v.xpos;

@@ -1,0 +1,46 @@
+// Target-action state machines (paper 3.5, Fig. 9; our reading in DESIGN.md §4.4): body {wait, dodge},
+// each arm {wait, attack, guard}, never both arms attacking. docs/state-machine.md is the full table,
+// and a test checks this code against every row of it.
+import type { Side } from '../body/roles';
+import type { Pattern } from './classify';
+
+export type BodyState = 'wait' | 'dodge';
+export type ArmState = 'wait' | 'attack' | 'guard';
+
+export interface ActionState {
+  body: BodyState;
+  left: ArmState;
+  right: ArmState;
+}
+
+export type ActionEvent =
+  /** The decision contact of a prediction; preferredGuard = the arm better placed to intercept. */
+  | { kind: 'decision'; pattern: Pattern; preferredGuard: Side }
+  /** A part's reach finished or was abandoned. */
+  | { kind: 'done'; part: 'body' | Side }
+  /** A spontaneous attack with this arm. */
+  | { kind: 'attack'; arm: Side };
+
+export const WAITING: ActionState = { body: 'wait', left: 'wait', right: 'wait' };
+
+const other = (s: Side): Side => (s === 'left' ? 'right' : 'left');
+
+export function transition(s: ActionState, e: ActionEvent): ActionState {
+  switch (e.kind) {
+    case 'decision': {
+      // ② ③ keep going (the VH's attack or guard works); ④ ⑤ are low: nothing changes.
+      if (e.pattern !== 1) return s;
+      // ① the user's attack would hit: dodge, give up an attack, guard with the free (or better placed) arm.
+      const free = (['left', 'right'] as const).filter((a) => s[a] !== 'attack');
+      const guard = free.length === 1 ? free[0] : e.preferredGuard;
+      const next: ActionState = { body: 'dodge', left: 'wait', right: 'wait' };
+      next[guard] = 'guard';
+      return next;
+    }
+    case 'done':
+      return e.part === 'body' ? { ...s, body: 'wait' } : { ...s, [e.part]: 'wait' };
+    case 'attack':
+      if (s.body !== 'wait' || s[e.arm] !== 'wait' || s[other(e.arm)] === 'attack') return s;
+      return { ...s, [e.arm]: 'attack' };
+  }
+}

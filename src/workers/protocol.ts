@@ -1,0 +1,12 @@
+// Messages between the page and the Sim β worker.
+import type { SceneOptions } from '../body/mjcf';
+import type { PredictedContact } from '../mind/decision';
+import type { PredictionRequest, PredictionResult } from '../mind/sim-beta';
+
+export type ToWorker = { type: 'init'; scene: SceneOptions; wasmUrl: string } | { type: 'predict'; req: PredictionRequest };
+
+export type FromWorker =
+  | { type: 'ready' }
+  | { type: 'contact'; id: number; contact: PredictedContact }
+  | { type: 'result'; result: PredictionResult; wallMs: number }
+  | { type: 'error'; id?: number; message: string };
