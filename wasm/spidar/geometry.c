@@ -49,12 +49,22 @@ void spidar_lengths_from_counts(const spidar_geometry_t *g, int hand, const int3
                      (float)counts[w] * g->metres_per_count;
 }
 
+/* Rounds half away from zero and saturates: converting an out-of-range or NaN float to an
+ * integer is undefined in C and traps in WebAssembly, and an emulator may pass anything. */
+static int32_t round_to_count(float c)
+{
+    if (!(c > -2147483520.0f)) /* also NaN */
+        return INT32_MIN;
+    if (!(c < 2147483520.0f))
+        return INT32_MAX;
+    return (int32_t)(c < 0.0f ? c - 0.5f : c + 0.5f);
+}
+
 void spidar_counts_from_position(const spidar_geometry_t *g, int hand, const float p[3],
                                  int32_t counts[4])
 {
     for (int w = 0; w < SPIDAR_WIRES_PER_HAND; w++) {
         const float dl = spidar_dist3(p, g->anchor[hand][w]) - spidar_dist3(g->home[hand], g->anchor[hand][w]);
-        const float c = dl / g->metres_per_count;
-        counts[w] = (int32_t)(c < 0.0f ? c - 0.5f : c + 0.5f); /* round half away from zero */
+        counts[w] = round_to_count(dl / g->metres_per_count);
     }
 }

@@ -138,6 +138,16 @@ static void test_bad_lengths(const spidar_geometry_t *g)
     printf("random lengths: %ld of %ld accepted as a position\n", ok, total);
 }
 
+static void test_counts_saturate(const spidar_geometry_t *g)
+{
+    const float far[3] = {1e30f, 0, 0}, nan[3] = {NAN, 0, 0};
+    int32_t c[4];
+    spidar_counts_from_position(g, 0, far, c);
+    CHECK(c[0] == INT32_MAX, "counts for a far-away grip saturate");
+    spidar_counts_from_position(g, 0, nan, c);
+    CHECK(c[0] == INT32_MIN && c[3] == INT32_MIN, "counts for a NaN position are defined");
+}
+
 static void test_singular(void)
 {
     const float coplanar[4][3] = {{1, 1, 0}, {1, -1, 0}, {-1, 1, 0}, {-1, -1, 0}};
@@ -159,6 +169,7 @@ int main(void)
     test_grid(&g);
     test_outside(&g);
     test_bad_lengths(&g);
+    test_counts_saturate(&g);
     test_singular();
     return check_done("position");
 }

@@ -115,6 +115,12 @@ const f32le = (...vs) => { const b = Buffer.alloc(4 * vs.length); vs.forEach((v,
 const u16le = (v) => [v & 0xff, v >> 8];
 const ofType = (type) => received.filter((f) => f.type === type);
 
+const enc = () => new Int32Array(x.memory.buffer, x.spidar_dev_enc_buffer(), 8);
+x.spidar_dev_counts_from_position(1, 1e30, 0, 0); // absurd input must not trap
+check(enc()[4] === 2147483647, 'counts saturate');
+x.spidar_dev_counts_from_position(1, NaN, 0, 0);
+check(enc()[4] === -2147483648, 'NaN position gives defined counts');
+x.spidar_dev_counts_from_position(1, -0.25, 0.35, 0);
 x.spidar_dev_counts_from_position(0, 0.1, 0.45, 0.05); // the emulated right grip moved a little
 send(0x01, [1]);
 send(0x02, [...f32le(0.5, 20), ...u16le(100), ...u16le(500)]);
