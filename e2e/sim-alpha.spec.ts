@@ -10,6 +10,7 @@ test.beforeEach(async ({ page }) => {
 test('loads with no console errors and draws the scene', async ({ page }) => {
   const errors = await openApp(page);
   const pairs = await page.evaluate(() => window.rvh.step(10));
+  await expect(page.locator('#hud')).toContainText('VH body wait');
   expect(pairs).toEqual([]);
   const s = await page.evaluate(() => window.rvh.state());
   expect(Object.keys(s.vh)).toHaveLength(17);
@@ -19,13 +20,16 @@ test('loads with no console errors and draws the scene', async ({ page }) => {
   expect(errors).toEqual([]);
 });
 
+// Sim α alone: the VH's mind is off (predict=off), so nothing but the controllers moves the humans.
+const STILL = 'clock=manual&seed=7&predict=off';
+
 test('both humans stand in guard for 10 s of simulated time', async ({ page }) => {
-  await openApp(page);
-  const result = await page.evaluate(() => {
+  await openApp(page, STILL);
+  const result = await page.evaluate(async () => {
     const start = window.rvh.state();
     let worst = 0;
     for (let i = 0; i < 20; i++) {
-      window.rvh.step(500);
+      await window.rvh.step(500);
       const s = window.rvh.state();
       for (const h of ['vh', 'avatar'] as const) worst = Math.max(worst, Math.abs(s[h].head.pos[2] - start[h].head.pos[2]));
     }
@@ -40,7 +44,7 @@ test('both humans stand in guard for 10 s of simulated time', async ({ page }) =
 });
 
 test('a mouse move brings the avatar’s active hand towards the pointer', async ({ page }) => {
-  await openApp(page);
+  await openApp(page, STILL);
   const aim = await page.evaluate(() => {
     const s = window.rvh.state();
     const depth = window.rvh.settings.mouseDepthM;
@@ -48,8 +52,8 @@ test('a mouse move brings the avatar’s active hand towards the pointer', async
     return { p, screen: window.rvh.screenPoint(p), before: s.avatar.right_hand.pos };
   });
   await page.mouse.move(aim.screen.x, aim.screen.y);
-  const after = await page.evaluate(() => {
-    window.rvh.step(600);
+  const after = await page.evaluate(async () => {
+    await window.rvh.step(600);
     return window.rvh.state().avatar.right_hand.pos;
   });
   const d0 = distance(aim.before, aim.p);
@@ -59,17 +63,17 @@ test('a mouse move brings the avatar’s active hand towards the pointer', async
 });
 
 test('rvh.punch arrives at its target within 3 cm at the set time', async ({ page }) => {
-  await openApp(page);
+  await openApp(page, STILL);
   for (const [hand, duration] of [['left', 0.25], ['right', 0.15]] as const) {
     const r = await page.evaluate(
-      ({ hand, duration }) => {
+      async ({ hand, duration }) => {
         window.rvh.reset();
-        window.rvh.step(200);
+        await window.rvh.step(200);
         const s = window.rvh.state();
         const h = s.avatar[`${hand}_hand`].pos;
         const target: [number, number, number] = [h[0] - 0.25, h[1] * 0.5, h[2] + 0.1];
         const { arriveS } = window.rvh.punch({ hand, target, duration });
-        window.rvh.step(Math.round(duration * 1000));
+        await window.rvh.step(Math.round(duration * 1000));
         const at = window.rvh.state();
         return { target, arriveS, time: at.time, pos: at.avatar[`${hand}_hand`].pos, start: h };
       },
@@ -82,7 +86,7 @@ test('rvh.punch arrives at its target within 3 cm at the set time', async ({ pag
 });
 
 test('a click-punch from the mouse lands on the VH', async ({ page }) => {
-  await openApp(page);
+  await openApp(page, STILL);
   const head = await page.evaluate(() => {
     const s = window.rvh.state();
     return window.rvh.screenPoint(s.vh.head.pos);
@@ -118,9 +122,9 @@ test('settings are validated, regenerate the model and persist across a reload',
   await page.reload();
   await page.evaluate(() => window.rvh.ready);
   expect(await page.evaluate(() => window.rvh.settings.heightM)).toBe(1.85);
-  const upper = await page.evaluate(() => {
+  const upper = await page.evaluate(async () => {
     window.rvh.settings.upperBody = true;
-    window.rvh.step(1000);
+    await window.rvh.step(1000);
     return Object.keys(window.rvh.state().vh).length;
   });
   expect(upper).toBe(9);

@@ -43,10 +43,11 @@ describe('settings', () => {
 
 describe('URL options', () => {
   it('read clock=manual and seed=N, and report bad values', () => {
-    expect(parseUrlOptions('?clock=manual&seed=42')).toEqual({ manualClock: true, seed: 42, errors: [] });
-    const bad = parseUrlOptions('?clock=fast&seed=abc');
+    expect(parseUrlOptions('?clock=manual&seed=42')).toEqual({ manualClock: true, seed: 42, predict: true, errors: [] });
+    expect(parseUrlOptions('?predict=off').predict).toBe(false);
+    const bad = parseUrlOptions('?clock=fast&seed=abc&predict=maybe');
     expect(bad.manualClock).toBe(false);
-    expect(bad.errors).toHaveLength(2);
+    expect(bad.errors).toHaveLength(3);
   });
 });
 

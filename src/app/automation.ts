@@ -4,14 +4,17 @@ import type { Vec3 } from '../control/vec';
 import type { TouchedPair } from '../physics/contact-log';
 import type { Settings } from './settings';
 import type { WorldState } from './sim-alpha';
+import type { MindEvent } from '../mind/mind';
 
 export interface RvhApi {
   /** Resolves when the engine and the model are loaded and the first frame is drawn; rejects on failure. */
   ready: Promise<void>;
   readonly seed: number;
   readonly manualClock: boolean;
-  /** Advance Sim α n steps; the VH–avatar body pairs that touched meanwhile. */
-  step(n: number): TouchedPair[];
+  /** Advance Sim α n steps (awaiting due predictions under the manual clock); the VH–avatar body pairs that touched meanwhile. */
+  step(n: number): Promise<TouchedPair[]>;
+  /** The mind's log: predictions, their results, decisions (pattern, importance, times, bodies, states), attacks. */
+  events(): MindEvent[];
   state(): WorldState;
   reset(): void;
   punch(p: { hand: Side; target: Vec3; duration?: number }): { arriveS: number };
@@ -24,7 +27,8 @@ export interface RvhApi {
 export interface AutomationHost {
   seed: number;
   manualClock: boolean;
-  step(n: number): TouchedPair[];
+  step(n: number): Promise<TouchedPair[]>;
+  events(): MindEvent[];
   state(): WorldState;
   reset(): void;
   punch(p: { hand: Side; target: Vec3; duration?: number }): { arriveS: number };
@@ -48,9 +52,10 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
     seed: host.seed,
     manualClock: host.manualClock,
     step: (n) => {
-      if (!Number.isInteger(n) || n < 0) throw new Error(`rvh.step(n) needs a whole number of steps, got ${n}`);
+      if (!Number.isInteger(n) || n < 0) return Promise.reject(new Error(`rvh.step(n) needs a whole number of steps, got ${n}`));
       return host.step(n);
     },
+    events: () => host.events(),
     state: () => host.state(),
     reset: () => host.reset(),
     punch: (p) => host.punch(p),

@@ -7,6 +7,10 @@ import { add, toVec3, type Vec3 } from '../control/vec';
 import { MouseSource, type MouseGeometry } from '../input/mouse-source';
 import { fetchWithProgress, loadMujocoFromBytes, type Mujoco } from '../physics/load-mujoco';
 import { DivergenceError, ModelError } from '../physics/sim';
+import { Mind } from '../mind/mind';
+import { seededRandom } from '../mind/random';
+import { WorkerPredictor } from '../mind/worker-predictor';
+import { formatMindHud } from '../ui/hud';
 import { toThree } from '../render/frames';
 import { View } from '../render/view';
 import { RateMeter, formatHud } from '../ui/hud';
@@ -14,9 +18,9 @@ import { loadingDone, loadingProgress, notify, showFatal } from '../ui/messages'
 import { buildSettingsForm } from '../ui/settings-form';
 import { installAutomation } from './automation';
 import { advanceAccumulator } from './clock';
-import { loadSettings, patchSettings, saveSettings, SCENE_KEYS, type Settings } from './settings';
+import { loadSettings, mindParamsOf, MIND_KEYS, patchSettings, saveSettings, SCENE_KEYS, type Settings } from './settings';
 import { SimAlpha } from './sim-alpha';
-import { parseUrlOptions } from './url-options';
+import { parseUrlOptions, type UrlOptions } from './url-options';
 
 /** A click-punch aims this far beyond the surface point, so the fist lands rather than stops at the skin, m. */
 const PUNCH_FOLLOW_THROUGH_M = 0.05;
@@ -34,11 +38,18 @@ class App {
   private readonly simRate = new RateMeter();
   private refreshForm: () => void = () => {};
 
+  predictor!: WorkerPredictor;
+  private predictorScene = '';
+
   constructor(
     private readonly mj: Mujoco,
     public settings: Settings,
-    readonly manualClock: boolean,
+    private readonly url: UrlOptions,
   ) {}
+
+  get manualClock(): boolean {
+    return this.url.manualClock;
+  }
 
   start(): void {
     this.view = new View(document.getElementById('view') as HTMLCanvasElement, { shadows: this.settings.shadows, camera: this.settings.camera });
@@ -66,6 +77,24 @@ class App {
     this.view.build(this.world.sim, this.avatarEye(), this.world.bodyPos('vh', 'chest'));
     this.view.update(this.world.sim);
     this.accumulatorS = 0;
+    this.buildPredictor();
+    this.buildMind();
+  }
+
+  /** Sim β lives in a worker with its own MuJoCo; it is rebuilt only when its model would differ. */
+  private buildPredictor(): void {
+    const scene = { ...this.sceneOptions(), timestepS: this.settings.simBetaTimestepS };
+    const key = JSON.stringify(scene);
+    if (key === this.predictorScene) return;
+    this.predictor?.dispose();
+    this.predictor = new WorkerPredictor(scene, wasmUrl, (message) => notify(`${message}; it restarts with the next prediction.`, 'error'));
+    this.predictorScene = key;
+  }
+
+  /** The VH's mind, from the settings (predict=off in the URL turns reactions off whatever they say). */
+  buildMind(): void {
+    const params = { ...mindParamsOf(this.settings), predictionEnabled: this.settings.predictionEnabled && this.url.predict };
+    this.world.mind = new Mind(params, this.predictor, seededRandom(this.url.seed), this.manualClock);
   }
 
   /** The user's viewpoint: the avatar's eye height, a little behind its head so its own arms are in view. */
@@ -92,7 +121,10 @@ class App {
     this.settings = next;
     try {
       if (rebuild) this.buildWorld();
-      else this.view.setOptions({ shadows: next.shadows, camera: next.camera });
+      else {
+        this.view.setOptions({ shadows: next.shadows, camera: next.camera });
+        if (Object.keys(patch).some((k) => MIND_KEYS.has(k))) this.buildMind();
+      }
       if (patch.camera !== undefined && patch.camera !== previous.camera) this.view.build(this.world.sim, this.avatarEye(), this.world.bodyPos('vh', 'chest'));
     } catch (e) {
       this.settings = previous;
@@ -106,15 +138,30 @@ class App {
     this.updateHandButton();
   }
 
-  /** Step Sim α; a divergence is reported, both humans are reset, and the app runs on. */
-  step(n: number) {
+  /** A divergence is reported, both humans are reset, and the app runs on. */
+  private diverged(e: unknown): never {
+    if (e instanceof DivergenceError) {
+      notify(`${e.message}; both humans were reset to guard.`, 'error');
+      this.world.reset();
+    }
+    throw e;
+  }
+
+  /** Real-time stepping: never waits (a prediction's result is used when it arrives). */
+  private stepNow(n: number) {
     try {
       return this.world.step(n);
     } catch (e) {
-      if (!(e instanceof DivergenceError)) throw e;
-      notify(`${e.message}; both humans were reset to guard.`, 'error');
-      this.world.reset();
-      throw e;
+      return this.diverged(e);
+    }
+  }
+
+  /** rvh.step: under the manual clock a due prediction is awaited, so runs are deterministic. */
+  async step(n: number) {
+    try {
+      return await this.world.stepAwaitingMind(n);
+    } catch (e) {
+      return this.diverged(e);
     }
   }
 
@@ -128,13 +175,15 @@ class App {
       this.accumulatorS = adv.accumulatorS;
       this.droppedS += adv.droppedS;
       try {
-        this.step(adv.steps);
+        this.stepNow(adv.steps);
       } catch (e) {
         if (!(e instanceof DivergenceError)) notify(`simulation error: ${(e as Error).message}`, 'error');
       }
       this.simRate.add(nowMs, adv.steps * dt);
     }
     this.view.update(this.world.sim);
+    const mind = this.world.mind?.snapshot();
+    this.view.setOverlay(this.settings.overlay && mind ? mind.handPath : [], this.settings.overlay ? mind?.decision?.pos : undefined);
     this.view.render();
     this.drawHud();
     requestAnimationFrame((t) => this.frame(t));
@@ -153,7 +202,7 @@ class App {
       clock: this.manualClock ? 'manual' : 'real time',
       simTimeS: this.world.time,
       input: `${this.world.input.name} (${this.mouse.activeHand} hand, plane ${this.mouse.depthM.toFixed(2)} m)`,
-    });
+    }) + '\n' + formatMindHud(this.world.mind?.snapshot(), this.world.mind?.params.predictionEnabled ?? false);
   }
 
   private ndc(ev: MouseEvent): [number, number] {
@@ -222,8 +271,10 @@ async function boot(): Promise<App> {
   loadingProgress('Compiling the physics engine…');
   const mj = await loadMujocoFromBytes(bytes);
   loadingProgress('Building the two humans…');
-  const app = new App(mj, stored.settings, url.manualClock);
+  const app = new App(mj, stored.settings, url);
   app.start();
+  loadingProgress('Starting Sim β, the prediction worker…');
+  await app.predictor.whenReady();
   loadingDone();
   return app;
 }
@@ -249,6 +300,7 @@ installAutomation(
     seed: url.seed,
     manualClock: url.manualClock,
     step: (n) => need().step(n),
+    events: () => need().world.mind?.events() ?? [],
     state: () => need().world.state(),
     reset: () => need().world.reset(),
     punch: (p) => {

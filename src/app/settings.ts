@@ -1,8 +1,9 @@
 // User settings: defaults, validation (a bad value is refused with a message, never half-applied), and
 // persistence in localStorage so a researcher's set-up survives a reload.
 import type { Side } from '../body/roles';
+import { DEFAULT_MIND_PARAMS, validateMindParams, type MindParams } from '../mind/params';
 
-export interface Settings {
+export interface Settings extends MindParams {
   /** Body height, m (the model regenerates). */
   heightM: number;
   /** Body weight, kg (the model regenerates). */
@@ -23,9 +24,12 @@ export interface Settings {
   maxLagPerFrameMs: number;
   camera: 'user' | 'side';
   shadows: boolean;
+  /** Draw the extrapolated hand path and the predicted contact point. */
+  overlay: boolean;
 }
 
 export const DEFAULT_SETTINGS: Settings = {
+  ...DEFAULT_MIND_PARAMS,
   heightM: 1.7,
   weightKg: 65,
   distanceM: null,
@@ -37,6 +41,7 @@ export const DEFAULT_SETTINGS: Settings = {
   maxLagPerFrameMs: 50,
   camera: 'user',
   shadows: true,
+  overlay: true,
 };
 
 type Rule = (v: unknown) => string | undefined;
@@ -44,7 +49,11 @@ const num = (lo: number, hi: number, unit: string): Rule => (v) =>
   typeof v === 'number' && Number.isFinite(v) && v >= lo && v <= hi ? undefined : `must be a number from ${lo} to ${hi} ${unit}`;
 const oneOf = (...xs: unknown[]): Rule => (v) => (xs.includes(v) ? undefined : `must be one of ${xs.map(String).join(', ')}`);
 
+const mindRule = (key: keyof MindParams): Rule => (v) => (typeof v === typeof DEFAULT_MIND_PARAMS[key] ? undefined : `must be a ${typeof DEFAULT_MIND_PARAMS[key]}`);
+const MIND_RULES = Object.fromEntries(Object.keys(DEFAULT_MIND_PARAMS).map((k) => [k, mindRule(k as keyof MindParams)])) as Record<keyof MindParams, Rule>;
+
 const RULES: Record<keyof Settings, Rule> = {
+  ...MIND_RULES,
   heightM: num(1.2, 2.2, 'm'),
   weightKg: num(30, 150, 'kg'),
   distanceM: (v) => (v === null ? undefined : num(0.4, 2, 'm')(v)),
@@ -56,10 +65,18 @@ const RULES: Record<keyof Settings, Rule> = {
   maxLagPerFrameMs: num(5, 1000, 'ms'),
   camera: oneOf('user', 'side'),
   shadows: oneOf(true, false),
+  overlay: oneOf(true, false),
 };
 
 /** Settings that change the MuJoCo model, so the world is rebuilt when one changes. */
-export const SCENE_KEYS: ReadonlySet<keyof Settings> = new Set(['heightM', 'weightKg', 'distanceM', 'upperBody', 'timestepMs']);
+export const SCENE_KEYS: ReadonlySet<keyof Settings> = new Set(['heightM', 'weightKg', 'distanceM', 'upperBody', 'timestepMs', 'simBetaTimestepS']);
+
+/** Settings of the predictive action model (a change rebuilds the mind). */
+export const MIND_KEYS: ReadonlySet<string> = new Set(Object.keys(DEFAULT_MIND_PARAMS));
+
+export function mindParamsOf(s: Settings): MindParams {
+  return Object.fromEntries(Object.keys(DEFAULT_MIND_PARAMS).map((k) => [k, s[k as keyof MindParams]])) as unknown as MindParams;
+}
 
 export class SettingsError extends Error {}
 
@@ -75,7 +92,11 @@ export function patchSettings(current: Settings, patch: Record<string, unknown>)
     }
   }
   if (errors.length) throw new SettingsError(errors.join('; '));
-  return { ...current, ...(patch as Partial<Settings>) };
+  const next = { ...current, ...(patch as Partial<Settings>) };
+  // The paper's constraints tie some parameters together (e.g. guard 0 < u < s < 1): check the result.
+  const mind = validateMindParams(next);
+  if (mind.length) throw new SettingsError(mind.join('; '));
+  return next;
 }
 
 const STORAGE_KEY = 'rvh.settings.v1';

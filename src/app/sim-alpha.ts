@@ -122,6 +122,17 @@ export class SimAlpha implements MindWorld {
     return log.touched();
   }
 
+  /** Advance n steps; under the manual clock, waits for a prediction whose result is due before going on. */
+  async stepAwaitingMind(n: number): Promise<TouchedPair[]> {
+    const log = new ContactLog();
+    for (let i = 0; i < n; i++) {
+      const due = this.mind?.waitFor(this.sim.time);
+      if (due) await due;
+      log.record(this.sim.time, this.stepOnce());
+    }
+    return log.touched();
+  }
+
   /** Throw a minimum-jerk punch with the avatar's hand at a world point (replacing one already running). */
   punch(req: PunchRequest): Punch {
     const from = this.bodyPos('avatar', hand(req.hand));

@@ -1,7 +1,9 @@
-// URL parameters: clock=manual (only rvh.step advances time), seed=N (all randomness seeded).
+// URL parameters: clock=manual (only rvh.step advances time), seed=N (all randomness seeded), predict=off.
 export interface UrlOptions {
   manualClock: boolean;
   seed: number;
+  /** predict=off: the VH does not react (the paper's "no reaction" condition). */
+  predict: boolean;
   errors: string[];
 }
 
@@ -16,5 +18,7 @@ export function parseUrlOptions(search: string): UrlOptions {
     if (/^\d+$/.test(seedText)) seed = Number(seedText) >>> 0;
     else errors.push(`seed=${seedText} is not a whole number; using ${seed}`);
   }
-  return { manualClock: clock === 'manual', seed, errors };
+  const predict = q.get('predict') ?? 'on';
+  if (predict !== 'on' && predict !== 'off') errors.push(`predict=${predict} is not "on" or "off"; using on`);
+  return { manualClock: clock === 'manual', seed, predict: predict !== 'off', errors };
 }

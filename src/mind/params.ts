@@ -73,7 +73,7 @@ export const DEFAULT_MIND_PARAMS: MindParams = {
   fitSampleIntervalS: 0.006,
   simBetaTimestepS: 0.002,
   horizonS: 0.5,
-  mediumWindowS: 0.05,
+  mediumWindowS: 0.15,
   dodgeS: 0.5,
   dodgeU: 1.5,
   dodgeMinDistanceM: 0.25,

@@ -27,6 +27,8 @@ export class View {
   private readonly raycaster = new THREE.Raycaster();
   private readonly sun: THREE.DirectionalLight;
   private readonly m4 = new THREE.Matrix4();
+  private readonly handPath = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0xffd040 }));
+  private readonly contactMark = new THREE.Mesh(new THREE.SphereGeometry(0.025, 16, 10), new THREE.MeshBasicMaterial({ color: 0xff3030 }));
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -43,6 +45,8 @@ export class View {
     this.sun.shadow.mapSize.set(1024, 1024);
     Object.assign(this.sun.shadow.camera, { left: -2, right: 2, top: 2, bottom: -2, near: 0.5, far: 10 });
     this.scene.add(this.sun, this.sun.target, this.world);
+    this.handPath.frustumCulled = false;
+    this.world.add(this.handPath, this.contactMark);
     this.setOptions(opts);
   }
 
@@ -96,6 +100,16 @@ export class View {
       this.camera.position.copy(mid.clone().add(new THREE.Vector3(0, 0.4, 2.6)));
       this.camera.lookAt(mid);
     }
+  }
+
+  /** The prediction overlay: the extrapolated user-hand path and the predicted contact point (MuJoCo world). */
+  setOverlay(path: readonly ArrayLike<number>[], contact: ArrayLike<number> | undefined): void {
+    const flat = new Float32Array(path.length * 3);
+    path.forEach((p, i) => flat.set([p[0], p[1], p[2]], 3 * i));
+    this.handPath.geometry.setAttribute('position', new THREE.BufferAttribute(flat, 3));
+    this.handPath.visible = path.length > 1;
+    this.contactMark.visible = contact !== undefined;
+    if (contact) this.contactMark.position.set(contact[0], contact[1], contact[2]);
   }
 
   /** Pose every mesh from the sim's current geom poses. */

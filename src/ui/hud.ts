@@ -1,4 +1,5 @@
-// The performance HUD: fps, Sim α step time (mean, p99), real-time factor, dropped time.
+// The HUD: fps, Sim α step time (mean, p99), real-time factor, dropped time; the mind's states and Sim β.
+import type { MindSnapshot } from '../mind/mind';
 export interface HudFigures {
   fps: number;
   stepMeanUs: number;
@@ -16,6 +17,17 @@ export function formatHud(f: HudFigures): string {
     `Sim α step ${f.stepMeanUs.toFixed(0)} µs mean, ${f.stepP99Us.toFixed(0)} µs p99`,
     `real-time factor ${f.realTimeFactor.toFixed(2)}   dropped ${f.droppedS.toFixed(2)} s`,
     `input ${f.input}`,
+  ].join('\n');
+}
+
+/** The mind's lines: the three states, whether Sim β is predicting, its look-ahead and speed, the decision contact. */
+export function formatMindHud(m: MindSnapshot | undefined, enabled: boolean): string {
+  if (!m || !enabled) return 'VH mind off (no reaction)';
+  const d = m.decision;
+  return [
+    `VH body ${m.state.body}   left arm ${m.state.left}   right arm ${m.state.right}`,
+    `Sim β ${m.predicting ? 'predicting…' : 'idle'}   look-ahead ${(m.lastLookAheadS * 1000).toFixed(0)} ms   speed ${m.betaSpeed.toFixed(0)}× real time`,
+    d ? `decision ${d.glyph} (VH ${d.vh}, user ${d.avatar}) at t=${d.predictedTimeS.toFixed(3)} s` : 'decision —',
   ].join('\n');
 }
 

@@ -56,6 +56,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       const mj = await loadMujocoFromBytes(await fetchWithProgress(m.wasmUrl));
       beta = new SimBeta(mj, m.scene);
       post({ type: 'ready' });
+      void run();
     } else {
       latest = m.req;
       void run();

@@ -1,0 +1,97 @@
+import { expect, test, type Page } from '@playwright/test';
+import { openApp } from './helpers';
+
+/** The 8 attacks of the paper's section 4.3: left/right head, left/right chest, each with either hand. */
+const ATTACKS = (['head', 'chest'] as const).flatMap((region) => (['left', 'right'] as const).flatMap((side) => (['left', 'right'] as const).map((hand) => ({ region, side, hand }))));
+
+interface AttackOutcome {
+  arriveS: number;
+  landed: { vh: string; avatar: string; firstContactS: number }[];
+  firstHigh?: { t: number; predictedTimeS: number; vh: string; avatar: string; to: { body: string; left: string; right: string } };
+  reacted: boolean;
+}
+
+async function attack(page: Page, a: (typeof ATTACKS)[number]): Promise<AttackOutcome> {
+  return page.evaluate(async ({ region, side, hand }) => {
+    const rvh = window.rvh;
+    rvh.reset();
+    await rvh.step(300);
+    const s = rvh.state();
+    const c = s.vh[region].pos;
+    // The VH's left is +y. The point lies inside the region, so an unanswered punch lands.
+    const dy = (side === 'left' ? 1 : -1) * (region === 'head' ? 0.04 : 0.06);
+    const target: [number, number, number] = [c[0] + 0.05, c[1] + dy, c[2] + (region === 'head' ? 0 : -0.03)];
+    const { arriveS } = rvh.punch({ hand, target, duration: 0.3 });
+    const pairs = await rvh.step(600);
+    const fist = `${hand}_hand`;
+    const landed = pairs.filter((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === fist);
+    const decisions = rvh.events().filter((e) => e.kind === 'decision');
+    const high = decisions.find((e) => e.kind === 'decision' && e.pattern === 1);
+    const reacted = decisions.some((e) => e.kind === 'decision' && (e.to.body === 'dodge' || e.to.left === 'guard' || e.to.right === 'guard'));
+    return { arriveS, landed, firstHigh: high && high.kind === 'decision' ? { t: high.t, predictedTimeS: high.predictedTimeS, vh: high.vh, avatar: high.avatar, to: high.to } : undefined, reacted };
+  }, a);
+}
+
+test.describe('the VH reacts to the 8 attacks of section 4.3', () => {
+  test.beforeEach(async ({ page }) => {
+    await openApp(page, 'clock=manual&seed=11');
+    await page.evaluate(() => {
+      window.rvh.settings.spontaneousAttacks = false;
+    });
+  });
+  for (const a of ATTACKS) {
+    test(`${a.side} ${a.region}, ${a.hand} hand: predicted ①, answered, does not land`, async ({ page }) => {
+      const out = await attack(page, a);
+      expect(out.firstHigh, 'a ① decision contact was predicted').toBeDefined();
+      expect(out.firstHigh!.avatar).toBe(`${a.hand}_hand`);
+      expect(['head', 'chest']).toContain(out.firstHigh!.vh);
+      expect(out.firstHigh!.t).toBeLessThan(out.arriveS);
+      expect(out.reacted).toBe(true);
+      expect(out.landed).toEqual([]);
+    });
+  }
+});
+
+test('with predict=off the same 8 punches land', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=11&predict=off');
+  await expect(page.locator('#hud')).toContainText('no reaction');
+  for (const a of ATTACKS) {
+    const out = await attack(page, a);
+    expect(out.firstHigh).toBeUndefined();
+    expect(out.landed.length, `${a.side} ${a.region} with the ${a.hand} hand`).toBeGreaterThan(0);
+    expect(out.landed[0].vh).toBe(a.region);
+  }
+});
+
+test('the HUD shows the mind and rvh.state() carries it', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=11');
+  const s = await page.evaluate(async () => {
+    window.rvh.settings.spontaneousAttacks = false;
+    window.rvh.reset();
+    await window.rvh.step(300);
+    const st = window.rvh.state();
+    window.rvh.punch({ hand: 'right', target: [st.vh.head.pos[0] + 0.05, st.vh.head.pos[1], st.vh.head.pos[2]], duration: 0.3 });
+    await window.rvh.step(200);
+    return window.rvh.state().mind;
+  });
+  expect(s?.state.body).toBe('dodge');
+  expect(s?.decision?.glyph).toBe('①');
+  expect(s?.lastLookAheadS).toBeGreaterThan(0);
+  await expect(page.locator('#hud')).toContainText('VH body dodge');
+  await expect(page.locator('#hud')).toContainText('decision ①');
+});
+
+test('the VH attacks on its own, with one arm at a time', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=3');
+  const out = await page.evaluate(async () => {
+    let bothAttacking = false;
+    for (let i = 0; i < 60; i++) {
+      await window.rvh.step(100);
+      const m = window.rvh.state().mind!;
+      if (m.state.left === 'attack' && m.state.right === 'attack') bothAttacking = true;
+    }
+    return { attacks: window.rvh.events().filter((e) => e.kind === 'attack'), bothAttacking };
+  });
+  expect(out.attacks.length).toBeGreaterThan(0);
+  expect(out.bothAttacking).toBe(false);
+});
