@@ -71,7 +71,7 @@ test('the HUD shows the mind and rvh.state() carries it', async ({ page }) => {
     await window.rvh.step(300);
     const st = window.rvh.state();
     window.rvh.punch({ hand: 'right', target: [st.vh.head.pos[0] + 0.05, st.vh.head.pos[1], st.vh.head.pos[2]], duration: 0.3 });
-    await window.rvh.step(200);
+    await window.rvh.step(160);
     return window.rvh.state().mind;
   });
   expect(s?.state.body).toBe('dodge');

@@ -108,9 +108,10 @@ export class SimAlpha implements MindWorld {
     const t0 = performance.now();
     const t = this.sim.time;
     this.punches = this.punches.filter((p) => t <= punchEndS(p));
+    this.sim.beginStep();
     const vhReaches = this.mind ? this.mind.update(this) : [];
     controlBoth(this.sim, this.rigs, { bodyTargets: reachTargets(vhReaches, t) }, this.avatarCommand(t));
-    this.sim.step();
+    this.sim.endStep();
     this.stepMicros.push((performance.now() - t0) * 1000);
     return this.sim.contacts;
   }

@@ -77,8 +77,9 @@ export class SimBeta {
   /** One Sim β step under the request's commands. */
   stepOnce(req: PredictionRequest): void {
     const t = this.sim.time;
+    this.sim.beginStep();
     controlBoth(this.sim, this.rigs, { bodyTargets: reachTargets(req.vhReaches, t) }, avatarPlanCommand(req.handPlans, t));
-    this.sim.step();
+    this.sim.endStep();
   }
 
   /** A world point in a body's local frame (relative to its centre of mass, axes of the body frame). */

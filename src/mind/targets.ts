@@ -23,10 +23,10 @@ export function dodgeTarget(a: Vec3, b: Vec3, p: Vec3, s: number, u: number, min
   const q = closestOnSegment(a, pPrime, b);
   let away = scale(sub(b, q), u);
   if (norm(away) < 1e-3) {
+    // Keep the (tiny) length; only the direction is replaced, and minDistanceM below sets the size.
     const punch = sub(pPrime, a);
     const side: Vec3 = [-punch[1], punch[0], 0];
-    const n = norm(side) || 1;
-    away = scale(side, 1 / n);
+    away = scale(side, Math.max(norm(away), 1e-9) / (norm(side) || 1));
     if (dot(away, sub(b, sideHint)) < 0) away = scale(away, -1);
   }
   const d = norm(away);

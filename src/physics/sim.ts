@@ -231,16 +231,30 @@ export class Sim implements BodyView {
   }
 
   /**
-   * One physics step. MuJoCo resets the data when accelerations blow up (mjWARN_BADQACC); time then jumps
-   * back, which is how we notice without copying the warning vector every step.
+   * First half of a step (mj_step1): kinematics and velocities of the current state, so controllers read
+   * fresh positions; they then write xfrc_applied and ctrl, and endStep() integrates.
    */
-  step(): void {
+  beginStep(): void {
+    this.mj.mj_step1(this.model, this.data);
+  }
+
+  /**
+   * Second half (mj_step2). MuJoCo resets the data when accelerations blow up (mjWARN_BADQACC); time then
+   * jumps back, which is how we notice without copying the warning vector every step.
+   */
+  endStep(): void {
     const before = this.data.time;
-    this.mj.mj_step(this.model, this.data);
+    this.mj.mj_step2(this.model, this.data);
     if (this.data.time <= before) {
       throw new DivergenceError(`the simulation diverged at t=${before.toFixed(3)} s; MuJoCo reset it`);
     }
     this.readContacts();
+  }
+
+  /** A whole step with whatever wrenches and controls are set. */
+  step(): void {
+    this.beginStep();
+    this.endStep();
   }
 
   private readContacts(): void {
@@ -275,7 +289,10 @@ export class Sim implements BodyView {
   setState(state: Float64Array): void {
     if (state.length !== this.stateSize) throw new Error(`state has ${state.length} numbers, the model needs ${this.stateSize}`);
     this.mj.mj_setState(this.model, this.data, state as unknown as number[], this.stateSpec);
-    this.mj.mj_forward(this.model, this.data);
+    // Positions for readers, without mj_forward, which would overwrite the restored solver warm start.
+    this.mj.mj_kinematics(this.model, this.data);
+    this.mj.mj_comPos(this.model, this.data);
+    this.mj.mj_comVel(this.model, this.data);
   }
 
   /** Geoms for the renderer: static description. */

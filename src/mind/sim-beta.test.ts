@@ -1,0 +1,88 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { SimAlpha } from '../app/sim-alpha';
+import { DEFAULT_SCENE } from '../body/mjcf';
+import type { HumanId, Role } from '../body/roles';
+import type { Mujoco } from '../physics/load-mujoco';
+import { nodeMujoco } from '../physics/node-mujoco';
+import { SimBeta } from './sim-beta';
+
+let mj: Mujoco;
+beforeAll(async () => {
+  mj = await nodeMujoco();
+});
+
+const RECORD: { human: HumanId; role: Role }[] = [
+  { human: 'vh', role: 'head' },
+  { human: 'vh', role: 'left_hand' },
+  { human: 'vh', role: 'chest' },
+  { human: 'avatar', role: 'left_hand' },
+  { human: 'avatar', role: 'right_hand' },
+  { human: 'avatar', role: 'head' },
+];
+
+describe('Sim β', () => {
+  it('reproduces Sim α’s own trajectory from the same state under the same controls', () => {
+    const alpha = new SimAlpha(mj, DEFAULT_SCENE);
+    alpha.step(200);
+    const head = alpha.bodyPos('vh', 'head');
+    // Aimed short of the VH, so no contact stops the prediction early.
+    const punch = alpha.punch({ hand: 'left', target: [head[0] + 0.25, head[1] + 0.1, head[2] - 0.05], duration: 0.3 });
+    const reaches = [{ role: 'right_hand' as Role, from: alpha.bodyPos('vh', 'right_hand'), to: [0.45, -0.05, 1.45] as [number, number, number], t0: alpha.time, tf: alpha.time + 0.4 }];
+    alpha.mind = { update: () => reaches, reset: () => undefined, snapshot: () => undefined } as never;
+    const state = alpha.getState();
+    const t0 = alpha.time;
+
+    const beta = new SimBeta(mj, DEFAULT_SCENE);
+    const run = beta.begin({
+      id: 1,
+      state,
+      realTimeS: t0,
+      vhReaches: reaches,
+      handPlans: { left: { kind: 'punch', punch, home: alpha.guardHands.avatar.left }, right: { kind: 'hold', pos: alpha.guardHands.avatar.right } },
+      horizonS: 0.5,
+      mediumWindowS: 10,
+      record: RECORD,
+    });
+    const fromBeta = run.finish().trajectory!;
+    expect(fromBeta.length).toBe(500);
+
+    let worst = 0;
+    for (let i = 0; i < 500; i++) {
+      alpha.stepOnce();
+      const a = RECORD.flatMap((b) => alpha.bodyPos(b.human, b.role));
+      a.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - fromBeta[i][k]))));
+    }
+    expect(worst).toBeLessThan(1e-9);
+    // The motion was real: the punching hand travelled.
+    expect(Math.hypot(fromBeta[499][9] - fromBeta[0][9], fromBeta[499][10] - fromBeta[0][10])).toBeGreaterThan(0.1);
+    alpha.dispose();
+    beta.dispose();
+  });
+
+  it('finds and classifies the contact of a punch and stops at the high one', () => {
+    const alpha = new SimAlpha(mj, DEFAULT_SCENE);
+    alpha.step(200);
+    const head = alpha.bodyPos('vh', 'head');
+    const punch = alpha.punch({ hand: 'right', target: [head[0] + 0.05, head[1], head[2]], duration: 0.25 });
+    const beta = new SimBeta(mj, { ...DEFAULT_SCENE, timestepS: 0.002 });
+    const r = beta.begin({ id: 7, state: alpha.getState(), realTimeS: alpha.time, vhReaches: [], handPlans: { right: { kind: 'punch', punch, home: alpha.guardHands.avatar.right } }, horizonS: 0.5, mediumWindowS: 0.15 }).finish();
+    expect(r.stoppedBy).toBe('high');
+    expect(r.decision).toMatchObject({ vhRole: 'head', userRole: 'right_hand', pattern: 1, importance: 'high' });
+    expect(r.decision!.predictedTimeS).toBeGreaterThan(alpha.time);
+    expect(r.decision!.predictedTimeS).toBeLessThan(alpha.time + 0.3);
+    // The local position of the contact lies on the head's ellipsoid surface (half-axes from Table 2).
+    const [x, y, z] = r.decision!.vhLocal;
+    const [hx, hy, hz] = [0.111 * 0.85, 0.0949 * 0.85, 0.14 * 0.85];
+    expect((x / hx) ** 2 + (y / hy) ** 2 + (z / hz) ** 2).toBeGreaterThan(0.8);
+    expect((x / hx) ** 2 + (y / hy) ** 2 + (z / hz) ** 2).toBeLessThan(1.2);
+    expect(r.lookAheadS).toBeCloseTo(r.decision!.predictedTimeS - alpha.time, 9);
+    alpha.dispose();
+    beta.dispose();
+  });
+
+  it('refuses a state from a different model', () => {
+    const beta = new SimBeta(mj, DEFAULT_SCENE);
+    expect(() => beta.begin({ id: 1, state: new Float64Array(10), realTimeS: 0, vhReaches: [], handPlans: {}, horizonS: 0.1, mediumWindowS: 0.1 })).toThrow(/same model/);
+    beta.dispose();
+  });
+});
