@@ -95,3 +95,27 @@ test('the VH attacks on its own, with one arm at a time', async ({ page }) => {
   expect(out.attacks.length).toBeGreaterThan(0);
   expect(out.bothAttacking).toBe(false);
 });
+
+test('a dead Sim β worker is reported, the app runs on, and the next prediction restarts it', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=11');
+  await page.evaluate(() => {
+    window.rvh.settings.spontaneousAttacks = false;
+  });
+  expect(page.workers().length).toBe(1);
+  await page.workers()[0].evaluate(() => self.close());
+  const punchHead = () =>
+    page.evaluate(async () => {
+      window.rvh.reset();
+      await window.rvh.step(300);
+      const h = window.rvh.state().vh.head.pos;
+      window.rvh.punch({ hand: 'left', target: [h[0] + 0.05, h[1] + 0.04, h[2]], duration: 0.3 });
+      await window.rvh.step(600);
+      return window.rvh.events().map((e) => e.kind);
+    });
+  const first = await punchHead();
+  expect(first).toContain('error');
+  await expect(page.locator('#messages')).toContainText('Sim β did not answer', { timeout: 5000 });
+  const second = await punchHead();
+  expect(second).toContain('decision');
+  expect(second).not.toContain('error');
+});

@@ -6,7 +6,12 @@ import type { Predictor, PredictorStats } from './predictor';
 import type { PredictionRequest, PredictionResult } from './sim-beta';
 import type { PredictedContact } from './decision';
 
+/** A prediction not answered within this wall time means the worker is dead or hung (generous: a restarted
+ * worker first loads MuJoCo), ms. */
+export const PREDICTION_TIMEOUT_MS = 15000;
+
 export class WorkerPredictor implements Predictor {
+  private timer: ReturnType<typeof setTimeout> | undefined;
   private worker: Worker | undefined;
   private ready: Promise<void> | undefined;
   private pending: { id: number; onResult: (r: PredictionResult, s: PredictorStats) => void; onError: (m: string) => void } | undefined;
@@ -37,6 +42,7 @@ export class WorkerPredictor implements Predictor {
           const p = this.pending;
           if (p && p.id === m.result.id) {
             this.pending = undefined;
+            clearTimeout(this.timer);
             p.onResult(m.result, { wallMs: m.wallMs, speed: m.result.lookAheadS / Math.max(m.wallMs / 1000, 1e-9) });
           }
         } else {
@@ -58,6 +64,7 @@ export class WorkerPredictor implements Predictor {
   }
 
   private fail(message: string): void {
+    clearTimeout(this.timer);
     const p = this.pending;
     this.pending = undefined;
     p?.onError(message);
@@ -67,17 +74,17 @@ export class WorkerPredictor implements Predictor {
   request(req: PredictionRequest, onResult: (r: PredictionResult, s: PredictorStats) => void, onError: (message: string) => void): void {
     if (!this.worker) this.start();
     this.pending = { id: req.id, onResult, onError };
+    clearTimeout(this.timer);
+    this.timer = setTimeout(() => {
+      this.worker?.terminate();
+      this.worker = undefined;
+      this.fail(`Sim β did not answer within ${PREDICTION_TIMEOUT_MS / 1000} s`);
+    }, PREDICTION_TIMEOUT_MS);
     this.worker!.postMessage({ type: 'predict', req } satisfies ToWorker, [req.state.buffer]);
   }
 
-  /** For the crash test path: kill the worker as a crash would. */
-  crashForTest(): void {
-    this.worker?.terminate();
-    this.worker = undefined;
-    this.fail('the Sim β worker was terminated');
-  }
-
   dispose(): void {
+    clearTimeout(this.timer);
     this.worker?.terminate();
     this.worker = undefined;
     this.pending = undefined;
