@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Idempotent set-up behind the README's commands: npm packages from the lockfile, and (with --browser)
-# Debian's Chromium for the e2e tests unless RVH_CHROMIUM names another. Never downloads a browser itself.
+# Idempotent set-up behind the README's commands: npm packages from the lockfile; with --browser Debian's
+# Chromium for the e2e tests (unless RVH_CHROMIUM names another; never a downloaded browser); with --c the
+# C toolchains of the SPIDAR-H core (CMake, Debian's emscripten, gcc-arm-none-eabi).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -20,5 +21,17 @@ if [[ " $* " == *" --browser "* ]]; then
   if [[ -z "${RVH_CHROMIUM:-}" && ! -x /usr/bin/chromium ]]; then
     echo "setup: installing Debian's chromium for the browser tests"
     apt_install chromium
+  fi
+fi
+
+if [[ " $* " == *" --c "* ]]; then
+  missing=()
+  command -v cmake >/dev/null || missing+=(cmake)
+  command -v emcc >/dev/null || missing+=(emscripten)
+  [[ -d /usr/share/nodejs/acorn ]] || missing+=(node-acorn)
+  command -v arm-none-eabi-gcc >/dev/null || missing+=(gcc-arm-none-eabi)
+  if ((${#missing[@]})); then
+    echo "setup: installing ${missing[*]} for the C device core"
+    apt_install "${missing[@]}"
   fi
 fi

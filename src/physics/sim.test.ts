@@ -58,12 +58,33 @@ describe('physics boundary', () => {
     sim.dispose();
   });
 
+  it('gives the contact force on the avatar pushing it away from the VH', async () => {
+    const { SimAlpha } = await import('../app/sim-alpha');
+    const w = new SimAlpha(mj, DEFAULT_SCENE);
+    w.step(100);
+    const head = w.bodyPos('vh', 'head');
+    w.punch({ hand: 'right', target: [head[0], head[1], head[2]], duration: 0.2 });
+    let seen = false;
+    for (let i = 0; i < 300 && !seen; i++) {
+      for (const c of w.stepOnce()) {
+        if (c.vhRole !== 'head' || c.avatarRole !== 'right_hand' || c.normalForceN < 5) continue;
+        seen = true;
+        // The VH is at −x of the avatar, so the VH pushes the avatar's fist towards +x.
+        expect(c.forceOnAvatarN[0]).toBeGreaterThan(0);
+        expect(Math.hypot(...c.forceOnAvatarN)).toBeGreaterThanOrEqual(c.normalForceN - 1e-9);
+      }
+    }
+    expect(seen).toBe(true);
+    w.dispose();
+  });
+
   it('logs each touching pair once, with its first time and peak force', () => {
     const log = new ContactLog();
-    log.record(0.1, [{ vhRole: 'head', avatarRole: 'right_hand', pos: [0, 0, 0], normalForceN: 5 }]);
+    const f: [number, number, number] = [0, 0, 0];
+    log.record(0.1, [{ vhRole: 'head', avatarRole: 'right_hand', pos: [0, 0, 0], normalForceN: 5, forceOnAvatarN: f }]);
     log.record(0.2, [
-      { vhRole: 'head', avatarRole: 'right_hand', pos: [0, 0, 0], normalForceN: 9 },
-      { vhRole: 'chest', avatarRole: 'left_hand', pos: [0, 0, 0], normalForceN: 1 },
+      { vhRole: 'head', avatarRole: 'right_hand', pos: [0, 0, 0], normalForceN: 9, forceOnAvatarN: f },
+      { vhRole: 'chest', avatarRole: 'left_hand', pos: [0, 0, 0], normalForceN: 1, forceOnAvatarN: f },
     ]);
     expect(log.touched()).toEqual([
       { vh: 'head', avatar: 'right_hand', firstContactS: 0.1, peakNormalForceN: 9 },

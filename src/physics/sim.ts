@@ -13,6 +13,8 @@ export interface HumanContact {
   pos: [number, number, number];
   /** Normal force, N. */
   normalForceN: number;
+  /** The whole contact force (normal and friction) the VH exerts on the avatar's body, world frame, N. */
+  forceOnAvatarN: [number, number, number];
 }
 
 export interface BodyRef {
@@ -271,8 +273,14 @@ export class Sim implements BodyView {
         if (a && b && a.human !== b.human) {
           this.mj.mj_contactForce(this.model, this.data, i, this.forceBuffer);
           const p = c.pos as Float64Array;
+          const f = this.forceBuffer.GetView() as Float64Array;
+          // Rows of frame are the contact axes (normal first, from geom1 to geom2); the force in that frame
+          // is what geom1 exerts on geom2.
+          const fr = c.frame as Float64Array;
+          const sign = a.human === 'vh' ? 1 : -1;
+          const world: [number, number, number] = [0, 1, 2].map((k) => sign * (f[0] * fr[k] + f[1] * fr[3 + k] + f[2] * fr[6 + k])) as [number, number, number];
           const [vhRef, avRef] = a.human === 'vh' ? [a, b] : [b, a];
-          this.contacts.push({ vhRole: vhRef.role, avatarRole: avRef.role, pos: [p[0], p[1], p[2]], normalForceN: this.forceBuffer.GetView()[0] });
+          this.contacts.push({ vhRole: vhRef.role, avatarRole: avRef.role, pos: [p[0], p[1], p[2]], normalForceN: f[0], forceOnAvatarN: world });
         }
         c.delete();
       }

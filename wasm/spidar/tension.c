@@ -130,7 +130,7 @@ void spidar_tension_solve(const float anchor[N][3], const float pos[3], const fl
      * candidates over all active sets. Trying all 81 costs the same every time and needs
      * no tolerance on multipliers, so degenerate cases cannot make it cycle or fail. */
     for (int set = 0; set < ACTIVE_SETS; set++) {
-        float t[N];
+        float t[N] = {0}; /* every entry is set by candidate(); zeroed for GCC -O3 maybe-uninitialized */
         if (!candidate(set, h, g, t_min, t_max, t))
             continue;
         if (set == 0 || improves(h, g, t, out->t)) /* set 0, all at t_min, always qualifies */
