@@ -10,12 +10,18 @@ import { createServer } from 'vite';
 import { generateSceneMjcf } from '../src/body/mjcf';
 import { nodeMujoco } from '../src/physics/node-mujoco';
 import { runAll, SCENES, type StepFigures } from './step-bench';
+import type { BrowserBench } from './browser-bench';
+import { benchExtrapolation, benchLanding, benchLive, benchSimBeta } from './mind-bench';
+import { LocalPredictor } from '../src/mind/predictor';
+import { DEFAULT_SCENE } from '../src/body/mjcf';
+import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
+import type { Mujoco } from '../src/physics/load-mujoco';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const STEPS = Number(process.env.RVH_BENCH_STEPS ?? 5000);
 const CHROMIUM = [process.env.RVH_CHROMIUM, '/usr/bin/chromium'].find((p) => p && existsSync(p));
 
-async function inChromium(): Promise<StepFigures[]> {
+async function inChromium(): Promise<BrowserBench> {
   const server = await createServer({ root: ROOT, logLevel: 'error', server: { port: 5190, strictPort: false } });
   await server.listen();
   const url = server.resolvedUrls?.local[0] ?? 'http://localhost:5190/';
@@ -52,9 +58,11 @@ function native(): StepFigures[] {
   });
 }
 
-function table(rows: StepFigures[]): string {
-  const head = ['case', 'runtime', 'steps', 'mean µs', 'median µs', 'p99 µs'];
-  const body = rows.map((r) => [r.case, r.runtime, String(r.steps), r.meanUs.toFixed(1), r.medianUs.toFixed(1), r.p99Us.toFixed(1)]);
+function stepTable(rows: StepFigures[]): string {
+  return table(['case', 'runtime', 'steps', 'mean µs', 'median µs', 'p99 µs'], rows.map((r) => [r.case, r.runtime, String(r.steps), r.meanUs.toFixed(1), r.medianUs.toFixed(1), r.p99Us.toFixed(1)]));
+}
+
+function table(head: string[], body: string[][]): string {
   const widths = head.map((h, i) => Math.max(h.length, ...body.map((b) => b[i].length)));
   const line = (cells: string[]) => cells.map((c, i) => c.padEnd(widths[i])).join('  ');
   return [line(head), line(widths.map((w) => '-'.repeat(w))), ...body.map(line)].join('\n');
@@ -63,10 +71,12 @@ function table(rows: StepFigures[]): string {
 async function main(): Promise<void> {
   console.log(`Sim α benchmark: ${STEPS} timed steps per case (RVH_BENCH_STEPS to change)\n`);
   const rows: StepFigures[] = [];
-  rows.push(...runAll(await nodeMujoco(), `Node ${process.versions.node}`, STEPS));
-  rows.push(...(await inChromium()));
+  const mj = await nodeMujoco();
+  rows.push(...runAll(mj, `Node ${process.versions.node}`, STEPS));
+  const browser = await inChromium();
+  rows.push(...browser.simAlpha);
   rows.push(...native());
-  console.log(table(rows));
+  console.log(stepTable(rows));
   const ratios = Object.keys(SCENES).map((scene) => {
     const pick = (rt: string) => rows.find((r) => r.case === `mj_step only, ${scene} body` && r.runtime.startsWith(rt));
     const nat = pick('native');
@@ -81,6 +91,34 @@ async function main(): Promise<void> {
   const result = { date: new Date().toISOString(), steps: STEPS, rows, ratios };
   writeFileSync(join(dir, 'sim-alpha.json'), JSON.stringify(result, null, 2));
   console.log(`\nwrote bench/results/sim-alpha.json`);
+  const mind = await mindFigures(mj, browser);
+  writeFileSync(join(dir, 'mind.json'), JSON.stringify({ date: new Date().toISOString(), ...mind }, null, 2));
+  console.log(`\nwrote bench/results/mind.json`);
+}
+
+/** The predictive action model: Sim β, extrapolation, whole-system step, latency, landing share. */
+async function mindFigures(mj: Mujoco, browser: BrowserBench) {
+  const variations = Number(process.env.RVH_BENCH_VARIATIONS ?? 10);
+  console.log('\n== Predictive action model ==');
+  const betaNode = benchSimBeta(mj, [1, 2, 4]);
+  const betaRows = [...betaNode.map((b) => ({ ...b, runtime: 'Node' })), ...browser.simBeta.map((b) => ({ ...b, runtime: 'Chromium' }))];
+  console.log('\nSim β, two full bodies, a 0.5 s horizon (target ≤ 16.7 ms wall, ≥ 30× real time); accuracy against Sim α at Δt0 = 1 ms:');
+  console.log(table(['runtime', 'Δt1 ms', 'wall ms', 'sim s / wall s', 'max position error mm', 'contact time error ms'], betaRows.map((b) => [b.runtime, String(b.dt1Ms), b.wallMs.toFixed(1), b.speed.toFixed(1), (b.trajectoryErrorM * 1000).toFixed(2), b.contactTimeErrorMs.toFixed(1)])));
+  const extra = benchExtrapolation(mj);
+  console.log('\nHand extrapolation (appendix B, degree 1, N = 10, 6 ms samples) vs Sim α, minimum-jerk punches of the 8 attacks:');
+  console.log(table(['peak speed m/s', 'ahead ms', 'mean error mm', 'max error mm', 'fits'], extra.map((e) => [String(e.peakSpeedMps), String(e.aheadMs), (e.meanErrorM * 1000).toFixed(0), (e.maxErrorM * 1000).toFixed(0), String(e.samples)])));
+  const localPredictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
+  const liveNode = await benchLive(mj, localPredictor, 4);
+  localPredictor.dispose();
+  console.log('\nWhole system during prediction, 8 attacks at 4 m/s (paper, Pentium 4, upper bodies: Sim α 1.34 ms, step during prediction 4.60 ms, whole system 1.55 ms):');
+  console.log(table(['arrangement', 'steps predicting', 'step while predicting ms (mean / p99)', 'other steps ms', 'decision latency ms (mean / max)', 'landed'], [
+    ['Node, Sim β in the same thread', String(liveNode.stepsDuringPrediction), `${liveNode.meanStepDuringPredictionMs.toFixed(3)} / ${liveNode.p99StepDuringPredictionMs.toFixed(3)}`, liveNode.meanStepOtherwiseMs.toFixed(3), `${liveNode.meanDecisionLatencyMs.toFixed(1)} / ${liveNode.maxDecisionLatencyMs.toFixed(1)}`, `${liveNode.landed}/8`],
+    ['Chromium, Sim β in a Web Worker', String(browser.live.stepsDuringPrediction), `${browser.live.meanStepDuringPredictionMs.toFixed(3)} / ${browser.live.p99StepDuringPredictionMs.toFixed(3)}`, browser.live.meanStepOtherwiseMs.toFixed(3), `${browser.live.meanDecisionLatencyMs.toFixed(1)} / ${browser.live.maxDecisionLatencyMs.toFixed(1)}`, `${browser.live.landed}/8`],
+  ]));
+  const landing = benchLanding(mj, variations);
+  console.log(`\nPunches that land on head or chest: 8 attacks × ${variations} seeded variations × 3 peak speeds (manual clock, ${DEFAULT_MIND_PARAMS.manualClockLatencyS * 1000} ms prediction latency):`);
+  console.log(table(['peak speed m/s', 'reactive motion', 'landed', 'share', '① predicted', 'mean step ms', 'decision latency ms'], landing.map((l) => [String(l.peakSpeedMps), l.reactive ? 'yes' : 'no (predict=off)', `${l.landed}/${l.punches}`, (l.landed / l.punches).toFixed(2), String(l.predictedHigh), l.meanStepMs.toFixed(3), Number.isNaN(l.meanDecisionLatencyMs) ? '—' : l.meanDecisionLatencyMs.toFixed(1)])));
+  return { betaRows, extrapolation: extra, live: { node: liveNode, chromium: browser.live }, landing };
 }
 
 await main();

@@ -71,7 +71,7 @@ export const DEFAULT_MIND_PARAMS: MindParams = {
   fitSamples: 10,
   fitDegree: 1,
   fitSampleIntervalS: 0.006,
-  simBetaTimestepS: 0.002,
+  simBetaTimestepS: 0.004,
   horizonS: 0.5,
   mediumWindowS: 0.15,
   dodgeS: 0.5,
