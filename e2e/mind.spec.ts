@@ -119,3 +119,22 @@ test('a dead Sim β worker is reported, the app runs on, and the next prediction
   expect(second).toContain('decision');
   expect(second).not.toContain('error');
 });
+
+test('the Sim β worker reproduces Sim α’s own trajectory under the same controls', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=11&predict=off');
+  const r = await page.evaluate(async () => {
+    window.rvh.settings.simBetaTimestepS = 0.001;
+    await window.rvh.step(200);
+    const h = window.rvh.state().vh.head.pos;
+    // Short of the VH, so no contact ends the prediction early; the punch makes the check non-trivial.
+    window.rvh.punch({ hand: 'left', target: [h[0] + 0.25, h[1] + 0.1, h[2] - 0.05], duration: 0.3 });
+    const before = window.rvh.state().avatar.left_hand.pos;
+    const check = await window.rvh.compareSimBeta(400);
+    const after = window.rvh.state().avatar.left_hand.pos;
+    return { ...check, moved: Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]) };
+  });
+  expect(r.betaTimestepS).toBe(0.001);
+  expect(r.steps).toBe(400);
+  expect(r.moved).toBeGreaterThan(0.1);
+  expect(r.maxDifferenceM).toBeLessThan(1e-9);
+});

@@ -22,6 +22,8 @@ export interface RvhApi {
   settings: Settings;
   /** CSS pixel position of a MuJoCo world point in the current view. */
   screenPoint(p: Vec3): { x: number; y: number };
+  /** Sim β fidelity: the worker's prediction of `steps` steps under Sim α's own controls vs Sim α itself. */
+  compareSimBeta(steps: number): Promise<{ steps: number; maxDifferenceM: number; betaTimestepS: number }>;
 }
 
 export interface AutomationHost {
@@ -35,6 +37,7 @@ export interface AutomationHost {
   getSettings(): Settings;
   applySettings(patch: Partial<Settings>): void;
   screenPoint(p: Vec3): { x: number; y: number };
+  compareSimBeta(steps: number): Promise<{ steps: number; maxDifferenceM: number; betaTimestepS: number }>;
 }
 
 export function installAutomation(host: AutomationHost, ready: Promise<void>): RvhApi {
@@ -66,6 +69,7 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
       host.applySettings({ ...patch });
     },
     screenPoint: (p) => host.screenPoint(p),
+    compareSimBeta: (steps) => host.compareSimBeta(steps),
   };
   (window as unknown as { rvh: RvhApi }).rvh = api;
   return api;

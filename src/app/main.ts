@@ -2,7 +2,8 @@
 // wires the mouse, the HUD and the settings, and installs window.rvh.
 import wasmUrl from '@mujoco/mujoco/mujoco.wasm?url';
 import { layout } from '../body/layout';
-import type { Side } from '../body/roles';
+import { HUMANS, humanRoles, type Side } from '../body/roles';
+import type { PredictionResult } from '../mind/sim-beta';
 import { add, toVec3, type Vec3 } from '../control/vec';
 import { MouseSource, type MouseGeometry } from '../input/mouse-source';
 import { fetchWithProgress, loadMujocoFromBytes, type Mujoco } from '../physics/load-mujoco';
@@ -252,6 +253,31 @@ class App {
     this.updateHandButton();
   }
 
+  /**
+   * Sim β fidelity check: the worker predicts `steps` of its steps from Sim α's current state under Sim α's
+   * own controls; Sim α then takes the same time; the largest difference of any body's position. Needs the
+   * VH's mind off (its reactions would change the controls) and, for a bit-exact answer, Δt1 = Δt0.
+   */
+  async compareSimBeta(steps: number): Promise<{ steps: number; maxDifferenceM: number; betaTimestepS: number }> {
+    if (this.world.mind?.params.predictionEnabled) throw new Error('compareSimBeta needs the VH mind off (predict=off or predictionEnabled = false)');
+    await this.predictor.whenReady();
+    const w = this.world;
+    const dt1 = this.settings.simBetaTimestepS;
+    const stride = Math.round(dt1 / w.timestep);
+    if (Math.abs(stride * w.timestep - dt1) > 1e-12) throw new Error(`Δt1 (${dt1} s) must be a whole multiple of Δt0 (${w.timestep} s)`);
+    const record = HUMANS.flatMap((human) => humanRoles(this.settings.upperBody).map((role) => ({ human, role })));
+    const req = { id: -1, state: w.getState(), realTimeS: w.time, vhReaches: [], handPlans: w.handPlans(w.time), horizonS: steps * dt1, mediumWindowS: 10, record };
+    const result = await new Promise<PredictionResult>((resolve, reject) => this.predictor.request(req, resolve, (m) => reject(new Error(m))));
+    const beta = result.trajectory ?? [];
+    let worst = 0;
+    for (const row of beta) {
+      await this.world.stepAwaitingMind(stride);
+      const alpha = record.flatMap((b) => w.bodyPos(b.human, b.role));
+      alpha.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - row[k]))));
+    }
+    return { steps: beta.length, maxDifferenceM: worst, betaTimestepS: dt1 };
+  }
+
   screenPoint(p: Vec3): { x: number; y: number } {
     const v = toThree(p).project(this.view.camera);
     const r = this.view.canvas.getBoundingClientRect();
@@ -310,6 +336,7 @@ installAutomation(
     getSettings: () => ({ ...need().settings }),
     applySettings: (patch) => need().applySettings(patch),
     screenPoint: (p) => need().screenPoint(p),
+    compareSimBeta: (steps) => need().compareSimBeta(steps),
   },
   ready,
 );

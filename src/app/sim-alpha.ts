@@ -2,12 +2,12 @@
 // one MuJoCo step, cross-human contacts logged (DESIGN.md §1).
 import { generateSceneMjcf, type SceneOptions } from '../body/mjcf';
 import { HUMANS, SIDES, hand, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
-import type { BodyTarget, HumanCommand } from '../control/human-controller';
 import { controlBoth, rigHumans, type Rigs } from '../control/humans';
 import { reachTargets } from '../control/reach';
 import { durationForPeakSpeed } from '../control/min-jerk';
 import { dist, toVec3, type Vec3 } from '../control/vec';
-import { PUNCH_RETURN_S, punchEndS, punchTarget, type Punch } from '../input/punch';
+import { handTargets, type HandPlan } from '../input/hand-plan';
+import { PUNCH_RETURN_S, punchEndS, type Punch } from '../input/punch';
 import { IDLE_SOURCE, type InputSource } from '../input/source';
 import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
@@ -92,15 +92,18 @@ export class SimAlpha implements MindWorld {
     this.mind?.reset();
   }
 
-  /** The avatar's command: each hand follows a running punch, else the input source, else its guard. */
-  private avatarCommand(t: number): HumanCommand {
-    const bodyTargets: BodyTarget[] = [];
+  /**
+   * What each avatar hand does now: a running scripted punch, else the input source's target, else its
+   * guard. The same plans, sent to Sim β, make it apply exactly Sim α's controls.
+   */
+  handPlans(t: number): Record<Side, HandPlan> {
+    const plans = {} as Record<Side, HandPlan>;
     for (const side of SIDES) {
-      const punch = this.punches.find((p) => p.hand === side);
-      const target = (punch && punchTarget(punch, t)) ?? this.input.handTarget(side, t) ?? { pos: this.guardHands.avatar[side], vel: [0, 0, 0] as Vec3 };
-      bodyTargets.push({ role: hand(side), ...target });
+      const punch = this.punches.find((p) => p.hand === side && t <= punchEndS(p));
+      const source = punch ? undefined : this.input.handTarget(side, t);
+      plans[side] = punch ? { kind: 'punch', punch, home: this.guardHands.avatar[side] } : source ? { kind: 'hold', pos: source.pos, vel: source.vel } : { kind: 'hold', pos: this.guardHands.avatar[side] };
     }
-    return { bodyTargets };
+    return plans;
   }
 
   /** One Sim α step; returns the cross-human contacts it found. */
@@ -110,7 +113,7 @@ export class SimAlpha implements MindWorld {
     this.punches = this.punches.filter((p) => t <= punchEndS(p));
     this.sim.beginStep();
     const vhReaches = this.mind ? this.mind.update(this) : [];
-    controlBoth(this.sim, this.rigs, { bodyTargets: reachTargets(vhReaches, t) }, this.avatarCommand(t));
+    controlBoth(this.sim, this.rigs, { bodyTargets: reachTargets(vhReaches, t) }, { bodyTargets: handTargets(this.handPlans(t), t) });
     this.sim.endStep();
     this.stepMicros.push((performance.now() - t0) * 1000);
     return this.sim.contacts;

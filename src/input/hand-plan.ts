@@ -1,12 +1,14 @@
 // What a user hand is assumed to do, as plain data a worker can receive: follow the fitted extrapolation
 // (appendix B), replay a scripted punch, or hold a point.
+import { SIDES, hand, type Side } from '../body/roles';
+import type { BodyTarget } from '../control/human-controller';
+import type { Vec3 } from '../control/vec';
 import type { HandFit } from '../mind/extrapolate';
 import { evalHandFit } from '../mind/extrapolate';
-import type { Vec3 } from '../control/vec';
 import { punchTarget, type Punch } from './punch';
 import type { HandTarget } from './source';
 
-export type HandPlan = { kind: 'fit'; fit: HandFit } | { kind: 'punch'; punch: Punch; home: Vec3 } | { kind: 'hold'; pos: Vec3 };
+export type HandPlan = { kind: 'fit'; fit: HandFit } | { kind: 'punch'; punch: Punch; home: Vec3 } | { kind: 'hold'; pos: Vec3; vel?: Vec3 };
 
 export function handPlanTarget(plan: HandPlan, t: number): HandTarget {
   switch (plan.kind) {
@@ -15,6 +17,16 @@ export function handPlanTarget(plan: HandPlan, t: number): HandTarget {
     case 'punch':
       return punchTarget(plan.punch, t) ?? { pos: plan.home, vel: [0, 0, 0] };
     case 'hold':
-      return { pos: plan.pos, vel: [0, 0, 0] };
+      return { pos: plan.pos, vel: plan.vel ?? [0, 0, 0] };
   }
+}
+
+/** The avatar's PD targets: only hands with a plan are driven (in Sim β, the hand likely to hit; paper 3.3). */
+export function handTargets(plans: Partial<Record<Side, HandPlan>>, t: number): BodyTarget[] {
+  const out: BodyTarget[] = [];
+  for (const side of SIDES) {
+    const plan = plans[side];
+    if (plan) out.push({ role: hand(side), ...handPlanTarget(plan, t) });
+  }
+  return out;
 }

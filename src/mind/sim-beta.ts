@@ -5,12 +5,10 @@
 // (src/workers/sim-beta.worker.ts) and, for tests and benchmarks, in-process.
 import type { SceneOptions } from '../body/mjcf';
 import type { HumanId, Role, Side } from '../body/roles';
-import { SIDES, hand } from '../body/roles';
 import { controlBoth, rigHumans, type Rigs } from '../control/humans';
-import type { BodyTarget } from '../control/human-controller';
 import { reachTargets, type Reach } from '../control/reach';
 import { sub, toVec3, type Vec3 } from '../control/vec';
-import { handPlanTarget, type HandPlan } from '../input/hand-plan';
+import { handPlanTarget, handTargets, type HandPlan } from '../input/hand-plan';
 import type { Mujoco } from '../physics/load-mujoco';
 import { DivergenceError, Sim } from '../physics/sim';
 import { generateSceneMjcf } from '../body/mjcf';
@@ -47,16 +45,6 @@ export interface PredictionResult {
   trajectory?: number[][];
 }
 
-/** Planned avatar command: only hands with a plan are driven (paper 3.3). */
-export function avatarPlanCommand(plans: Partial<Record<Side, HandPlan>>, t: number): { bodyTargets: BodyTarget[] } {
-  const bodyTargets: BodyTarget[] = [];
-  for (const side of SIDES) {
-    const plan = plans[side];
-    if (plan) bodyTargets.push({ role: hand(side), ...handPlanTarget(plan, t) });
-  }
-  return { bodyTargets };
-}
-
 const HAND_PATH_INTERVAL_S = 0.01;
 
 export class SimBeta {
@@ -78,7 +66,7 @@ export class SimBeta {
   stepOnce(req: PredictionRequest): void {
     const t = this.sim.time;
     this.sim.beginStep();
-    controlBoth(this.sim, this.rigs, { bodyTargets: reachTargets(req.vhReaches, t) }, avatarPlanCommand(req.handPlans, t));
+    controlBoth(this.sim, this.rigs, { bodyTargets: reachTargets(req.vhReaches, t) }, { bodyTargets: handTargets(req.handPlans, t) });
     this.sim.endStep();
   }
 
