@@ -2,6 +2,7 @@
 import wasmUrl from '@mujoco/mujoco/mujoco.wasm?url';
 import { fetchWithProgress, loadMujocoFromBytes } from '../src/physics/load-mujoco';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
+import { DEFAULT_CONTROL_GAINS } from '../src/control/gains';
 import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
 import { WorkerPredictor } from '../src/mind/worker-predictor';
 import { benchLive, benchSimBeta, type BetaFigure, type LiveFigure } from './mind-bench';
@@ -24,7 +25,7 @@ window.benchResult = (async () => {
   const mj = await loadMujocoFromBytes(await fetchWithProgress(wasmUrl));
   const simAlpha = runAll(mj, 'Chromium', steps);
   const simBeta = benchSimBeta(mj, [1, 2, 4]);
-  const predictor = new WorkerPredictor({ ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS }, wasmUrl, (m) => console.error(m));
+  const predictor = new WorkerPredictor({ ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS }, DEFAULT_CONTROL_GAINS, wasmUrl, (m) => console.error(m));
   await predictor.whenReady();
   const live = await benchLive(mj, predictor, 4);
   predictor.dispose();

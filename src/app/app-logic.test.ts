@@ -61,3 +61,15 @@ describe('rolling statistics', () => {
     expect(p99).toBe(200);
   });
 });
+
+describe('gain settings', () => {
+  it('are validated and reach the controllers', async () => {
+    const { controlGainsOf } = await import('./settings');
+    expect(() => patchSettings(DEFAULT_SETTINGS, { handKp: -1 })).toThrow(/handKp/);
+    expect(() => patchSettings(DEFAULT_SETTINGS, { chestKd: Number.POSITIVE_INFINITY })).toThrow(/chestKd/);
+    expect(() => patchSettings(DEFAULT_SETTINGS, { headKp: 2e6 })).toThrow(/100000/);
+    const s = patchSettings(DEFAULT_SETTINGS, { handKp: 3000, pelvisKw: 0 });
+    expect(controlGainsOf(s).hand.kp).toBe(3000);
+    expect(controlGainsOf(s).pelvis.kw).toBe(0);
+  });
+});

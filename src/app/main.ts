@@ -19,7 +19,7 @@ import { loadingDone, loadingProgress, notify, showFatal } from '../ui/messages'
 import { buildSettingsForm } from '../ui/settings-form';
 import { installAutomation } from './automation';
 import { advanceAccumulator } from './clock';
-import { loadSettings, mindParamsOf, MIND_KEYS, patchSettings, saveSettings, SCENE_KEYS, type Settings } from './settings';
+import { controlGainsOf, loadSettings, mindParamsOf, MIND_KEYS, patchSettings, saveSettings, SCENE_KEYS, type Settings } from './settings';
 import { SimAlpha } from './sim-alpha';
 import { parseUrlOptions, type UrlOptions } from './url-options';
 
@@ -67,7 +67,7 @@ class App {
 
   /** (Re)generate the model from the settings and build Sim α, the meshes and the mouse geometry. */
   private buildWorld(): void {
-    const next = new SimAlpha(this.mj, this.sceneOptions());
+    const next = new SimAlpha(this.mj, this.sceneOptions(), controlGainsOf(this.settings));
     this.world?.dispose();
     this.world = next;
     const geometry = this.mouseGeometry();
@@ -85,10 +85,11 @@ class App {
   /** Sim β lives in a worker with its own MuJoCo; it is rebuilt only when its model would differ. */
   private buildPredictor(): void {
     const scene = { ...this.sceneOptions(), timestepS: this.settings.simBetaTimestepS };
-    const key = JSON.stringify(scene);
+    const gains = controlGainsOf(this.settings);
+    const key = JSON.stringify({ scene, gains });
     if (key === this.predictorScene) return;
     this.predictor?.dispose();
-    this.predictor = new WorkerPredictor(scene, wasmUrl, (message) => notify(`${message}; it restarts with the next prediction.`, 'error'));
+    this.predictor = new WorkerPredictor(scene, gains, wasmUrl, (message) => notify(`${message}; it restarts with the next prediction.`, 'error'));
     this.predictorScene = key;
   }
 

@@ -2,8 +2,9 @@
 // persistence in localStorage so a researcher's set-up survives a reload.
 import type { Side } from '../body/roles';
 import { DEFAULT_MIND_PARAMS, validateMindParams, type MindParams } from '../mind/params';
+import { controlGains, DEFAULT_GAIN_SETTINGS, validateGainSettings, type ControlGains, type GainSettings } from '../control/gains';
 
-export interface Settings extends MindParams {
+export interface Settings extends MindParams, GainSettings {
   /** Body height, m (the model regenerates). */
   heightM: number;
   /** Body weight, kg (the model regenerates). */
@@ -30,6 +31,7 @@ export interface Settings extends MindParams {
 
 export const DEFAULT_SETTINGS: Settings = {
   ...DEFAULT_MIND_PARAMS,
+  ...DEFAULT_GAIN_SETTINGS,
   heightM: 1.7,
   weightKg: 65,
   distanceM: null,
@@ -52,8 +54,12 @@ const oneOf = (...xs: unknown[]): Rule => (v) => (xs.includes(v) ? undefined : `
 const mindRule = (key: keyof MindParams): Rule => (v) => (typeof v === typeof DEFAULT_MIND_PARAMS[key] ? undefined : `must be a ${typeof DEFAULT_MIND_PARAMS[key]}`);
 const MIND_RULES = Object.fromEntries(Object.keys(DEFAULT_MIND_PARAMS).map((k) => [k, mindRule(k as keyof MindParams)])) as Record<keyof MindParams, Rule>;
 
+const isNumber: Rule = (v) => (typeof v === 'number' ? undefined : 'must be a number');
+const GAIN_RULES = Object.fromEntries(Object.keys(DEFAULT_GAIN_SETTINGS).map((k) => [k, isNumber])) as Record<keyof GainSettings, Rule>;
+
 const RULES: Record<keyof Settings, Rule> = {
   ...MIND_RULES,
+  ...GAIN_RULES,
   heightM: num(1.2, 2.2, 'm'),
   weightKg: num(30, 150, 'kg'),
   distanceM: (v) => (v === null ? undefined : num(0.4, 2, 'm')(v)),
@@ -69,7 +75,16 @@ const RULES: Record<keyof Settings, Rule> = {
 };
 
 /** Settings that change the MuJoCo model, so the world is rebuilt when one changes. */
-export const SCENE_KEYS: ReadonlySet<keyof Settings> = new Set(['heightM', 'weightKg', 'distanceM', 'upperBody', 'timestepMs', 'simBetaTimestepS']);
+export const SCENE_KEYS: ReadonlySet<keyof Settings> = new Set(['heightM', 'weightKg', 'distanceM', 'upperBody', 'timestepMs', 'simBetaTimestepS', ...(Object.keys(DEFAULT_GAIN_SETTINGS) as (keyof GainSettings)[])]);
+
+function gainSettingsOf(s: Settings): GainSettings {
+  return Object.fromEntries(Object.keys(DEFAULT_GAIN_SETTINGS).map((k) => [k, s[k as keyof GainSettings]])) as unknown as GainSettings;
+}
+
+/** The controllers' gains from the settings (Sim α and the Sim β worker get the same). */
+export function controlGainsOf(s: Settings): ControlGains {
+  return controlGains(gainSettingsOf(s));
+}
 
 /** Settings of the predictive action model (a change rebuilds the mind). */
 export const MIND_KEYS: ReadonlySet<string> = new Set(Object.keys(DEFAULT_MIND_PARAMS));
@@ -94,8 +109,8 @@ export function patchSettings(current: Settings, patch: Record<string, unknown>)
   if (errors.length) throw new SettingsError(errors.join('; '));
   const next = { ...current, ...(patch as Partial<Settings>) };
   // The paper's constraints tie some parameters together (e.g. guard 0 < u < s < 1): check the result.
-  const mind = validateMindParams(next);
-  if (mind.length) throw new SettingsError(mind.join('; '));
+  const joint = [...validateMindParams(next), ...validateGainSettings(gainSettingsOf(next))];
+  if (joint.length) throw new SettingsError(joint.join('; '));
   return next;
 }
 

@@ -2,6 +2,7 @@
 // one MuJoCo step, cross-human contacts logged (DESIGN.md §1).
 import { generateSceneMjcf, type SceneOptions } from '../body/mjcf';
 import { HUMANS, SIDES, hand, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
+import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
 import { controlBoth, rigHumans, type Rigs } from '../control/humans';
 import { reachTargets } from '../control/reach';
 import { durationForPeakSpeed } from '../control/min-jerk';
@@ -55,9 +56,10 @@ export class SimAlpha implements MindWorld {
   constructor(
     mj: Mujoco,
     readonly scene: SceneOptions,
+    gains: ControlGains = DEFAULT_CONTROL_GAINS,
   ) {
     this.sim = new Sim(mj, generateSceneMjcf(scene));
-    this.rigs = rigHumans(this.sim, scene);
+    this.rigs = rigHumans(this.sim, scene, gains);
     this.roles = humanRoles(scene.upperBody);
     const handsOf = (h: HumanId) => ({ left: this.bodyPos(h, 'left_hand'), right: this.bodyPos(h, 'right_hand') });
     this.guardHands = { vh: handsOf('vh'), avatar: handsOf('avatar') };

@@ -3,7 +3,7 @@
 import { hinges } from '../body/mjcf';
 import { SIDES, type HumanId, type Role } from '../body/roles';
 import type { BodyView } from '../physics/body-view';
-import { CHEST_REACH, HAND_TRACK, HEAD_REACH, PELVIS_HOLD, scaleFor, type TaskGains } from './gains';
+import { scaleFor, type ControlGains, type TaskGains } from './gains';
 import { pdForce, pdTorque } from './pd';
 import type { Quat, Vec3 } from './vec';
 
@@ -49,7 +49,7 @@ function groupOfTarget(role: Role): PostureGroup | undefined {
   return undefined;
 }
 
-export function buildRig(view: BodyView, human: HumanId, opts: { upperBody: boolean; heightM: number; weightKg: number; gravityMps2: number }): HumanRig {
+export function buildRig(view: BodyView, human: HumanId, opts: { upperBody: boolean; heightM: number; weightKg: number; gravityMps2: number }, gains: ControlGains): HumanRig {
   const waist = view.bodyId(human, 'waist');
   const p = view.pos(waist, new Float64Array(3));
   const q = view.quat(waist, new Float64Array(4));
@@ -68,10 +68,10 @@ export function buildRig(view: BodyView, human: HumanId, opts: { upperBody: bool
     pelvisPos: [p[0], p[1], p[2]],
     pelvisQuat: [q[0], q[1], q[2], q[3]],
     carryWeightN: opts.upperBody ? view.humanMassKg(human) * opts.gravityMps2 : 0,
-    pelvisGains: scaleGains(PELVIS_HOLD),
-    handGains: scaleGains(HAND_TRACK),
-    headGains: scaleGains(HEAD_REACH),
-    chestGains: scaleGains(CHEST_REACH),
+    pelvisGains: scaleGains(gains.pelvis),
+    handGains: scaleGains(gains.hand),
+    headGains: scaleGains(gains.head),
+    chestGains: scaleGains(gains.chest),
     bodies,
     posture: hinges(human, opts.upperBody).map((h) => ({
       actuator: view.actuatorId(h.name),

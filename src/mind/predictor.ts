@@ -1,6 +1,7 @@
 // How the mind reaches Sim β: through a Web Worker in the page, or in-process (tests, Node benchmarks).
 // Both deliver one PredictionResult per request; a newer request supersedes an older one.
 import type { SceneOptions } from '../body/mjcf';
+import type { ControlGains } from '../control/gains';
 import type { Mujoco } from '../physics/load-mujoco';
 import { SimBeta, type PredictionRequest, type PredictionResult } from './sim-beta';
 
@@ -21,8 +22,8 @@ export interface Predictor {
 export class LocalPredictor implements Predictor {
   private readonly beta: SimBeta;
 
-  constructor(mj: Mujoco, scene: SceneOptions) {
-    this.beta = new SimBeta(mj, scene);
+  constructor(mj: Mujoco, scene: SceneOptions, gains?: ControlGains) {
+    this.beta = new SimBeta(mj, scene, gains);
   }
 
   request(req: PredictionRequest, onResult: (r: PredictionResult, stats: PredictorStats) => void, onError: (message: string) => void): void {

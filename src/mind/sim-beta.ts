@@ -5,6 +5,7 @@
 // (src/workers/sim-beta.worker.ts) and, for tests and benchmarks, in-process.
 import type { SceneOptions } from '../body/mjcf';
 import type { HumanId, Role, Side } from '../body/roles';
+import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
 import { controlBoth, rigHumans, type Rigs } from '../control/humans';
 import { reachTargets, type Reach } from '../control/reach';
 import { sub, toVec3, type Vec3 } from '../control/vec';
@@ -52,9 +53,9 @@ export class SimBeta {
   private readonly rigs: Rigs;
   private readonly scratch = { p: new Float64Array(3), q: new Float64Array(4), o: new Float64Array(3) };
 
-  constructor(mj: Mujoco, scene: SceneOptions) {
+  constructor(mj: Mujoco, scene: SceneOptions, gains: ControlGains = DEFAULT_CONTROL_GAINS) {
     this.sim = new Sim(mj, generateSceneMjcf(scene));
-    this.rigs = rigHumans(this.sim, scene);
+    this.rigs = rigHumans(this.sim, scene, gains);
   }
 
   /** Start a prediction; step it with advance() until it reports done. */

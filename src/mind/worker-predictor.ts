@@ -1,6 +1,7 @@
 // Sim β in a real Web Worker. Results stream back; a request made while another runs makes that one stale.
 // A crashed worker is reported and replaced on the next request.
 import type { SceneOptions } from '../body/mjcf';
+import type { ControlGains } from '../control/gains';
 import type { FromWorker, ToWorker } from '../workers/protocol';
 import type { Predictor, PredictorStats } from './predictor';
 import type { PredictionRequest, PredictionResult } from './sim-beta';
@@ -19,6 +20,7 @@ export class WorkerPredictor implements Predictor {
 
   constructor(
     private readonly scene: SceneOptions,
+    private readonly gains: ControlGains,
     private readonly wasmUrl: string,
     private readonly onCrash: (message: string) => void,
   ) {
@@ -60,7 +62,7 @@ export class WorkerPredictor implements Predictor {
       };
     });
     this.ready.catch(() => undefined);
-    worker.postMessage({ type: 'init', scene: this.scene, wasmUrl: this.wasmUrl } satisfies ToWorker);
+    worker.postMessage({ type: 'init', scene: this.scene, gains: this.gains, wasmUrl: this.wasmUrl } satisfies ToWorker);
   }
 
   private fail(message: string): void {

@@ -43,6 +43,17 @@ const FIELDS: Field[] = [
   { key: 'guardU', label: 'Guard u', kind: 'number', step: 0.05 },
   { key: 'attackProbabilityPer6ms', label: 'Attack probability / 6 ms', kind: 'number', step: 0.001 },
   { key: 'attackDurationS', label: 'Attack duration (s)', kind: 'number', step: 0.05 },
+  { key: 'handKp', label: 'Hand kp (N/m)', kind: 'number', step: 100 },
+  { key: 'handKd', label: 'Hand kd (N·s/m)', kind: 'number', step: 5 },
+  { key: 'handMaxForceN', label: 'Hand force cap (N)', kind: 'number', step: 10 },
+  { key: 'headKp', label: 'Head kp (N/m)', kind: 'number', step: 100 },
+  { key: 'headKd', label: 'Head kd (N·s/m)', kind: 'number', step: 5 },
+  { key: 'chestKp', label: 'Chest kp (N/m)', kind: 'number', step: 500 },
+  { key: 'chestKd', label: 'Chest kd (N·s/m)', kind: 'number', step: 20 },
+  { key: 'pelvisKp', label: 'Pelvis kp (N/m)', kind: 'number', step: 100 },
+  { key: 'pelvisKd', label: 'Pelvis kd (N·s/m)', kind: 'number', step: 10 },
+  { key: 'pelvisKr', label: 'Pelvis kr (N·m/rad)', kind: 'number', step: 10 },
+  { key: 'pelvisKw', label: 'Pelvis kw (N·m·s/rad)', kind: 'number', step: 5 },
 ];
 
 export function buildSettingsForm(form: HTMLFormElement, get: () => Settings, apply: (patch: Partial<Settings>) => void): () => void {

@@ -1,9 +1,10 @@
 // Messages between the page and the Sim β worker.
 import type { SceneOptions } from '../body/mjcf';
+import type { ControlGains } from '../control/gains';
 import type { PredictedContact } from '../mind/decision';
 import type { PredictionRequest, PredictionResult } from '../mind/sim-beta';
 
-export type ToWorker = { type: 'init'; scene: SceneOptions; wasmUrl: string } | { type: 'predict'; req: PredictionRequest };
+export type ToWorker = { type: 'init'; scene: SceneOptions; gains: ControlGains; wasmUrl: string } | { type: 'predict'; req: PredictionRequest };
 
 export type FromWorker =
   | { type: 'ready' }

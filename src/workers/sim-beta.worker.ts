@@ -54,7 +54,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       beta?.dispose();
       beta = undefined;
       const mj = await loadMujocoFromBytes(await fetchWithProgress(m.wasmUrl));
-      beta = new SimBeta(mj, m.scene);
+      beta = new SimBeta(mj, m.scene, m.gains);
       post({ type: 'ready' });
       void run();
     } else {
