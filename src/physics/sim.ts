@@ -159,40 +159,21 @@ export class Sim implements BodyView {
   }
 
   pos(body: number, out: Float64Array): Float64Array {
-    const x = this.v.xipos;
-    out[0] = x[3 * body];
-    out[1] = x[3 * body + 1];
-    out[2] = x[3 * body + 2];
-    return out;
+    return copyRow(this.v.xipos, 3 * body, 3, out);
   }
   /** Centre of mass of a whole human (its tree under the waist). */
   centreOfMass(human: HumanId, out: Float64Array): Float64Array {
-    const s = this.v.subtreeCom;
-    const b = this.bodyId(human, 'waist');
-    out[0] = s[3 * b];
-    out[1] = s[3 * b + 1];
-    out[2] = s[3 * b + 2];
-    return out;
+    return copyRow(this.v.subtreeCom, 3 * this.bodyId(human, 'waist'), 3, out);
   }
   /** World position of a body's frame origin (the joint to its parent). */
   origin(body: number, out: Float64Array): Float64Array {
-    const x = this.v.xpos;
-    out[0] = x[3 * body];
-    out[1] = x[3 * body + 1];
-    out[2] = x[3 * body + 2];
-    return out;
+    return copyRow(this.v.xpos, 3 * body, 3, out);
   }
   quat(body: number, out: Float64Array): Float64Array {
-    const q = this.v.xquat;
-    for (let i = 0; i < 4; i++) out[i] = q[4 * body + i];
-    return out;
+    return copyRow(this.v.xquat, 4 * body, 4, out);
   }
   angVel(body: number, out: Float64Array): Float64Array {
-    const c = this.v.cvel;
-    out[0] = c[6 * body];
-    out[1] = c[6 * body + 1];
-    out[2] = c[6 * body + 2];
-    return out;
+    return copyRow(this.v.cvel, 6 * body, 3, out);
   }
   /** cvel holds [ω, v] with v taken at the subtree centre of mass of the body's tree root; shift it. */
   vel(body: number, out: Float64Array): Float64Array {
@@ -340,6 +321,11 @@ export class Sim implements BodyView {
     this.data.delete();
     this.model.delete();
   }
+}
+
+function copyRow(src: Float64Array, at: number, n: number, out: Float64Array): Float64Array {
+  for (let i = 0; i < n; i++) out[i] = src[at + i];
+  return out;
 }
 
 function parseBodyName(name: string): BodyRef | undefined {
