@@ -40,7 +40,7 @@ export interface PredictionResult {
   lookAheadS: number;
   steps: number;
   stoppedBy: StopReason;
-  /** The planned user-hand path, sampled every 10 ms, for the overlay. */
+  /** The planned user-hand path, sampled every 10 ms up to the decision contact, for the overlay. */
   handPath: Vec3[];
   /** Recorded positions: per step, the requested bodies' positions flattened. */
   trajectory?: number[][];
@@ -156,15 +156,18 @@ export class PredictionRun {
   }
 
   result(): PredictionResult {
+    const decision = decisionContact(this.contacts);
+    // The planned hand path up to the decision contact (or the end of the look-ahead), for the overlay.
     const handPath: Vec3[] = [];
     const plan = Object.values(this.req.handPlans).find((p) => p.kind === 'fit') ?? Object.values(this.req.handPlans)[0];
+    const until = decision?.predictedTimeS ?? this.beta.sim.time;
     if (plan) {
-      for (let t = this.req.realTimeS; t <= this.beta.sim.time + 1e-9; t += HAND_PATH_INTERVAL_S) handPath.push(handPlanTarget(plan, t).pos);
+      for (let t = this.req.realTimeS; t <= until + 1e-9; t += HAND_PATH_INTERVAL_S) handPath.push(handPlanTarget(plan, t).pos);
     }
     return {
       id: this.req.id,
       contacts: [...this.contacts],
-      decision: decisionContact(this.contacts),
+      decision,
       lookAheadS: this.beta.sim.time - this.req.realTimeS,
       steps: this.steps,
       stoppedBy: this.stoppedBy ?? 'horizon',
