@@ -267,7 +267,7 @@ class App {
     if (Math.abs(stride * w.timestep - dt1) > 1e-12) throw new Error(`Δt1 (${dt1} s) must be a whole multiple of Δt0 (${w.timestep} s)`);
     const record = HUMANS.flatMap((human) => humanRoles(this.settings.upperBody).map((role) => ({ human, role })));
     const req = { id: -1, state: w.getState(), realTimeS: w.time, vhReaches: [], handPlans: w.handPlans(w.time), horizonS: steps * dt1, mediumWindowS: 10, record };
-    const result = await new Promise<PredictionResult>((resolve, reject) => this.predictor.request(req, resolve, (m) => reject(new Error(m))));
+    const result = await new Promise<PredictionResult>((resolve, reject) => this.predictor.request(req, { onResult: resolve, onError: (m) => reject(new Error(m)) }));
     const beta = result.trajectory ?? [];
     let worst = 0;
     for (const row of beta) {

@@ -39,6 +39,8 @@ export type MindEvent =
 export interface MindSnapshot {
   state: ActionState;
   predicting: boolean;
+  /** Contacts found so far by the running prediction. */
+  contactsSoFar: number;
   lastLookAheadS: number;
   betaSpeed: number;
   decision?: { pattern: Pattern; glyph: string; vh: Role; avatar: Role; predictedTimeS: number; pos: Vec3 };
@@ -54,6 +56,8 @@ interface Pending {
   result?: PredictionResult;
   failed?: boolean;
   arrived?: () => void;
+  /** Contacts Sim β has streamed back so far. */
+  found: number;
 }
 
 const REPREDICT_INTERVAL_S = 0.03;
@@ -70,7 +74,7 @@ export class Mind {
   private lastPredictionEndS = -Infinity;
   private pendingStrike: { arm: Side; atS: number; target: Vec3; durationS: number } | undefined;
   private readonly log: MindEvent[] = [];
-  private snapshotInfo: Omit<MindSnapshot, 'state' | 'predicting'> = { lastLookAheadS: 0, betaSpeed: 0, handPath: [] };
+  private snapshotInfo: Omit<MindSnapshot, 'state' | 'predicting' | 'contactsSoFar'> = { lastLookAheadS: 0, betaSpeed: 0, handPath: [] };
   /** Wall-clock figures of the last decision: attack onset → reaction chosen, ms. */
   lastDecisionLatencyMs = 0;
   private onsetWallMs = 0;
@@ -102,7 +106,7 @@ export class Mind {
   }
 
   snapshot(): MindSnapshot {
-    return { state: { ...this.state }, predicting: this.pending !== undefined, ...structuredClone(this.snapshotInfo) };
+    return { state: { ...this.state }, predicting: this.pending !== undefined, contactsSoFar: this.pending?.found ?? 0, ...structuredClone(this.snapshotInfo) };
   }
 
   /** Manual clock: a promise to await before stepping on, when the result due now has not arrived yet. */
@@ -182,25 +186,27 @@ export class Mind {
       horizonS: this.params.horizonS,
       mediumWindowS: this.params.mediumWindowS,
     };
-    const pending: Pending = { id, requestedS: t, dueS: t + (this.manualClock ? this.params.manualClockLatencyS : 0), hand: side };
+    const pending: Pending = { id, requestedS: t, dueS: t + (this.manualClock ? this.params.manualClockLatencyS : 0), hand: side, found: 0 };
     this.pending = pending;
     this.log.push({ t, kind: 'prediction', id, hand: side, speedMps, timeToContactS: ttc });
-    this.predictor.request(
-      req,
-      (r: PredictionResult, stats: PredictorStats) => {
+    this.predictor.request(req, {
+      onResult: (r: PredictionResult, stats: PredictorStats) => {
         if (this.pending !== pending) return;
         pending.result = r;
         this.snapshotInfo.betaSpeed = stats.speed;
         this.log.push({ t: w.time, kind: 'result', id, lookAheadS: r.lookAheadS, stoppedBy: r.stoppedBy, contacts: r.contacts.length, wallMs: stats.wallMs });
         pending.arrived?.();
       },
-      (message) => {
+      onError: (message) => {
         if (this.pending !== pending) return;
         pending.failed = true;
         this.log.push({ t: w.time, kind: 'error', message });
         pending.arrived?.();
       },
-    );
+      onContact: () => {
+        if (this.pending === pending) pending.found++;
+      },
+    });
   }
 
   /** Use a finished prediction once it is due (paper: t0 = the real time when the prediction ends). */

@@ -3,6 +3,7 @@
 import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
 import type { Mujoco } from '../physics/load-mujoco';
+import type { PredictedContact } from './decision';
 import { SimBeta, type PredictionRequest, type PredictionResult } from './sim-beta';
 
 export interface PredictorStats {
@@ -12,9 +13,16 @@ export interface PredictorStats {
   speed: number;
 }
 
+export interface PredictionCallbacks {
+  /** Once, with the whole result (not at all if superseded). */
+  onResult: (r: PredictionResult, stats: PredictorStats) => void;
+  onError: (message: string) => void;
+  /** Each predicted contact as soon as Sim β finds it. */
+  onContact?: (c: PredictedContact) => void;
+}
+
 export interface Predictor {
-  /** Ask for a prediction; onResult is called once (not at all if superseded or on failure: onError). */
-  request(req: PredictionRequest, onResult: (r: PredictionResult, stats: PredictorStats) => void, onError: (message: string) => void): void;
+  request(req: PredictionRequest, cb: PredictionCallbacks): void;
   dispose(): void;
 }
 
@@ -26,17 +34,19 @@ export class LocalPredictor implements Predictor {
     this.beta = new SimBeta(mj, scene, gains);
   }
 
-  request(req: PredictionRequest, onResult: (r: PredictionResult, stats: PredictorStats) => void, onError: (message: string) => void): void {
+  request(req: PredictionRequest, cb: PredictionCallbacks): void {
     const t0 = performance.now();
     let result: PredictionResult;
     try {
-      result = this.beta.begin(req).finish();
+      const run = this.beta.begin(req);
+      while (!run.done) for (const c of run.advance(25)) cb.onContact?.(c);
+      result = run.result();
     } catch (e) {
-      onError((e as Error).message);
+      cb.onError((e as Error).message);
       return;
     }
     const wallMs = performance.now() - t0;
-    onResult(result, { wallMs, speed: result.lookAheadS / Math.max(wallMs / 1000, 1e-9) });
+    cb.onResult(result, { wallMs, speed: result.lookAheadS / Math.max(wallMs / 1000, 1e-9) });
   }
 
   dispose(): void {

@@ -3,9 +3,8 @@
 import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
 import type { FromWorker, ToWorker } from '../workers/protocol';
-import type { Predictor, PredictorStats } from './predictor';
-import type { PredictionRequest, PredictionResult } from './sim-beta';
-import type { PredictedContact } from './decision';
+import type { PredictionCallbacks, Predictor } from './predictor';
+import type { PredictionRequest } from './sim-beta';
 
 /** A prediction not answered within this wall time means the worker is dead or hung (generous: a restarted
  * worker first loads MuJoCo), ms. */
@@ -15,8 +14,7 @@ export class WorkerPredictor implements Predictor {
   private timer: ReturnType<typeof setTimeout> | undefined;
   private worker: Worker | undefined;
   private ready: Promise<void> | undefined;
-  private pending: { id: number; onResult: (r: PredictionResult, s: PredictorStats) => void; onError: (m: string) => void } | undefined;
-  onContact: (id: number, c: PredictedContact) => void = () => {};
+  private pending: ({ id: number } & PredictionCallbacks) | undefined;
 
   constructor(
     private readonly scene: SceneOptions,
@@ -39,7 +37,9 @@ export class WorkerPredictor implements Predictor {
       worker.onmessage = (ev: MessageEvent<FromWorker>) => {
         const m = ev.data;
         if (m.type === 'ready') resolve();
-        else if (m.type === 'contact') this.onContact(m.id, m.contact);
+        else if (m.type === 'contact') {
+          if (this.pending?.id === m.id) this.pending.onContact?.(m.contact);
+        }
         else if (m.type === 'result') {
           const p = this.pending;
           if (p && p.id === m.result.id) {
@@ -73,9 +73,9 @@ export class WorkerPredictor implements Predictor {
     this.onCrash(message);
   }
 
-  request(req: PredictionRequest, onResult: (r: PredictionResult, s: PredictorStats) => void, onError: (message: string) => void): void {
+  request(req: PredictionRequest, cb: PredictionCallbacks): void {
     if (!this.worker) this.start();
-    this.pending = { id: req.id, onResult, onError };
+    this.pending = { id: req.id, ...cb };
     clearTimeout(this.timer);
     this.timer = setTimeout(() => {
       this.worker?.terminate();

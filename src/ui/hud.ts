@@ -26,7 +26,7 @@ export function formatMindHud(m: MindSnapshot | undefined, enabled: boolean): st
   const d = m.decision;
   return [
     `VH body ${m.state.body}   left arm ${m.state.left}   right arm ${m.state.right}`,
-    `Sim β ${m.predicting ? 'predicting…' : 'idle'}   look-ahead ${(m.lastLookAheadS * 1000).toFixed(0)} ms   speed ${m.betaSpeed.toFixed(0)}× real time`,
+    `Sim β ${m.predicting ? `predicting… (${m.contactsSoFar} contacts so far)` : 'idle'}   look-ahead ${(m.lastLookAheadS * 1000).toFixed(0)} ms   speed ${m.betaSpeed.toFixed(0)}× real time`,
     d ? `decision ${d.glyph} (VH ${d.vh}, user ${d.avatar}) at t=${d.predictedTimeS.toFixed(3)} s` : 'decision —',
   ].join('\n');
 }
