@@ -130,6 +130,14 @@ test('settings are validated, regenerate the model and persist across a reload',
   expect(upper).toBe(9);
 });
 
+test('under the real-time clock Sim α follows the wall clock and the HUD reports it', async ({ page }) => {
+  const errors = await openApp(page, 'seed=7');
+  await expect.poll(() => page.evaluate(() => window.rvh.state().time), { timeout: 60_000 }).toBeGreaterThan(0.3);
+  await expect(page.locator('#hud')).toContainText('clock real time');
+  await expect(page.locator('#hud')).toContainText('real-time factor');
+  expect(errors).toEqual([]);
+});
+
 test('a physics engine that fails to load shows an error on the page', async ({ page }) => {
   // The engine binary itself (not Vite's `?import&url` module that names it).
   await page.route((url) => url.pathname.endsWith('mujoco.wasm') && !url.search.includes('import'), (route) => route.fulfill({ status: 404, body: 'missing' }));
