@@ -1,0 +1,319 @@
+// The page's driver for one connected SPIDAR-H: the serial link, the protocol session, the calibration,
+// the grips' positions (encoder counts → lengths → WASM position solve → world hand targets), and the
+// force path (Sim α contacts → haptic force → device frame → FORCE at the set rate, only while armed).
+import type { Side } from '../../body/roles';
+import { norm, scale, sub, type Vec3 } from '../../control/vec';
+import type { HandTarget } from '../../input/source';
+import { RateMeter } from '../../ui/hud';
+import { CALIBRATION_SAMPLES, CalibrationError, calibrateHome, defaultCalibration, forceToDevice, geometryFromInfo, gripToWorld, lengthsFromCounts, velocityToWorld, type Calibration, type CalibrationStore } from './calibration';
+import type { MessageFields } from './codec';
+import type { CodecCounters, SpidarCore } from './core';
+import { hapticForces, type ContactForce } from './haptic-force';
+import { FLAG, HAND_INDEX, HANDS, positionStatusName, WIRES_PER_HAND, type PositionStatus } from './protocol';
+import { SerialLink } from './serial-link';
+import { SpidarSession, type SessionConfig, type SessionState } from './session';
+import type { SerialPortLike } from './web-serial';
+
+export interface DriverSettings extends SessionConfig {
+  baudRate: number;
+  maxForceN: number;
+  forceRateHz: number;
+}
+
+/** Without a STATE for this long (or 4 STATE periods, if longer) the avatar falls back to the mouse, ms. */
+export const STATE_STALE_MS = 50;
+/** Calibrate gives up if it cannot collect its samples within this long, ms. */
+export const CALIBRATION_TIMEOUT_MS = 2000;
+/** Web Serial read buffer, bytes: Chrome's default. */
+export const SERIAL_BUFFER_BYTES = 255;
+/** Consecutive STATE more than this far apart give no velocity (the device paused or frames were lost), µs. */
+const VELOCITY_MAX_GAP_US = 50_000;
+
+export type LinkState = 'connecting' | SessionState | 'lost' | 'closed';
+
+interface HandSample {
+  status: PositionStatus | 'unknown';
+  /** Last readable grip centre, device frame, m. */
+  posDevice?: Vec3;
+  velDevice: Vec3;
+  timeUs?: number;
+  /** performance.now() when the STATE arrived, and when Sim α first used it (latency probes). */
+  receivedWallMs?: number;
+  firstUseWallMs?: number;
+}
+
+export interface DriverEvents {
+  /** The avatar's hands can (true) or can no longer (false) follow the grips. */
+  live(live: boolean, why: string): void;
+  message(text: string, level: 'info' | 'error'): void;
+  changed(): void;
+}
+
+export interface DriverStatus {
+  link: LinkState;
+  live: boolean;
+  failure?: string;
+  deviceId?: number;
+  protocolVersion?: number;
+  armed: boolean;
+  stateRateHz: number;
+  forceRateHz: number;
+  rttMs?: number;
+  forceAcceptMs?: number;
+  codec: CodecCounters;
+  /** Framing errors seen by the page (bad COBS, CRC, too short, oversize) plus unusable frames. */
+  frameErrors: number;
+  /** rx_errors the device reports in STATE. */
+  deviceRxErrors: number;
+  naks: number;
+  faults: number;
+  watchdogTrips: number;
+  serialReadErrors: number;
+  forcesDropped: number;
+  forcesRefused: number;
+  hands: Record<Side, { status: string; posDevice?: Vec3; receivedWallMs?: number; firstUseWallMs?: number; forceN: Vec3; clampedHost: boolean; clampedDevice: boolean }>;
+  tensionsN?: number[];
+  calibratedAt: string | null;
+  /** performance.now() of the first Sim α step with a haptic force after one without (latency probe). */
+  contactOnsetWallMs?: number;
+}
+
+const SIDE_OF_HAND: Side[] = ['right', 'left'];
+const ZERO: Vec3 = [0, 0, 0];
+
+export class SpidarDriver {
+  link: LinkState = 'connecting';
+  calibration: Calibration | undefined;
+  private serial: SerialLink | undefined;
+  private session: SpidarSession | undefined;
+  private readonly hands: HandSample[] = [0, 1].map(() => ({ status: 'unknown', velDevice: ZERO }));
+  private readonly stateRate = new RateMeter();
+  private readonly forceRate = new RateMeter();
+  private wasLive = false;
+  private visible = true;
+  private stepMs = 0;
+  private nextForceMs = 0;
+  private haptic: Record<Side, { forceN: Vec3; clamped: boolean }> = { left: { forceN: ZERO, clamped: false }, right: { forceN: ZERO, clamped: false } };
+  private contactOnsetWallMs: number | undefined;
+  private hadForce = false;
+  private settings: DriverSettings;
+  private collecting: { samples: Vec3[][]; untilMs: number; resolve(c: Calibration): void; reject(e: Error): void } | undefined;
+
+  constructor(
+    private readonly core: SpidarCore,
+    readonly port: SerialPortLike,
+    settings: DriverSettings,
+    private readonly store: CalibrationStore,
+    private readonly clock: () => number,
+    private readonly events: DriverEvents,
+  ) {
+    this.settings = { ...settings };
+  }
+
+  /** Open the port and start the session (HELLO); throws a sentence if the port cannot be opened. */
+  async connect(): Promise<void> {
+    this.serial = await SerialLink.open(this.port, { baudRate: this.settings.baudRate, bufferSize: SERIAL_BUFFER_BYTES }, {
+      data: (bytes) => this.session?.receive(bytes),
+      lost: (why) => this.lost(why),
+    });
+    const serial = this.serial;
+    this.session = new SpidarSession(this.core, (bytes, droppable) => serial.write(bytes, droppable), this.clock, this.settings, {
+      info: (info) => this.onInfo(info),
+      state: (s) => this.onState(s),
+      message: (text, level) => this.events.message(text, level),
+      changed: (s) => this.onSessionState(s),
+    });
+    this.session.setArmed(this.visible);
+    this.link = this.session.state;
+    this.events.changed();
+  }
+
+  get live(): boolean {
+    const s = this.session;
+    if (!s?.open || this.link === 'lost' || this.link === 'closed') return false;
+    const staleMs = Math.max(STATE_STALE_MS, 4000 / this.settings.stateHz);
+    return this.clock() - s.lastStateMs <= staleMs && this.hands.some((h) => h.posDevice);
+  }
+
+  private updateLive(why: string): void {
+    const live = this.live;
+    if (live === this.wasLive) return;
+    this.wasLive = live;
+    this.events.live(live, why);
+  }
+
+  private onSessionState(s: SessionState): void {
+    this.link = s;
+    if (s === 'failed') void this.close();
+    this.events.changed();
+    this.updateLive(this.session?.failure ?? s);
+  }
+
+  /** navigator.serial says the port went away (its read loop may not have noticed yet). */
+  portDisconnected(): void {
+    this.lost('the SPIDAR-H was unplugged');
+  }
+
+  private lost(why: string): void {
+    if (this.link === 'lost' || this.link === 'closed') return;
+    this.link = 'lost';
+    this.collecting?.reject(new CalibrationError(`calibration stopped: ${why}`));
+    this.collecting = undefined;
+    this.updateLive(why);
+    this.events.changed();
+    void this.serial?.close();
+  }
+
+  private onInfo(info: MessageFields['INFO']): void {
+    const stored = this.store.load(info.device_id);
+    if (stored.warning) this.events.message(stored.warning, 'error');
+    this.calibration = stored.calibration ?? defaultCalibration(info.device_id, geometryFromInfo(info));
+    if (!stored.calibration) this.events.message('SPIDAR-H connected. Hold both grips at your guard position (home) and press Calibrate.', 'info');
+  }
+
+  private onState(s: MessageFields['STATE']): void {
+    const cal = this.calibration;
+    if (!cal) return;
+    const now = this.clock();
+    const wall = performance.now();
+    this.stateRate.add(now, 1);
+    for (let hand = 0; hand < HANDS; hand++) {
+      const g = { anchors: cal.geometry.anchors[hand], home: cal.geometry.home[hand], metresPerCount: cal.geometry.metresPerCount };
+      const counts = s.enc.slice(hand * WIRES_PER_HAND, (hand + 1) * WIRES_PER_HAND);
+      const r = this.core.solvePosition(g.anchors, lengthsFromCounts(g, counts), cal.geometry.gripRadiusM);
+      const h = this.hands[hand];
+      h.status = positionStatusName(r.status);
+      if (r.status !== 0) continue;
+      const dtUs = h.timeUs === undefined ? 0 : (s.time_us - h.timeUs) >>> 0;
+      h.velDevice = h.posDevice && dtUs > 0 && dtUs <= VELOCITY_MAX_GAP_US ? scale(sub(r.pos, h.posDevice), 1e6 / dtUs) : ZERO;
+      h.posDevice = r.pos;
+      h.timeUs = s.time_us;
+      h.receivedWallMs = wall;
+      h.firstUseWallMs = undefined;
+      this.collecting?.samples[hand].push(r.pos);
+    }
+    this.collectCalibration(now);
+    this.updateLive('STATE streaming');
+  }
+
+  /** The world hand target of a side from the latest readable grip position; undefined before the first. */
+  handTarget(side: Side, guardWorld: Vec3): HandTarget | undefined {
+    const cal = this.calibration;
+    const h = this.hands[HAND_INDEX[side]];
+    if (!cal || !h.posDevice) return undefined;
+    h.firstUseWallMs ??= performance.now();
+    return { pos: gripToWorld(cal, HAND_INDEX[side], h.posDevice, guardWorld), vel: velocityToWorld(cal, h.velDevice) };
+  }
+
+  /** After every Sim α step: retries and probes, the fallback check, and FORCE when one is due. */
+  afterStep(dtMs: number, contacts: readonly ContactForce[]): void {
+    const session = this.session;
+    if (!session || this.link === 'lost' || this.link === 'closed') return;
+    session.poll();
+    this.updateLive('no STATE from the SPIDAR-H');
+    this.stepMs += dtMs;
+    if (this.stepMs < this.nextForceMs || !this.calibration) return;
+    // The FORCE stream follows simulated time, so its rate holds whatever the frame rate.
+    this.nextForceMs = Math.max(this.nextForceMs + 1000 / this.settings.forceRateHz, this.stepMs);
+    this.haptic = hapticForces(contacts, this.settings.maxForceN);
+    const any = norm(this.haptic.right.forceN) > 0 || norm(this.haptic.left.forceN) > 0;
+    if (any && !this.hadForce) this.contactOnsetWallMs = performance.now();
+    this.hadForce = any;
+    const cal = this.calibration;
+    const force: [Vec3, Vec3] = [forceToDevice(cal, this.haptic.right.forceN), forceToDevice(cal, this.haptic.left.forceN)];
+    if (session.sendForce(force, this.settings.maxForceN)) this.forceRate.add(this.clock(), 1);
+  }
+
+  /** Page hidden: DISARM at once; visible again: ARM. */
+  setVisible(visible: boolean): void {
+    this.visible = visible;
+    this.session?.setArmed(visible);
+  }
+
+  updateSettings(next: DriverSettings): void {
+    const prev = this.settings;
+    this.settings = { ...next };
+    if (prev.tMinN !== next.tMinN || prev.tMaxN !== next.tMaxN || prev.watchdogMs !== next.watchdogMs || prev.stateHz !== next.stateHz) this.session?.reconfigure(next);
+  }
+
+  /** The guided step: collect the next samples with the grips held at home; resolves with the saved calibration. */
+  calibrate(): Promise<Calibration> {
+    if (!this.calibration || !this.live) return Promise.reject(new CalibrationError('connect the SPIDAR-H first'));
+    this.collecting?.reject(new CalibrationError('calibration restarted'));
+    return new Promise((resolve, reject) => {
+      this.collecting = { samples: [[], []], untilMs: this.clock() + CALIBRATION_TIMEOUT_MS, resolve, reject };
+    });
+  }
+
+  private collectCalibration(now: number): void {
+    const c = this.collecting;
+    if (!c || !this.calibration) return;
+    const done = c.samples.every((s) => s.length >= CALIBRATION_SAMPLES);
+    if (!done && now < c.untilMs) return;
+    this.collecting = undefined;
+    try {
+      const cal = calibrateHome(this.calibration, c.samples.map((s) => s.slice(-CALIBRATION_SAMPLES)), new Date());
+      this.setCalibration(cal);
+      c.resolve(cal);
+    } catch (e) {
+      c.reject(e as Error);
+    }
+  }
+
+  /** Adopt a calibration (calibrated here or imported) and keep it for the next session. */
+  setCalibration(cal: Calibration): void {
+    this.calibration = cal;
+    this.store.save(cal);
+    this.events.changed();
+  }
+
+  status(): DriverStatus {
+    const s = this.session;
+    const c = s?.counters();
+    const codec = c?.codec ?? { frames: 0, badCobs: 0, badCrc: 0, tooShort: 0, oversize: 0 };
+    const st = s?.lastState;
+    const hands = Object.fromEntries(
+      SIDE_OF_HAND.map((side, i) => {
+        const h = this.hands[i];
+        const clampedDevice = st ? (st.flags & (i === 0 ? FLAG.CLAMPED_H0 : FLAG.CLAMPED_H1)) !== 0 : false;
+        return [side, { status: h.status, posDevice: h.posDevice, receivedWallMs: h.receivedWallMs, firstUseWallMs: h.firstUseWallMs, forceN: this.haptic[side].forceN, clampedHost: this.haptic[side].clamped, clampedDevice }];
+      }),
+    ) as DriverStatus['hands'];
+    return {
+      link: this.link,
+      live: this.live,
+      failure: s?.failure,
+      deviceId: s?.info?.device_id,
+      protocolVersion: s?.info?.version,
+      armed: st ? (st.flags & FLAG.ARMED) !== 0 : false,
+      stateRateHz: this.stateRate.rate(),
+      forceRateHz: this.forceRate.rate(),
+      rttMs: s?.rttMs,
+      forceAcceptMs: s?.forceAcceptMs,
+      codec,
+      frameErrors: codec.badCobs + codec.badCrc + codec.tooShort + codec.oversize + (c?.malformed ?? 0),
+      deviceRxErrors: st?.rx_errors ?? 0,
+      naks: c?.naks ?? 0,
+      faults: c?.faults ?? 0,
+      watchdogTrips: c?.watchdogTrips ?? 0,
+      serialReadErrors: this.serial?.readErrors ?? 0,
+      forcesDropped: this.serial?.dropped ?? 0,
+      forcesRefused: c?.forcesRefused ?? 0,
+      hands,
+      tensionsN: st?.tension,
+      calibratedAt: this.calibration?.calibratedAt ?? null,
+      contactOnsetWallMs: this.contactOnsetWallMs,
+    };
+  }
+
+  /** DISARM, then release the port. */
+  async close(): Promise<void> {
+    if (this.link !== 'lost' && this.link !== 'failed') this.link = 'closed';
+    this.session?.close();
+    this.collecting?.reject(new CalibrationError('the SPIDAR-H was disconnected'));
+    this.collecting = undefined;
+    this.updateLive('disconnected');
+    this.events.changed();
+    await this.serial?.close();
+  }
+}

@@ -1,0 +1,321 @@
+// The host side of a protocol v1 session (docs/spidar-protocol.md §2–3), independent of the transport and
+// of the clock: HELLO → INFO (version check) → CONFIG → ARM, the FORCE stream (only while armed, only
+// safe values), PING/PONG round trips, replies matched by seq, retries, re-ARM after a watchdog trip,
+// and DISARM whenever the page asks. Bytes in through receive(), out through the write callback.
+import { norm, type Vec3 } from '../../control/vec';
+import { decodeFrame, encodeMessage, type MessageFields } from './codec';
+import type { CodecCounters, SpidarCore } from './core';
+import { FAULT_CODE, FLAG, FORCE_COMPONENT_LIMIT_N, HANDS, MSG, NAK_REASON, PROTOCOL_VERSION, STREAM_RANGE_HZ, WATCHDOG_RANGE_MS, WIRES_PER_HAND, positionStatusName, type MessageName } from './protocol';
+
+export interface SessionConfig {
+  tMinN: number;
+  tMaxN: number;
+  watchdogMs: number;
+  /** STATE stream rate asked of the device, Hz. */
+  stateHz: number;
+}
+
+export type SessionState =
+  /** HELLO sent, waiting for INFO. */
+  | 'hello'
+  | 'configuring'
+  | 'arming'
+  | 'armed'
+  /** Session open, forces off (the page is hidden, or DISARM was asked for). */
+  | 'disarmed'
+  /** Refused or unanswered; `failure` says why. The link stays open but nothing more is sent. */
+  | 'failed';
+
+export interface SessionEvents {
+  /** A STATE arrived (host time nowMs). */
+  state(fields: MessageFields['STATE'], nowMs: number): void;
+  /** INFO of a matching version arrived; the session goes on to CONFIG. */
+  info(fields: MessageFields['INFO']): void;
+  /** Something the user should know (a refusal, a trip, a fault). */
+  message(text: string, level: 'info' | 'error'): void;
+  changed(state: SessionState): void;
+}
+
+/** A reply not within this long means the frame was lost: send it again, ms. */
+export const REPLY_TIMEOUT_MS = 250;
+/** Tries of HELLO, CONFIG or ARM before giving up. */
+export const REPLY_ATTEMPTS = 4;
+/** Round-trip probe interval, ms. */
+export const PING_INTERVAL_MS = 200;
+/** After a watchdog trip the session re-arms, but not more often than this, ms. */
+export const REARM_INTERVAL_MS = 500;
+
+/** Device → host message types start here (§2). */
+const DEVICE_TO_HOST_TYPES = 0x80;
+
+export type Transmit = (bytes: Uint8Array, droppable: boolean) => void;
+
+interface Pending {
+  name: 'HELLO' | 'CONFIG' | 'ARM';
+  seq: number;
+  sentMs: number;
+  attempts: number;
+}
+
+export interface SessionCounters {
+  codec: CodecCounters;
+  /** Well-framed frames the host cannot use: unknown type, wrong length, or a host→device type. */
+  malformed: number;
+  naks: number;
+  faults: number;
+  watchdogTrips: number;
+  forcesSent: number;
+  /** FORCE values the session refused to send (non-finite or above the limit): must stay 0. */
+  forcesRefused: number;
+}
+
+export class SpidarSession {
+  state: SessionState = 'hello';
+  info: MessageFields['INFO'] | undefined;
+  lastState: MessageFields['STATE'] | undefined;
+  lastStateMs = -Infinity;
+  failure: string | undefined;
+  rttMs: number | undefined;
+  /** Host time from sending a FORCE to the first STATE that names it as accepted, ms. */
+  forceAcceptMs: number | undefined;
+  private seq = 0;
+  private pending: Pending | undefined;
+  private wantArmed = true;
+  private lastPingMs = -Infinity;
+  private ping: { token: number; sentMs: number } | undefined;
+  private lastRearmMs = -Infinity;
+  private readonly forceSentMs = new Float64Array(256).fill(NaN);
+  private lastAcceptedSeq = -1;
+  private counts = { malformed: 0, naks: 0, faults: 0, watchdogTrips: 0, forcesSent: 0, forcesRefused: 0 };
+
+  constructor(
+    private readonly core: SpidarCore,
+    private readonly transmit: Transmit,
+    private readonly clock: () => number,
+    private config: SessionConfig,
+    private readonly events: SessionEvents,
+  ) {
+    core.resetHost();
+    // A leading delimiter flushes whatever partial frame the device's receiver holds (§1.2).
+    transmit(Uint8Array.of(0), false);
+    this.request('HELLO', { version: PROTOCOL_VERSION });
+  }
+
+  get open(): boolean {
+    return this.state !== 'hello' && this.state !== 'failed';
+  }
+
+  counters(): SessionCounters {
+    return { codec: this.core.hostCounters(), ...this.counts };
+  }
+
+  private send<K extends MessageName>(name: K, fields: MessageFields[K], droppable = false): number {
+    const seq = this.seq;
+    this.seq = (this.seq + 1) & 0xff;
+    this.transmit(encodeMessage(this.core, name, seq, fields), droppable);
+    return seq;
+  }
+
+  private request(name: Pending['name'], fields: MessageFields[Pending['name']], attempts = 1): void {
+    const seq = this.send(name, fields as MessageFields['HELLO']);
+    this.pending = { name, seq, sentMs: this.clock(), attempts };
+  }
+
+  private configFields(): MessageFields['CONFIG'] {
+    const c = this.config;
+    return { t_min: c.tMinN, t_max: c.tMaxN, watchdog_ms: c.watchdogMs, stream_hz: c.stateHz };
+  }
+
+  private setState(s: SessionState): void {
+    if (s === this.state) return;
+    this.state = s;
+    this.events.changed(s);
+  }
+
+  private fail(why: string): void {
+    if (this.open) this.send('DISARM', {});
+    this.failure = why;
+    this.pending = undefined;
+    this.setState('failed');
+    this.events.message(why, 'error');
+  }
+
+  /** Bytes from the device, any chunking. */
+  receive(bytes: Uint8Array): void {
+    for (const frame of this.core.feed(bytes)) {
+      if (this.state === 'failed') return;
+      const d = decodeFrame(frame);
+      if (d.kind !== 'message' || frame.type < DEVICE_TO_HOST_TYPES) {
+        this.counts.malformed++;
+        continue;
+      }
+      if (d.name === 'INFO') this.onInfo(d.fields);
+      else if (d.name === 'STATE') this.onState(d.fields);
+      else if (d.name === 'ACK') this.onAck(d.fields);
+      else if (d.name === 'NAK') this.onNak(d.fields);
+      else if (d.name === 'PONG') this.onPong(d.fields);
+      else if (d.name === 'FAULT') this.onFault(d.fields);
+    }
+  }
+
+  private onInfo(info: MessageFields['INFO']): void {
+    if (this.pending?.name !== 'HELLO') return;
+    if (info.version !== PROTOCOL_VERSION)
+      return this.fail(`The SPIDAR-H speaks protocol version ${info.version}; this page speaks version ${PROTOCOL_VERSION}. Update the device's firmware or the page so that both speak the same version.`);
+    if (info.hands !== HANDS || info.wires_per_hand !== WIRES_PER_HAND) return this.fail(`The device reports ${info.hands} hands × ${info.wires_per_hand} wires; a SPIDAR-H has ${HANDS} × ${WIRES_PER_HAND}.`);
+    const geometry = [info.metres_per_count, info.grip_radius, ...info.anchors.flat(2), ...info.home.flat()];
+    if (!geometry.every(Number.isFinite) || !(info.metres_per_count > 0)) return this.fail('The device reports a geometry with invalid numbers in INFO.');
+    const range = this.configProblem(info);
+    if (range) return this.fail(range);
+    this.info = info;
+    this.events.info(info);
+    this.request('CONFIG', this.configFields());
+    this.setState('configuring');
+  }
+
+  /** Why the configuration does not suit this device (its tension floor and ceiling), if it does not. */
+  private configProblem(info = this.info): string | undefined {
+    const c = this.config;
+    if (!info) return undefined;
+    if (c.tMinN < info.tension_floor || c.tMaxN > info.tension_ceiling || c.tMinN > c.tMaxN)
+      return `The SPIDAR-H allows wire tensions from ${info.tension_floor.toFixed(2)} to ${info.tension_ceiling.toFixed(1)} N; the settings ask for t_min ${c.tMinN} N and t_max ${c.tMaxN} N. Change them in Settings.`;
+    if (c.watchdogMs < WATCHDOG_RANGE_MS[0] || c.watchdogMs > WATCHDOG_RANGE_MS[1] || c.stateHz < STREAM_RANGE_HZ[0] || c.stateHz > STREAM_RANGE_HZ[1])
+      return `watchdog ${c.watchdogMs} ms or STATE rate ${c.stateHz} Hz is outside the protocol's ranges.`;
+    return undefined;
+  }
+
+  private onAck(a: MessageFields['ACK']): void {
+    const p = this.pending;
+    if (!p || a.seq !== p.seq || a.type !== MSG[p.name]) return;
+    this.pending = undefined;
+    if (p.name === 'CONFIG') {
+      if (this.wantArmed) this.arm();
+      else this.setState('disarmed');
+    } else if (p.name === 'ARM') this.setState('armed');
+  }
+
+  private onNak(n: MessageFields['NAK']): void {
+    this.counts.naks++;
+    const reason = NAK_REASON[n.reason] ?? `reason ${n.reason}`;
+    const p = this.pending;
+    // (A HELLO of another version is answered INFO first, so onInfo has already failed with the versions.)
+    if (p && n.seq === p.seq && n.type === MSG[p.name]) return this.fail(`The SPIDAR-H refused ${p.name}: ${reason}.`);
+    this.events.message(`The SPIDAR-H refused a frame (type 0x${n.type.toString(16)}, seq ${n.seq}): ${reason}.`, 'error');
+  }
+
+  private onPong(p: MessageFields['PONG']): void {
+    if (this.ping && p.token === this.ping.token) {
+      this.rttMs = this.clock() - this.ping.sentMs;
+      this.ping = undefined;
+    }
+  }
+
+  private onFault(f: MessageFields['FAULT']): void {
+    this.counts.faults++;
+    if (f.code === FAULT_CODE.WATCHDOG) {
+      this.counts.watchdogTrips++;
+      this.events.message(`SPIDAR-H watchdog: no FORCE for ${f.detail} ms, forces off (wires at t_min)${this.wantArmed ? '; re-arming' : ''}.`, 'error');
+    } else if (f.code === FAULT_CODE.BAD_FORCE) this.events.message(`The SPIDAR-H rejected FORCE seq ${f.detail}; wires at t_min until the next valid one.`, 'error');
+    else if (f.code === FAULT_CODE.POSITION)
+      this.events.message(`SPIDAR-H ${f.detail >> 8 === 0 ? 'right' : 'left'} grip: position ${positionStatusName(f.detail & 0xff)}; that hand's wires at t_min.`, 'error');
+  }
+
+  private onState(s: MessageFields['STATE']): void {
+    const now = this.clock();
+    this.lastState = s;
+    this.lastStateMs = now;
+    if (s.last_force_seq !== this.lastAcceptedSeq) {
+      this.lastAcceptedSeq = s.last_force_seq;
+      const sent = this.forceSentMs[s.last_force_seq];
+      if (Number.isFinite(sent)) this.forceAcceptMs = now - sent;
+      this.forceSentMs[s.last_force_seq] = NaN;
+    }
+    if (this.open && (s.flags & FLAG.SESSION_OPEN) === 0) {
+      // The device restarted under us (power cycle): a new session from HELLO.
+      this.events.message('The SPIDAR-H restarted; opening a new session.', 'info');
+      this.restart();
+    } else if (this.state === 'armed' && (s.flags & FLAG.ARMED) === 0 && this.wantArmed && now - this.lastRearmMs >= REARM_INTERVAL_MS) {
+      this.lastRearmMs = now;
+      this.arm();
+    }
+    this.events.state(s, now);
+  }
+
+  private restart(): void {
+    this.info = undefined;
+    this.setState('hello');
+    this.request('HELLO', { version: PROTOCOL_VERSION });
+  }
+
+  private arm(): void {
+    this.request('ARM', {});
+    this.setState('arming');
+  }
+
+  /** Timeouts, retries and round-trip probes; call often (every Sim α step). */
+  poll(): void {
+    const now = this.clock();
+    const p = this.pending;
+    if (p && now - p.sentMs > REPLY_TIMEOUT_MS) {
+      if (p.attempts >= REPLY_ATTEMPTS)
+        return this.fail(
+          p.name === 'HELLO'
+            ? `No answer to HELLO after ${REPLY_ATTEMPTS} tries: is this a SPIDAR-H (protocol v${PROTOCOL_VERSION}), and is the baud rate right?`
+            : `The SPIDAR-H did not answer ${p.name} after ${REPLY_ATTEMPTS} tries.`,
+        );
+      this.request(p.name, p.name === 'HELLO' ? { version: PROTOCOL_VERSION } : p.name === 'CONFIG' ? this.configFields() : {}, p.attempts + 1);
+    }
+    if (this.open && now - this.lastPingMs >= PING_INTERVAL_MS) {
+      this.lastPingMs = now;
+      const token = (Math.floor(now * 1000) ^ this.seq) >>> 0;
+      this.ping = { token, sentMs: now };
+      this.send('PING', { token }, true);
+    }
+  }
+
+  /**
+   * The desired force on each hand [right, left], N, device frame. Sent only while armed and only if every
+   * component is finite and the force is within maxN; returns whether it was sent.
+   */
+  sendForce(force: readonly [Vec3, Vec3], maxN: number): boolean {
+    if (this.state !== 'armed') return false;
+    const safe = force.every((f) => f.every((c) => Number.isFinite(c) && Math.abs(c) <= FORCE_COMPONENT_LIMIT_N) && norm(f) <= maxN * (1 + 1e-6));
+    if (!safe) {
+      this.counts.forcesRefused++;
+      return false;
+    }
+    const seq = this.send('FORCE', { force: force.map((f) => [...f]) }, true);
+    this.forceSentMs[seq] = this.clock();
+    this.counts.forcesSent++;
+    return true;
+  }
+
+  /** Forces on (ARM, once the session is configured) or off (DISARM, at once, in any state). */
+  setArmed(want: boolean): void {
+    this.wantArmed = want;
+    if (!want) {
+      if (this.state === 'hello' || this.state === 'failed') return;
+      if (this.pending?.name === 'ARM') this.pending = undefined;
+      this.send('DISARM', {});
+      if (this.state === 'armed' || this.state === 'arming') this.setState('disarmed');
+    } else if (this.state === 'disarmed') this.arm();
+  }
+
+  /** New tension limits, watchdog or STATE rate: DISARM, CONFIG, and ARM again if forces were on. */
+  reconfigure(config: SessionConfig): void {
+    this.config = config;
+    if (!this.open) return;
+    const problem = this.configProblem();
+    if (problem) return this.fail(problem);
+    this.send('DISARM', {});
+    this.request('CONFIG', this.configFields());
+    this.setState('configuring');
+  }
+
+  /** Best-effort DISARM before the port closes. */
+  close(): void {
+    if (this.open) this.send('DISARM', {});
+    this.pending = undefined;
+  }
+}
+
