@@ -61,6 +61,8 @@ interface Pending {
 }
 
 const REPREDICT_INTERVAL_S = 0.03;
+/** The log keeps the newest events only, so a long session does not grow without bound. */
+export const MAX_LOGGED_EVENTS = 5000;
 /** The 2005 system's step, the unit of its attack probability. */
 const ORIGINAL_STEP_S = 0.006;
 
@@ -73,7 +75,7 @@ export class Mind {
   private nextId = 1;
   private lastPredictionEndS = -Infinity;
   private pendingStrike: { arm: Side; atS: number; target: Vec3; durationS: number } | undefined;
-  private readonly log: MindEvent[] = [];
+  private readonly log = new BoundedLog<MindEvent>(MAX_LOGGED_EVENTS);
   private snapshotInfo: Omit<MindSnapshot, 'state' | 'predicting' | 'contactsSoFar'> = { lastLookAheadS: 0, betaSpeed: 0, handPath: [] };
   /** Wall-clock figures of the last decision: attack onset → reaction chosen, ms. */
   lastDecisionLatencyMs = 0;
@@ -97,12 +99,12 @@ export class Mind {
     this.pending = undefined;
     this.pendingStrike = undefined;
     this.lastPredictionEndS = -Infinity;
-    this.log.length = 0;
+    this.log.clear();
     this.snapshotInfo = { lastLookAheadS: 0, betaSpeed: 0, handPath: [] };
   }
 
   events(): MindEvent[] {
-    return this.log.map((e) => structuredClone(e));
+    return this.log.items().map((e) => structuredClone(e));
   }
 
   snapshot(): MindSnapshot {
@@ -309,5 +311,21 @@ export class Mind {
     this.pendingStrike = { arm, atS: t + p.attackWindupS, target: target.pos, durationS };
     this.partEnd[arm] = Infinity;
     this.log.push({ t, kind: 'attack', arm, region: target.region, strikeS: t + p.attackWindupS });
+  }
+}
+
+/** An append-only list that forgets its oldest entries beyond a capacity. */
+class BoundedLog<T> {
+  private entries: T[] = [];
+  constructor(private readonly capacity: number) {}
+  push(e: T): void {
+    this.entries.push(e);
+    if (this.entries.length > 2 * this.capacity) this.entries = this.entries.slice(-this.capacity);
+  }
+  items(): T[] {
+    return this.entries.slice(-this.capacity);
+  }
+  clear(): void {
+    this.entries = [];
   }
 }
