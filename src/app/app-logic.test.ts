@@ -43,11 +43,13 @@ describe('settings', () => {
 
 describe('URL options', () => {
   it('read clock=manual and seed=N, and report bad values', () => {
-    expect(parseUrlOptions('?clock=manual&seed=42')).toEqual({ manualClock: true, seed: 42, predict: true, errors: [] });
+    expect(parseUrlOptions('?clock=manual&seed=42')).toEqual({ manualClock: true, seed: 42, predict: true, device: 'serial', errors: [] });
     expect(parseUrlOptions('?predict=off').predict).toBe(false);
-    const bad = parseUrlOptions('?clock=fast&seed=abc&predict=maybe');
+    expect(parseUrlOptions('?device=emulated').device).toBe('emulated');
+    const bad = parseUrlOptions('?clock=fast&seed=abc&predict=maybe&device=usb');
     expect(bad.manualClock).toBe(false);
-    expect(bad.errors).toHaveLength(3);
+    expect(bad.device).toBe('serial');
+    expect(bad.errors).toHaveLength(4);
   });
 });
 
@@ -71,5 +73,19 @@ describe('gain settings', () => {
     const s = patchSettings(DEFAULT_SETTINGS, { handKp: 3000, pelvisKw: 0 });
     expect(controlGainsOf(s).hand.kp).toBe(3000);
     expect(controlGainsOf(s).pelvis.kw).toBe(0);
+  });
+});
+
+describe('SPIDAR-H settings', () => {
+  it('default to the original’s 4 N and a FORCE rate of at least 250 Hz, and are validated', async () => {
+    const { spidarSettingsOf } = await import('./settings');
+    expect(spidarSettingsOf(DEFAULT_SETTINGS)).toMatchObject({ maxForceN: 4, tMinN: 0.5, tMaxN: 20, watchdogMs: 100 });
+    expect(DEFAULT_SETTINGS.spidarForceRateHz).toBeGreaterThanOrEqual(250);
+    expect(() => patchSettings(DEFAULT_SETTINGS, { spidarForceRateHz: 100 })).toThrow(/spidarForceRateHz/);
+    expect(() => patchSettings(DEFAULT_SETTINGS, { spidarBaudRate: 9600.5 })).toThrow(/whole number/);
+    expect(() => patchSettings(DEFAULT_SETTINGS, { spidarTMinN: 3, spidarTMaxN: 2 })).toThrow(/below spidarTMaxN/);
+    expect(() => patchSettings(DEFAULT_SETTINGS, { spidarWatchdogMs: 10, spidarForceRateHz: 250 })).toThrow(/4 FORCE periods/);
+    expect(() => patchSettings(DEFAULT_SETTINGS, { spidarUsbFilters: 'stm32' })).toThrow(/not a USB filter/);
+    expect(patchSettings(DEFAULT_SETTINGS, { spidarUsbFilters: '0483:5740, 2e8a' }).spidarUsbFilters).toBe('0483:5740, 2e8a');
   });
 });

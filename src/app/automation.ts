@@ -2,6 +2,7 @@
 import type { Side } from '../body/roles';
 import type { Vec3 } from '../control/vec';
 import type { TouchedPair } from '../physics/contact-log';
+import type { SpidarApi } from '../devices/spidar/api';
 import type { Settings } from './settings';
 import type { WorldState } from './sim-alpha';
 import type { MindEvent } from '../mind/mind';
@@ -24,6 +25,8 @@ export interface RvhApi {
   screenPoint(p: Vec3): { x: number; y: number };
   /** Sim β fidelity: the worker's prediction of `steps` steps under Sim α's own controls vs Sim α itself. */
   compareSimBeta(steps: number): Promise<{ steps: number; maxDifferenceM: number; betaTimestepS: number }>;
+  /** The SPIDAR-H link and, with device=emulated, the emulated device (docs/automation.md). */
+  readonly spidar: SpidarApi;
 }
 
 export interface AutomationHost {
@@ -38,6 +41,7 @@ export interface AutomationHost {
   applySettings(patch: Partial<Settings>): void;
   screenPoint(p: Vec3): { x: number; y: number };
   compareSimBeta(steps: number): Promise<{ steps: number; maxDifferenceM: number; betaTimestepS: number }>;
+  spidar(): SpidarApi;
 }
 
 export function installAutomation(host: AutomationHost, ready: Promise<void>): RvhApi {
@@ -70,6 +74,9 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
     },
     screenPoint: (p) => host.screenPoint(p),
     compareSimBeta: (steps) => host.compareSimBeta(steps),
+    get spidar() {
+      return host.spidar();
+    },
   };
   (window as unknown as { rvh: RvhApi }).rvh = api;
   return api;

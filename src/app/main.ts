@@ -13,13 +13,20 @@ import { seededRandom } from '../mind/random';
 import { WorkerPredictor } from '../mind/worker-predictor';
 import { toThree } from '../render/frames';
 import { View } from '../render/view';
-import { formatHud, formatMindHud, RateMeter } from '../ui/hud';
+import { formatHud, formatMindHud, formatSpidarHud, RateMeter } from '../ui/hud';
 import { loadingDone, loadingProgress, notify, showFatal } from '../ui/messages';
 import { buildSettingsForm } from '../ui/settings-form';
 import { installAutomation } from './automation';
 import { advanceAccumulator } from './clock';
-import { controlGainsOf, loadSettings, mindParamsOf, MIND_KEYS, patchSettings, saveSettings, SCENE_KEYS, type Settings } from './settings';
+import { controlGainsOf, loadSettings, mindParamsOf, MIND_KEYS, patchSettings, saveSettings, SCENE_KEYS, SPIDAR_KEYS, spidarSettingsOf, type Settings } from './settings';
 import { SimAlpha } from './sim-alpha';
+import { ContactLog } from '../physics/contact-log';
+import { spidarApi, type SpidarApi } from '../devices/spidar/api';
+import { fetchSpidarCore } from '../devices/spidar/core';
+import { SpidarEmulator } from '../devices/spidar/emulator/emulator';
+import { SpidarHost } from '../devices/spidar/host';
+import { wireSpidarControls } from '../devices/spidar/page';
+import { browserSerial } from '../devices/spidar/web-serial';
 import { parseUrlOptions, type UrlOptions } from './url-options';
 
 /** A click-punch aims this far beyond the surface point, so the fist lands rather than stops at the skin, m. */
@@ -37,6 +44,11 @@ class App {
   private readonly fps = new RateMeter();
   private readonly simRate = new RateMeter();
   private refreshForm: () => void = () => {};
+  spidar!: SpidarHost;
+  spidarApi!: SpidarApi;
+  private refreshSpidar: () => void = () => {};
+  /** Simulated time stepped with the SPIDAR-H attached: the SPIDAR-H host clock under the manual clock, ms. */
+  private steppedMs = 0;
 
   predictor!: WorkerPredictor;
   private predictorScene = '';
@@ -45,6 +57,8 @@ class App {
     private readonly mj: Mujoco,
     public settings: Settings,
     private readonly url: UrlOptions,
+    /** device=emulated: the emulated SPIDAR-H behind navigator.serial. */
+    private readonly emulator: SpidarEmulator | undefined,
   ) {}
 
   get manualClock(): boolean {
@@ -53,10 +67,48 @@ class App {
 
   start(): void {
     this.view = new View(document.getElementById('view') as HTMLCanvasElement, { shadows: this.settings.shadows, camera: this.settings.camera });
+    this.buildSpidar();
     this.buildWorld();
     this.wireInput();
     this.refreshForm = buildSettingsForm(document.getElementById('settings-form') as HTMLFormElement, () => this.settings, (p) => this.applySettings(p));
+    this.spidar.start();
     requestAnimationFrame((t) => this.frame(t));
+  }
+
+  /** The SPIDAR-H host on Web Serial (or the emulated device), its buttons, and the switch between it and the mouse. */
+  private buildSpidar(): void {
+    this.spidar = new SpidarHost({
+      serial: browserSerial(),
+      module: () => fetchSpidarCore(),
+      clock: this.manualClock ? () => this.steppedMs : () => performance.now(),
+      settings: () => spidarSettingsOf(this.settings),
+      storage: localStorage,
+      guardHands: () => this.world.guardHands.avatar,
+      notify,
+      live: (live, why) => this.spidarLive(live, why),
+      changed: () => this.refreshSpidar(),
+    });
+    this.spidarApi = spidarApi(this.spidar, this.emulator);
+    // A demo without a device: the mouse moves the emulated grips, which move the avatar through the driver.
+    this.emulator?.followHands((side) => {
+      const p = this.mouse.handTarget(side)?.pos;
+      return p && this.spidar.worldToGrip(side, p);
+    });
+    const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
+    this.refreshSpidar = wireSpidarControls(
+      this.spidar,
+      { connect: byId('spidar-connect'), calibration: byId('spidar-calibration'), calibrate: byId('spidar-calibrate'), exportButton: byId('spidar-export'), importInput: byId('spidar-import') },
+      document,
+      notify,
+    );
+    this.refreshSpidar();
+  }
+
+  /** The avatar's hands follow the grips while the link is live, else the mouse (within a step of losing it). */
+  private spidarLive(live: boolean, why: string): void {
+    this.world.input = live ? this.spidar.source : this.mouse;
+    notify(live ? 'SPIDAR-H: the avatar’s hands follow the grips.' : `SPIDAR-H: ${why}; the mouse drives the avatar’s hands.`, live ? 'info' : 'error');
+    this.refreshSpidar();
   }
 
   private sceneOptions() {
@@ -72,7 +124,7 @@ class App {
     const geometry = this.mouseGeometry();
     if (this.mouse) this.mouse.setGeometry(geometry);
     else this.mouse = new MouseSource(geometry, this.settings.activeHand, this.settings.mouseDepthM);
-    this.world.input = this.mouse;
+    this.world.input = this.spidar.live ? this.spidar.source : this.mouse;
     this.view.setOptions({ shadows: this.settings.shadows, camera: this.settings.camera });
     this.view.build(this.world.sim, this.avatarEye(), this.world.bodyPos('vh', 'chest'));
     this.view.update(this.world.sim);
@@ -135,6 +187,7 @@ class App {
     this.mouse.activeHand = next.activeHand;
     this.mouse.depthM = next.mouseDepthM;
     saveSettings(localStorage, next);
+    if (Object.keys(patch).some((k) => SPIDAR_KEYS.has(k))) this.spidar.settingsChanged();
     this.refreshForm();
     this.updateHandButton();
   }
@@ -148,19 +201,42 @@ class App {
     throw e;
   }
 
-  /** Real-time stepping: never waits (a prediction's result is used when it arrives). */
+  /** After each step while a SPIDAR-H is attached: its contacts feed the FORCE stream. */
+  private spidarStep(): void {
+    const dtMs = this.world.timestep * 1000;
+    this.steppedMs += dtMs;
+    this.spidar.afterStep(dtMs, this.world.contacts);
+  }
+
+  /** Real-time stepping: never waits (a prediction's result is used when it arrives). One at a time with a SPIDAR-H. */
   private stepNow(n: number) {
     try {
-      return this.world.step(n);
+      if (!this.spidar.engaged) return this.world.step(n);
+      for (let i = 0; i < n; i++) {
+        this.world.step(1);
+        this.spidarStep();
+      }
     } catch (e) {
       return this.diverged(e);
     }
   }
 
-  /** rvh.step: under the manual clock a due prediction is awaited, so runs are deterministic. */
+  /**
+   * rvh.step: under the manual clock a due prediction is awaited, so runs are deterministic. With a SPIDAR-H
+   * attached (or emulated) it steps one at a time, and a manual-clock emulated device ticks in lockstep.
+   */
   async step(n: number) {
     try {
-      return await this.world.stepAwaitingMind(n);
+      if (!this.spidar.engaged && !this.emulator) return await this.world.stepAwaitingMind(n);
+      const log = new ContactLog();
+      for (let i = 0; i < n; i++) {
+        const t = this.world.time;
+        await this.world.stepAwaitingMind(1);
+        log.record(t, this.world.contacts);
+        this.spidarStep();
+        if (this.emulator?.clock === 'manual') await this.emulator.advance(this.world.timestep * 1000);
+      }
+      return log.touched();
     } catch (e) {
       return this.diverged(e);
     }
@@ -202,8 +278,8 @@ class App {
       droppedS: this.droppedS,
       clock: this.manualClock ? 'manual' : 'real time',
       simTimeS: this.world.time,
-      input: `${this.world.input.name} (${this.mouse.activeHand} hand, plane ${this.mouse.depthM.toFixed(2)} m)`,
-    }) + '\n' + formatMindHud(this.world.mind?.snapshot(), this.world.mind?.params.predictionEnabled ?? false);
+      input: this.world.input === this.mouse ? `${this.mouse.name} (${this.mouse.activeHand} hand, plane ${this.mouse.depthM.toFixed(2)} m)` : this.world.input.name,
+    }) + '\n' + formatMindHud(this.world.mind?.snapshot(), this.world.mind?.params.predictionEnabled ?? false) + '\n' + formatSpidarHud(this.spidar.status());
   }
 
   private ndc(ev: MouseEvent): [number, number] {
@@ -296,8 +372,10 @@ async function boot(): Promise<App> {
   );
   loadingProgress('Compiling the physics engine…');
   const mj = await loadMujocoFromBytes(bytes);
+  const emulator = url.device === 'emulated' ? await SpidarEmulator.create(await fetchSpidarCore(), { clock: url.manualClock ? 'manual' : 'realtime', seed: url.seed }) : undefined;
+  emulator?.installAsNavigatorSerial(navigator);
   loadingProgress('Building the two humans…');
-  const app = new App(mj, stored.settings, url);
+  const app = new App(mj, stored.settings, url, emulator);
   app.start();
   loadingProgress('Starting Sim β, the prediction worker…');
   await app.predictor.whenReady();
@@ -337,6 +415,7 @@ installAutomation(
     applySettings: (patch) => need().applySettings(patch),
     screenPoint: (p) => need().screenPoint(p),
     compareSimBeta: (steps) => need().compareSimBeta(steps),
+    spidar: () => need().spidarApi,
   },
   ready,
 );

@@ -3,6 +3,8 @@
 import type { Side } from '../body/roles';
 import { DEFAULT_MIND_PARAMS, validateMindParams, type MindParams } from '../mind/params';
 import { controlGains, DEFAULT_GAIN_SETTINGS, validateGainSettings, type ControlGains, type GainSettings } from '../control/gains';
+import type { SpidarHostSettings } from '../devices/spidar/host';
+import { parseUsbFilters } from '../devices/spidar/web-serial';
 
 export interface Settings extends MindParams, GainSettings {
   /** Body height, m (the model regenerates). */
@@ -27,6 +29,21 @@ export interface Settings extends MindParams, GainSettings {
   shadows: boolean;
   /** Draw the extrapolated hand path and the predicted contact point. */
   overlay: boolean;
+  /** SPIDAR-H serial baud rate (a UART needs ≥ 921600 for STATE at 500 Hz; USB CDC ignores it). */
+  spidarBaudRate: number;
+  /** USB filters for the Connect chooser and reconnection: "vendor:product" in hex, comma separated; empty = any port. */
+  spidarUsbFilters: string;
+  /** Largest haptic force sent to either hand, N (4 N as the original). */
+  spidarMaxForceN: number;
+  /** FORCE frames per second of simulated time. */
+  spidarForceRateHz: number;
+  /** Wire tension range the device keeps to (CONFIG t_min, t_max), N. */
+  spidarTMinN: number;
+  spidarTMaxN: number;
+  /** The device disarms itself without a FORCE for this long (CONFIG watchdog_ms). */
+  spidarWatchdogMs: number;
+  /** STATE frames per second asked of the device (CONFIG stream_hz). */
+  spidarStateHz: number;
 }
 
 export const DEFAULT_SETTINGS: Settings = {
@@ -44,12 +61,30 @@ export const DEFAULT_SETTINGS: Settings = {
   camera: 'user',
   shadows: true,
   overlay: true,
+  spidarBaudRate: 921600,
+  spidarUsbFilters: '',
+  spidarMaxForceN: 4,
+  spidarForceRateHz: 500,
+  spidarTMinN: 0.5,
+  spidarTMaxN: 20,
+  spidarWatchdogMs: 100,
+  spidarStateHz: 500,
 };
 
 type Rule = (v: unknown) => string | undefined;
 const num = (lo: number, hi: number, unit: string): Rule => (v) =>
   typeof v === 'number' && Number.isFinite(v) && v >= lo && v <= hi ? undefined : `must be a number from ${lo} to ${hi} ${unit}`;
 const oneOf = (...xs: unknown[]): Rule => (v) => (xs.includes(v) ? undefined : `must be one of ${xs.map(String).join(', ')}`);
+const int = (lo: number, hi: number, unit: string): Rule => (v) => (Number.isInteger(v) ? num(lo, hi, unit)(v) : `must be a whole number from ${lo} to ${hi} ${unit}`);
+const usbFilters: Rule = (v) => {
+  if (typeof v !== 'string') return 'must be text such as "0483:5740"';
+  try {
+    parseUsbFilters(v);
+    return undefined;
+  } catch (e) {
+    return (e as Error).message;
+  }
+};
 
 const mindRule = (key: keyof MindParams): Rule => (v) => (typeof v === typeof DEFAULT_MIND_PARAMS[key] ? undefined : `must be a ${typeof DEFAULT_MIND_PARAMS[key]}`);
 const MIND_RULES = Object.fromEntries(Object.keys(DEFAULT_MIND_PARAMS).map((k) => [k, mindRule(k as keyof MindParams)])) as Record<keyof MindParams, Rule>;
@@ -72,6 +107,14 @@ const RULES: Record<keyof Settings, Rule> = {
   camera: oneOf('user', 'side'),
   shadows: oneOf(true, false),
   overlay: oneOf(true, false),
+  spidarBaudRate: int(1200, 4_000_000, 'baud'),
+  spidarUsbFilters: usbFilters,
+  spidarMaxForceN: num(0, 20, 'N'),
+  spidarForceRateHz: int(250, 1000, 'Hz'),
+  spidarTMinN: num(0.1, 5, 'N'),
+  spidarTMaxN: num(1, 25, 'N'),
+  spidarWatchdogMs: int(10, 1000, 'ms'),
+  spidarStateHz: int(1, 1000, 'Hz'),
 };
 
 /** Settings that change the MuJoCo model, so the world is rebuilt when one changes. */
@@ -93,6 +136,30 @@ export function mindParamsOf(s: Settings): MindParams {
   return Object.fromEntries(Object.keys(DEFAULT_MIND_PARAMS).map((k) => [k, s[k as keyof MindParams]])) as unknown as MindParams;
 }
 
+/** Settings of the SPIDAR-H link (a change reaches the connected device). */
+export const SPIDAR_KEYS: ReadonlySet<string> = new Set(Object.keys(DEFAULT_SETTINGS).filter((k) => k.startsWith('spidar')));
+
+export function spidarSettingsOf(s: Settings): SpidarHostSettings {
+  return {
+    baudRate: s.spidarBaudRate,
+    usbFilters: s.spidarUsbFilters,
+    maxForceN: s.spidarMaxForceN,
+    forceRateHz: s.spidarForceRateHz,
+    tMinN: s.spidarTMinN,
+    tMaxN: s.spidarTMaxN,
+    watchdogMs: s.spidarWatchdogMs,
+    stateHz: s.spidarStateHz,
+  };
+}
+
+/** Relations between the SPIDAR-H settings: a tension range, and a watchdog that outlasts a few FORCE periods. */
+function validateSpidarSettings(s: Settings): string[] {
+  const errors: string[] = [];
+  if (s.spidarTMinN >= s.spidarTMaxN) errors.push(`spidarTMinN (${s.spidarTMinN} N) must be below spidarTMaxN (${s.spidarTMaxN} N)`);
+  if (s.spidarWatchdogMs < 4 * (1000 / s.spidarForceRateHz)) errors.push(`spidarWatchdogMs must be at least 4 FORCE periods (${(4000 / s.spidarForceRateHz).toFixed(0)} ms)`);
+  return errors;
+}
+
 export class SettingsError extends Error {}
 
 /** Apply a patch to settings: every key is checked first; on any error nothing changes. */
@@ -109,7 +176,7 @@ export function patchSettings(current: Settings, patch: Record<string, unknown>)
   if (errors.length) throw new SettingsError(errors.join('; '));
   const next = { ...current, ...(patch as Partial<Settings>) };
   // The paper's constraints tie some parameters together (e.g. guard 0 < u < s < 1): check the result.
-  const joint = [...validateMindParams(next), ...validateGainSettings(gainSettingsOf(next))];
+  const joint = [...validateMindParams(next), ...validateGainSettings(gainSettingsOf(next)), ...validateSpidarSettings(next)];
   if (joint.length) throw new SettingsError(joint.join('; '));
   return next;
 }

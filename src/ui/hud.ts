@@ -1,4 +1,6 @@
-// The HUD: fps, Sim α step time (mean, p99), real-time factor, dropped time; the mind's states and Sim β.
+// The HUD: fps, Sim α step time (mean, p99), real-time factor, dropped time; the mind's states and Sim β;
+// the SPIDAR-H link.
+import type { HostStatus } from '../devices/spidar/host';
 import type { MindSnapshot } from '../mind/mind';
 export interface HudFigures {
   fps: number;
@@ -29,6 +31,22 @@ export function formatMindHud(m: MindSnapshot | undefined, enabled: boolean): st
     `Sim β ${m.predicting ? `predicting… (${m.contactsSoFar} contacts so far)` : 'idle'}   look-ahead ${(m.lastLookAheadS * 1000).toFixed(0)} ms   speed ${m.betaSpeed.toFixed(0)}× real time`,
     d ? `decision ${d.glyph} (VH ${d.vh}, user ${d.avatar}) at t=${d.predictedTimeS.toFixed(3)} s` : 'decision —',
   ].join('\n');
+}
+
+/** The SPIDAR-H lines: link state, STATE rate, PING/PONG round trip, FORCE rate, frame errors, clamping. */
+export function formatSpidarHud(s: HostStatus): string {
+  if (!s.available) return 'SPIDAR-H: no Web Serial in this browser';
+  if (s.link === 'disconnected') return 'SPIDAR-H not connected';
+  const rtt = s.rttMs === undefined ? '—' : `${s.rttMs.toFixed(1)} ms`;
+  const first = `SPIDAR-H ${s.link}${s.live ? '' : ' (mouse in charge)'}   STATE ${(s.stateRateHz ?? 0).toFixed(0)} Hz   RTT ${rtt}   FORCE ${(s.forceRateHz ?? 0).toFixed(0)} Hz`;
+  const clamped = (['right', 'left'] as const)
+    .map((side) => {
+      const h = s.hands?.[side];
+      const why = [h?.clampedHost ? 'max force' : '', h?.clampedDevice ? 'device' : ''].filter(Boolean).join('+');
+      return `${side} ${why || 'no'}${h && h.status !== 'ok' ? ` (grip ${h.status})` : ''}`;
+    })
+    .join(', ');
+  return `${first}\n  frame errors ${s.frameErrors ?? 0} (device rx ${s.deviceRxErrors ?? 0})   watchdog trips ${s.watchdogTrips ?? 0}   clamped: ${clamped}`;
 }
 
 /** Frames (or sim seconds) per wall second over a sliding window. */

@@ -4,7 +4,7 @@ import { type Settings } from '../app/settings';
 interface Field {
   key: keyof Settings;
   label: string;
-  kind: 'number' | 'bool' | 'choice';
+  kind: 'number' | 'bool' | 'choice' | 'text';
   step?: number;
   choices?: string[];
   /** Empty input means null (e.g. distance = automatic). */
@@ -54,6 +54,14 @@ const FIELDS: Field[] = [
   { key: 'pelvisKd', label: 'Pelvis kd (N·s/m)', kind: 'number', step: 10 },
   { key: 'pelvisKr', label: 'Pelvis kr (N·m/rad)', kind: 'number', step: 10 },
   { key: 'pelvisKw', label: 'Pelvis kw (N·m·s/rad)', kind: 'number', step: 5 },
+  { key: 'spidarBaudRate', label: 'SPIDAR-H baud rate', kind: 'number', step: 1 },
+  { key: 'spidarUsbFilters', label: 'SPIDAR-H USB filters (vendor:product hex, empty = any)', kind: 'text' },
+  { key: 'spidarMaxForceN', label: 'SPIDAR-H max force (N)', kind: 'number', step: 0.5 },
+  { key: 'spidarForceRateHz', label: 'SPIDAR-H FORCE rate (Hz)', kind: 'number', step: 50 },
+  { key: 'spidarTMinN', label: 'SPIDAR-H t_min (N)', kind: 'number', step: 0.1 },
+  { key: 'spidarTMaxN', label: 'SPIDAR-H t_max (N)', kind: 'number', step: 1 },
+  { key: 'spidarWatchdogMs', label: 'SPIDAR-H watchdog (ms)', kind: 'number', step: 10 },
+  { key: 'spidarStateHz', label: 'SPIDAR-H STATE rate (Hz)', kind: 'number', step: 50 },
 ];
 
 export function buildSettingsForm(form: HTMLFormElement, get: () => Settings, apply: (patch: Partial<Settings>) => void): () => void {
@@ -70,7 +78,7 @@ export function buildSettingsForm(form: HTMLFormElement, get: () => Settings, ap
       for (const c of f.choices ?? []) input.add(new Option(c, c));
     } else {
       input = document.createElement('input');
-      input.type = f.kind === 'bool' ? 'checkbox' : 'number';
+      input.type = f.kind === 'bool' ? 'checkbox' : f.kind === 'text' ? 'text' : 'number';
       if (f.step) input.step = String(f.step);
     }
     input.name = f.key;

@@ -49,6 +49,22 @@ export interface DriverEvents {
   changed(): void;
 }
 
+export interface HandStatus {
+  /** Position status of the last STATE (§4.3). */
+  status: string;
+  /** Last readable grip centre, device frame, m. */
+  posDevice?: Vec3;
+  /** Latency probes: performance.now() when that STATE arrived and when Sim α first used it. */
+  receivedWallMs?: number;
+  firstUseWallMs?: number;
+  /** The haptic force asked for, world frame (FORCE carries it in the device frame), N. */
+  forceWorldN: Vec3;
+  /** Limited to the max-force setting on the page. */
+  clampedHost: boolean;
+  /** The device reports it cannot render the force as asked (STATE CLAMPED flag). */
+  clampedDevice: boolean;
+}
+
 export interface DriverStatus {
   link: LinkState;
   live: boolean;
@@ -71,7 +87,7 @@ export interface DriverStatus {
   serialReadErrors: number;
   forcesDropped: number;
   forcesRefused: number;
-  hands: Record<Side, { status: string; posDevice?: Vec3; receivedWallMs?: number; firstUseWallMs?: number; forceN: Vec3; clampedHost: boolean; clampedDevice: boolean }>;
+  hands: Record<Side, HandStatus>;
   tensionsN?: number[];
   calibratedAt: string | null;
   /** performance.now() of the first Sim α step with a haptic force after one without (latency probe). */
@@ -197,12 +213,18 @@ export class SpidarDriver {
   }
 
   /** The world hand target of a side from the latest readable grip position; undefined before the first. */
-  handTarget(side: Side, guardWorld: Vec3): HandTarget | undefined {
+  target(side: Side, guardWorld: Vec3): HandTarget | undefined {
     const cal = this.calibration;
     const h = this.hands[HAND_INDEX[side]];
     if (!cal || !h.posDevice) return undefined;
-    h.firstUseWallMs ??= performance.now();
     return { pos: gripToWorld(cal, HAND_INDEX[side], h.posDevice, guardWorld), vel: velocityToWorld(cal, h.velDevice) };
+  }
+
+  /** The target Sim α uses; notes when a sample is first used (the grip-to-hand latency probe). */
+  handTarget(side: Side, guardWorld: Vec3): HandTarget | undefined {
+    const t = this.target(side, guardWorld);
+    if (t) this.hands[HAND_INDEX[side]].firstUseWallMs ??= performance.now();
+    return t;
   }
 
   /** After every Sim α step: retries and probes, the fallback check, and FORCE when one is due. */
@@ -276,7 +298,7 @@ export class SpidarDriver {
       SIDE_OF_HAND.map((side, i) => {
         const h = this.hands[i];
         const clampedDevice = st ? (st.flags & (i === 0 ? FLAG.CLAMPED_H0 : FLAG.CLAMPED_H1)) !== 0 : false;
-        return [side, { status: h.status, posDevice: h.posDevice, receivedWallMs: h.receivedWallMs, firstUseWallMs: h.firstUseWallMs, forceN: this.haptic[side].forceN, clampedHost: this.haptic[side].clamped, clampedDevice }];
+        return [side, { status: h.status, posDevice: h.posDevice, receivedWallMs: h.receivedWallMs, firstUseWallMs: h.firstUseWallMs, forceWorldN: this.haptic[side].forceN, clampedHost: this.haptic[side].clamped, clampedDevice }];
       }),
     ) as DriverStatus['hands'];
     return {

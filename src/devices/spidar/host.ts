@@ -33,7 +33,12 @@ export interface SpidarHostOptions {
   changed(): void;
 }
 
-export type HostStatus = { available: boolean; link: DriverStatus['link'] | 'disconnected' } & Partial<Omit<DriverStatus, 'link'>>;
+export type HostStatus = {
+  available: boolean;
+  link: DriverStatus['link'] | 'disconnected';
+  /** The avatar's hand targets from the grips, world, m. */
+  targets?: Partial<Record<Side, Vec3>>;
+} & Partial<Omit<DriverStatus, 'link'>>;
 
 export class SpidarHost {
   readonly source: SpidarSource;
@@ -58,10 +63,16 @@ export class SpidarHost {
     return l !== undefined && l !== 'lost' && l !== 'closed' && l !== 'failed';
   }
 
+  /** The avatar's hands follow the grips now. */
+  get live(): boolean {
+    return this.driver?.live ?? false;
+  }
+
   /** Reconnect to a port granted before, now and whenever one is plugged in. */
   start(): void {
     const serial = this.o.serial;
     if (!serial) return;
+    void this.loadCore().catch(() => undefined);
     serial.addEventListener('connect', () => void this.autoConnect());
     serial.addEventListener('disconnect', () => {
       if (this.driver && this.driver.port.connected === false) this.driver.portDisconnected();
@@ -103,11 +114,16 @@ export class SpidarHost {
     await this.connect(port);
   }
 
-  private async connect(port: SerialPortLike): Promise<void> {
+  /** The driver's codec instance; fetched once (at start, so a click connects without waiting for it). */
+  private loadCore(): Promise<SpidarCore> {
     this.core ??= this.o.module().then((m) => SpidarCore.instantiate(m));
+    return this.core;
+  }
+
+  private async connect(port: SerialPortLike): Promise<void> {
     let core: SpidarCore;
     try {
-      core = await this.core;
+      core = await this.loadCore();
     } catch (e) {
       this.core = undefined;
       return this.o.notify(`The SPIDAR-H driver could not load its WebAssembly core: ${(e as Error).message}`, 'error');
@@ -185,6 +201,10 @@ export class SpidarHost {
   }
 
   status(): HostStatus {
-    return { available: this.available, ...(this.driver?.status() ?? { link: 'disconnected' as const }) };
+    const d = this.driver;
+    if (!d) return { available: this.available, link: 'disconnected' };
+    const guard = this.o.guardHands();
+    const targets = { right: d.target('right', guard.right)?.pos, left: d.target('left', guard.left)?.pos };
+    return { available: this.available, ...d.status(), targets };
   }
 }

@@ -101,6 +101,11 @@ export class SpidarEmulator {
     return this.device.nowUs / 1000;
   }
 
+  /** For demos: the grips follow where these say (device frame) until a script moves them. */
+  followHands(target: (side: Side) => Vec3 | undefined): void {
+    this.device.follow = (hand) => target(hand === HAND_INDEX.right ? 'right' : 'left');
+  }
+
   moveGrip(side: Side, p: Vec3): void {
     this.device.moveGrip(HAND_INDEX[side], p);
   }

@@ -1,0 +1,50 @@
+// The page's SPIDAR-H controls: the Connect/Disconnect button (its click is the user gesture Web Serial's
+// chooser needs), the guided Calibrate step, calibration export (a JSON download) and import (a file),
+// and DISARM whenever the page is hidden or left.
+import type { SpidarHost } from './host';
+
+export interface SpidarControls {
+  connect: HTMLButtonElement;
+  calibration: HTMLElement;
+  calibrate: HTMLButtonElement;
+  exportButton: HTMLButtonElement;
+  importInput: HTMLInputElement;
+}
+
+/** Wire the controls; returns the function that brings the buttons up to date with the link. */
+export function wireSpidarControls(host: SpidarHost, ui: SpidarControls, doc: Document, notify: (text: string, level: 'info' | 'error') => void): () => void {
+  ui.connect.addEventListener('click', () => void (host.engaged ? host.disconnect() : host.requestConnect()));
+  ui.calibrate.addEventListener('click', () => void host.calibrate().catch(() => undefined));
+  ui.exportButton.addEventListener('click', () => {
+    const json = host.exportCalibration();
+    const cal = host.calibration();
+    if (!json || !cal) return;
+    const a = doc.createElement('a');
+    a.href = URL.createObjectURL(new Blob([json], { type: 'application/json' }));
+    a.download = `spidar-calibration-${cal.deviceId.toString(16)}.json`;
+    a.click();
+    // The download has taken its copy once the click is handled.
+    setTimeout(() => URL.revokeObjectURL(a.href), 0);
+  });
+  ui.importInput.addEventListener('change', async () => {
+    const file = ui.importInput.files?.[0];
+    ui.importInput.value = '';
+    if (!file) return;
+    try {
+      host.importCalibration(await file.text());
+      notify(`SPIDAR-H calibration imported from ${file.name}.`, 'info');
+    } catch (e) {
+      notify(`The calibration in ${file.name} was not used: ${(e as Error).message}`, 'error');
+    }
+  });
+  const visible = () => host.setVisible(doc.visibilityState !== 'hidden');
+  doc.addEventListener('visibilitychange', visible);
+  doc.defaultView?.addEventListener('pagehide', () => host.setVisible(false));
+  doc.defaultView?.addEventListener('pageshow', visible);
+  return () => {
+    const s = host.status();
+    ui.connect.textContent = host.engaged ? 'Disconnect SPIDAR-H' : 'Connect SPIDAR-H';
+    ui.connect.disabled = !s.available;
+    ui.calibration.hidden = !s.live;
+  };
+}
