@@ -146,3 +146,26 @@ test('a physics engine that fails to load shows an error on the page', async ({ 
   await expect(page.locator('#error')).toContainText('could not start');
   await expect(page.locator('#error')).toContainText('404');
 });
+
+test('the projector view is life-size: the calibrated screen’s corners fall on the canvas corners', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=7&predict=off');
+  const r = await page.evaluate(() => {
+    window.rvh.settings = { camera: 'projector', screenWidthM: 1.6, screenHeightM: 1.2, screenBottomM: 0.6, screenDistanceM: 1.1 } as never;
+    const head = window.rvh.state().avatar.head.pos;
+    // The eye: 6 cm in front of and 3 cm above the avatar's head centre (docs/automation.md); it faces −x.
+    const x = head[0] - 0.06 - 1.1;
+    return {
+      topLeft: window.rvh.screenPoint([x, -0.8, 1.8]),
+      bottomRight: window.rvh.screenPoint([x, 0.8, 0.6]),
+      farther: window.rvh.screenPoint([x - 2, -0.8 * ((2 + 1.1) / 1.1), 1.8]),
+      w: window.innerWidth,
+      h: window.innerHeight,
+    };
+  });
+  expect(r.topLeft.x).toBeCloseTo(0, 0);
+  expect(r.topLeft.y).toBeCloseTo(0, 0);
+  expect(r.bottomRight.x).toBeCloseTo(r.w, 0);
+  expect(r.bottomRight.y).toBeCloseTo(r.h, 0);
+  // Farther away along the same line of sight: the same pixel column.
+  expect(r.farther.x).toBeCloseTo(0, 0);
+});

@@ -12,7 +12,7 @@ import { Mind } from '../mind/mind';
 import { seededRandom } from '../mind/random';
 import { WorkerPredictor } from '../mind/worker-predictor';
 import { toThree } from '../render/frames';
-import { View } from '../render/view';
+import { View, type ViewOptions } from '../render/view';
 import { formatHud, formatMindHud, formatSpidarHud, RateMeter } from '../ui/hud';
 import { loadingDone, loadingProgress, notify, showFatal } from '../ui/messages';
 import { buildSettingsForm } from '../ui/settings-form';
@@ -33,6 +33,11 @@ import { parseUrlOptions, type UrlOptions } from './url-options';
 const PUNCH_FOLLOW_THROUGH_M = 0.05;
 /** The user camera sits this far behind the avatar's head (along +x, away from the VH), m. */
 const USER_VIEW_BEHIND_HEAD_M = 0.3;
+/** The avatar's eyes relative to its head's centre (it faces −x), m. */
+const EYE_AHEAD_OF_HEAD_M = 0.06;
+const EYE_ABOVE_HEAD_M = 0.03;
+/** The V key's cycle of cameras. */
+const NEXT_CAMERA: Record<Settings['camera'], Settings['camera']> = { user: 'side', side: 'projector', projector: 'user' };
 
 class App {
   world!: SimAlpha;
@@ -66,7 +71,7 @@ class App {
   }
 
   start(): void {
-    this.view = new View(document.getElementById('view') as HTMLCanvasElement, { shadows: this.settings.shadows, camera: this.settings.camera });
+    this.view = new View(document.getElementById('view') as HTMLCanvasElement, this.viewOptions());
     this.buildSpidar();
     this.buildWorld();
     this.wireInput();
@@ -111,6 +116,11 @@ class App {
     this.refreshSpidar();
   }
 
+  private viewOptions(): ViewOptions {
+    const s = this.settings;
+    return { shadows: s.shadows, camera: s.camera, screen: { widthM: s.screenWidthM, heightM: s.screenHeightM, bottomM: s.screenBottomM, distanceM: s.screenDistanceM } };
+  }
+
   private sceneOptions() {
     const s = this.settings;
     return { heightM: s.heightM, weightKg: s.weightKg, distanceM: s.distanceM ?? undefined, upperBody: s.upperBody, timestepS: s.timestepMs / 1000 };
@@ -125,7 +135,7 @@ class App {
     if (this.mouse) this.mouse.setGeometry(geometry);
     else this.mouse = new MouseSource(geometry, this.settings.activeHand, this.settings.mouseDepthM);
     this.world.input = this.spidar.live ? this.spidar.source : this.mouse;
-    this.view.setOptions({ shadows: this.settings.shadows, camera: this.settings.camera });
+    this.view.setOptions(this.viewOptions());
     this.view.build(this.world.sim, this.avatarEye(), this.world.bodyPos('vh', 'chest'));
     this.view.update(this.world.sim);
     this.accumulatorS = 0;
@@ -150,10 +160,15 @@ class App {
     this.world.mind = new Mind(params, this.predictor, seededRandom(this.url.seed), this.manualClock);
   }
 
-  /** The user's viewpoint: the avatar's eye height, a little behind its head so its own arms are in view. */
+  /**
+   * The user's viewpoint at the avatar's eyes: for the projector exactly there (life-size needs the true
+   * eye), for the user view a little behind the head so the avatar's own arms are in view.
+   */
   private avatarEye(): [number, number, number] {
     const head = this.world.bodyPos('avatar', 'head');
-    return [head[0] + USER_VIEW_BEHIND_HEAD_M, head[1], head[2] + 0.03];
+    const eye: [number, number, number] = [head[0] - EYE_AHEAD_OF_HEAD_M, head[1], head[2] + EYE_ABOVE_HEAD_M];
+    if (this.settings.camera !== 'projector') eye[0] += EYE_AHEAD_OF_HEAD_M + USER_VIEW_BEHIND_HEAD_M;
+    return eye;
   }
 
   private mouseGeometry(): MouseGeometry {
@@ -175,7 +190,7 @@ class App {
     try {
       if (rebuild) this.buildWorld();
       else {
-        this.view.setOptions({ shadows: next.shadows, camera: next.camera });
+        this.view.setOptions(this.viewOptions());
         if (Object.keys(patch).some((k) => MIND_KEYS.has(k))) this.buildMind();
       }
       if (patch.camera !== undefined && patch.camera !== previous.camera) this.view.build(this.world.sim, this.avatarEye(), this.world.bodyPos('vh', 'chest'));
@@ -324,7 +339,7 @@ class App {
       const key = ev.key.toLowerCase();
       if (key === 'h') switchHand();
       else if (key === 'r') this.world.reset();
-      else if (key === 'v') this.applySettings({ camera: this.settings.camera === 'user' ? 'side' : 'user' });
+      else if (key === 'v') this.applySettings({ camera: NEXT_CAMERA[this.settings.camera] });
     });
     this.updateHandButton();
   }

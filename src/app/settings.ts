@@ -25,7 +25,12 @@ export interface Settings extends MindParams, GainSettings {
   activeHand: Side;
   /** Sim α may fall behind real time by at most this much per frame before time is dropped, ms. */
   maxLagPerFrameMs: number;
-  camera: 'user' | 'side';
+  camera: 'user' | 'side' | 'projector';
+  /** The projection screen for the life-size view, m: image width and height, bottom edge above the floor, distance from the eye. */
+  screenWidthM: number;
+  screenHeightM: number;
+  screenBottomM: number;
+  screenDistanceM: number;
   shadows: boolean;
   /** Draw the extrapolated hand path and the predicted contact point. */
   overlay: boolean;
@@ -59,6 +64,10 @@ export const DEFAULT_SETTINGS: Settings = {
   activeHand: 'right',
   maxLagPerFrameMs: 50,
   camera: 'user',
+  screenWidthM: 1.6,
+  screenHeightM: 1.2,
+  screenBottomM: 0.5,
+  screenDistanceM: 1.2,
   shadows: true,
   overlay: true,
   spidarBaudRate: 921600,
@@ -104,7 +113,11 @@ const RULES: Record<keyof Settings, Rule> = {
   mouseDepthM: num(0.1, 0.8, 'm'),
   activeHand: oneOf('left', 'right'),
   maxLagPerFrameMs: num(5, 1000, 'ms'),
-  camera: oneOf('user', 'side'),
+  camera: oneOf('user', 'side', 'projector'),
+  screenWidthM: num(0.2, 10, 'm'),
+  screenHeightM: num(0.2, 10, 'm'),
+  screenBottomM: num(0, 3, 'm'),
+  screenDistanceM: num(0.2, 10, 'm'),
   shadows: oneOf(true, false),
   overlay: oneOf(true, false),
   spidarBaudRate: int(1200, 4_000_000, 'baud'),

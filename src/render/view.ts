@@ -3,10 +3,13 @@ import * as THREE from 'three';
 import type { HumanId, Role } from '../body/roles';
 import type { Sim } from '../physics/sim';
 import { fromThree, mujocoFrameGroup, toThree } from './frames';
+import { offAxisFrustum, type ProjectionScreen } from './projection';
 
 export interface ViewOptions {
   shadows: boolean;
-  camera: 'user' | 'side';
+  /** user: the avatar's view; side: an onlooker's; projector: life-size through the calibrated screen. */
+  camera: 'user' | 'side' | 'projector';
+  screen: ProjectionScreen;
 }
 
 export interface PickedPoint {
@@ -52,6 +55,7 @@ export class View {
 
   setOptions(opts: ViewOptions): void {
     this.opts = opts;
+    this.applyProjection();
     this.renderer.shadowMap.enabled = opts.shadows;
     this.sun.castShadow = opts.shadows;
     this.scene.traverse((o) => {
@@ -75,7 +79,7 @@ export class View {
         mesh = new THREE.Mesh(new THREE.PlaneGeometry(2 * g.size[0], 2 * g.size[1]), new THREE.MeshStandardMaterial({ color: colour, roughness: 0.95 }));
         mesh.receiveShadow = true;
       } else {
-        const ownView = g.body?.human === 'avatar' && this.opts.camera === 'user';
+        const ownView = g.body?.human === 'avatar' && this.opts.camera !== 'side';
         const material = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.6, transparent: ownView, opacity: ownView ? 0.55 : 1 });
         mesh = new THREE.Mesh(sphere, material);
         mesh.castShadow = true;
@@ -91,8 +95,16 @@ export class View {
     this.placeCamera(avatarEyeM, vhChestM);
   }
 
+  private eye: [number, number, number] = [0, 0, 0];
+
   private placeCamera(avatarEye: [number, number, number], vhChest: [number, number, number]): void {
-    if (this.opts.camera === 'user') {
+    this.eye = avatarEye;
+    if (this.opts.camera === 'projector') {
+      // Straight at the screen plane (the avatar faces −x); the frustum does the off-axis part.
+      this.camera.position.copy(toThree(avatarEye));
+      this.camera.lookAt(toThree([avatarEye[0] - 1, avatarEye[1], avatarEye[2]]));
+      this.applyProjection();
+    } else if (this.opts.camera === 'user') {
       this.camera.position.copy(toThree(avatarEye));
       this.camera.lookAt(toThree([vhChest[0], vhChest[1], (vhChest[2] + avatarEye[2]) / 2]));
     } else {
@@ -100,6 +112,8 @@ export class View {
       this.camera.position.copy(mid.clone().add(new THREE.Vector3(0, 0.4, 2.6)));
       this.camera.lookAt(mid);
     }
+    // Picking and rvh.screenPoint use the camera's matrices before the next frame draws.
+    this.camera.updateMatrixWorld();
   }
 
   /** The prediction overlay: the extrapolated user-hand path and the predicted contact point (MuJoCo world). */
@@ -137,7 +151,16 @@ export class View {
       this.renderer.setSize(w, h, false);
       this.camera.aspect = w / Math.max(h, 1);
       this.camera.updateProjectionMatrix();
+      this.applyProjection();
     }
+  }
+
+  /** The life-size frustum (the eye's right is the world's +y for the avatar, which faces −x). */
+  private applyProjection(): void {
+    if (this.opts.camera !== 'projector') return;
+    const f = offAxisFrustum(this.opts.screen, this.eye[1], this.eye[2], this.camera.near);
+    this.camera.projectionMatrix.makePerspective(f.left, f.right, f.top, f.bottom, f.near, this.camera.far);
+    this.camera.projectionMatrixInverse.copy(this.camera.projectionMatrix).invert();
   }
 
   render(): void {
