@@ -26,6 +26,8 @@ export const STATE_STALE_MS = 50;
 export const CALIBRATION_TIMEOUT_MS = 2000;
 /** Web Serial read buffer, bytes: Chrome's default. */
 export const SERIAL_BUFFER_BYTES = 255;
+/** Grip positions closer than this are the same reading (an encoder count is 31 µm), m. */
+const SAME_POSITION_M = 1e-6;
 /** Consecutive STATE more than this far apart give no velocity (the device paused or frames were lost), µs. */
 const VELOCITY_MAX_GAP_US = 50_000;
 
@@ -37,7 +39,7 @@ interface HandSample {
   posDevice?: Vec3;
   velDevice: Vec3;
   timeUs?: number;
-  /** performance.now() when the STATE arrived, and when Sim α first used it (latency probes). */
+  /** performance.now() when a STATE first brought this position, and when Sim α first used it (latency probes). */
   receivedWallMs?: number;
   firstUseWallMs?: number;
 }
@@ -54,7 +56,7 @@ export interface HandStatus {
   status: string;
   /** Last readable grip centre, device frame, m. */
   posDevice?: Vec3;
-  /** Latency probes: performance.now() when that STATE arrived and when Sim α first used it. */
+  /** Latency probes: performance.now() when a STATE first brought this position, and when Sim α first used it. */
   receivedWallMs?: number;
   firstUseWallMs?: number;
   /** The haptic force asked for, world frame (FORCE carries it in the device frame), N. */
@@ -202,10 +204,13 @@ export class SpidarDriver {
       if (r.status !== 0) continue;
       const dtUs = h.timeUs === undefined ? 0 : (s.time_us - h.timeUs) >>> 0;
       h.velDevice = h.posDevice && dtUs > 0 && dtUs <= VELOCITY_MAX_GAP_US ? scale(sub(r.pos, h.posDevice), 1e6 / dtUs) : ZERO;
+      // The latency probes time a change of position: repeats of the same position keep their stamps.
+      if (!h.posDevice || norm(sub(r.pos, h.posDevice)) > SAME_POSITION_M) {
+        h.receivedWallMs = wall;
+        h.firstUseWallMs = undefined;
+      }
       h.posDevice = r.pos;
       h.timeUs = s.time_us;
-      h.receivedWallMs = wall;
-      h.firstUseWallMs = undefined;
       this.collecting?.samples[hand].push(r.pos);
     }
     this.collectCalibration(now);
