@@ -16,6 +16,7 @@ import { LocalPredictor } from '../src/mind/predictor';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
 import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
 import type { Mujoco } from '../src/physics/load-mujoco';
+import { runSpidarBench } from './spidar-bench';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const STEPS = Number(process.env.RVH_BENCH_STEPS ?? 5000);
@@ -62,6 +63,12 @@ function stepTable(rows: StepFigures[]): string {
   return table(['case', 'runtime', 'steps', 'mean µs', 'median µs', 'p99 µs'], rows.map((r) => [r.case, r.runtime, String(r.steps), r.meanUs.toFixed(1), r.medianUs.toFixed(1), r.p99Us.toFixed(1)]));
 }
 
+/** The native C core and its bench executable (build/native/spidar_bench), for the native SPIDAR-H figures. */
+function buildNativeCore(): void {
+  execFileSync('cmake', ['-S', join(ROOT, 'wasm'), '-B', join(ROOT, 'build/native'), '-DCMAKE_BUILD_TYPE=Release'], { stdio: 'ignore' });
+  execFileSync('cmake', ['--build', join(ROOT, 'build/native'), '-j2', '--target', 'spidar_bench'], { stdio: 'ignore' });
+}
+
 function table(head: string[], body: string[][]): string {
   const widths = head.map((h, i) => Math.max(h.length, ...body.map((b) => b[i].length)));
   const line = (cells: string[]) => cells.map((c, i) => c.padEnd(widths[i])).join('  ');
@@ -94,6 +101,9 @@ async function main(): Promise<void> {
   const mind = await mindFigures(mj, browser);
   writeFileSync(join(dir, 'mind.json'), JSON.stringify({ date: new Date().toISOString(), ...mind }, null, 2));
   console.log(`\nwrote bench/results/mind.json`);
+  console.log('\n== SPIDAR-H ==\n');
+  buildNativeCore();
+  await runSpidarBench();
 }
 
 /** The predictive action model: Sim β, extrapolation, whole-system step, latency, landing share. */
