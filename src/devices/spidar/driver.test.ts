@@ -183,13 +183,20 @@ describe('safety and recovery', () => {
     expect(live.at(-1)?.live).toBe(true);
   });
 
-  it('falls back when STATE stops arriving although the port stays open', async () => {
-    const { host, run, live, setNow, now } = await rig();
+  it('falls back when STATE stops arriving although the port stays open, and after a second starts a new session', async () => {
+    const { emu, host, run, live, messages, setNow, now } = await rig();
     await host.requestConnect();
     await run(10);
     setNow(now() + 60);
     host.afterStep(1, []);
     expect(live.at(-1)).toMatchObject({ live: false, why: 'no STATE from the SPIDAR-H' });
+    const hellos = names(emu).filter((n) => n === 'HELLO').length;
+    setNow(now() + 1000);
+    host.afterStep(1, []);
+    expect(messages.at(-1)).toMatch(/No STATE from the SPIDAR-H for 1000 ms; opening a new session/);
+    await run(10);
+    expect(names(emu).filter((n) => n === 'HELLO').length).toBe(hellos + 1);
+    expect(host.status()).toMatchObject({ link: 'armed', live: true });
   });
 
   it('page hidden: DISARM at once and no FORCE after it; visible: armed again', async () => {
@@ -207,6 +214,16 @@ describe('safety and recovery', () => {
     host.setVisible(true);
     await run(5);
     expect(emu.flags()?.armed).toBe(true);
+  });
+
+  it('a connection made while the page is hidden stays disarmed', async () => {
+    const { emu, host, run } = await rig();
+    host.setVisible(false);
+    await host.requestConnect();
+    await run(10);
+    expect(host.status().link).toBe('disarmed');
+    expect(control(emu).map((f) => f.name)).toEqual(['HELLO', 'CONFIG']);
+    expect(emu.flags()?.armed).toBe(false);
   });
 
   it('re-arms after a watchdog trip (the page stalled) and says so', async () => {

@@ -47,6 +47,8 @@ export class SpidarHost {
   private readonly store: CalibrationStore;
   /** The user pressed Disconnect: no automatic reconnection until they press Connect again. */
   private userDisconnected = false;
+  /** The page is visible (forces may be on); a driver made while it is hidden starts disarmed. */
+  private visible = true;
 
   constructor(private readonly o: SpidarHostOptions) {
     this.store = new CalibrationStore(o.storage);
@@ -136,6 +138,7 @@ export class SpidarHost {
       changed: () => this.o.changed(),
     });
     this.driver = driver;
+    driver.setVisible(this.visible);
     try {
       await driver.connect();
     } catch (e) {
@@ -155,6 +158,7 @@ export class SpidarHost {
   }
 
   setVisible(visible: boolean): void {
+    this.visible = visible;
     this.driver?.setVisible(visible);
   }
 

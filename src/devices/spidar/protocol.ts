@@ -14,8 +14,6 @@ export const WIRES = HANDS * WIRES_PER_HAND;
 export const HAND_INDEX = { right: 0, left: 1 } as const;
 
 export const MAX_PAYLOAD_BYTES = 240;
-/** One frame on the wire, COBS body and delimiter included, at most. */
-export const MAX_WIRE_FRAME_BYTES = 246;
 
 export const MSG = {
   HELLO: 0x01,

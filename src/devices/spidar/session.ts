@@ -1,7 +1,8 @@
 // The host side of a protocol v1 session (docs/spidar-protocol.md §2–3), independent of the transport and
 // of the clock: HELLO → INFO (version check) → CONFIG → ARM, the FORCE stream (only while armed, only
 // safe values), PING/PONG round trips, replies matched by seq, retries, re-ARM after a watchdog trip,
-// and DISARM whenever the page asks. Bytes in through receive(), out through the write callback.
+// a new session when STATE stops (the device restarted), and DISARM whenever the page asks. Bytes come in
+// through receive() and go out through the transmit callback.
 import { norm, type Vec3 } from '../../control/vec';
 import { decodeFrame, encodeMessage, type MessageFields } from './codec';
 import type { CodecCounters, SpidarCore } from './core';
@@ -44,6 +45,8 @@ export const REPLY_ATTEMPTS = 4;
 export const PING_INTERVAL_MS = 200;
 /** After a watchdog trip the session re-arms, but not more often than this, ms. */
 export const REARM_INTERVAL_MS = 500;
+/** An open session without STATE for this long (or 4 STATE periods) starts again from HELLO (the device restarted or hung), ms. */
+export const SILENT_RESTART_MS = 1000;
 
 /** Device → host message types start here (§2). */
 const DEVICE_TO_HOST_TYPES = 0x80;
@@ -168,6 +171,7 @@ export class SpidarSession {
     const range = this.configProblem(info);
     if (range) return this.fail(range);
     this.info = info;
+    this.lastStateMs = this.clock();
     this.events.info(info);
     this.request('CONFIG', this.configFields());
     this.setState('configuring');
@@ -230,11 +234,7 @@ export class SpidarSession {
       if (Number.isFinite(sent)) this.forceAcceptMs = now - sent;
       this.forceSentMs[s.last_force_seq] = NaN;
     }
-    if (this.open && (s.flags & FLAG.SESSION_OPEN) === 0) {
-      // The device restarted under us (power cycle): a new session from HELLO.
-      this.events.message('The SPIDAR-H restarted; opening a new session.', 'info');
-      this.restart();
-    } else if (this.state === 'armed' && (s.flags & FLAG.ARMED) === 0 && this.wantArmed && now - this.lastRearmMs >= REARM_INTERVAL_MS) {
+    if (this.state === 'armed' && (s.flags & FLAG.ARMED) === 0 && this.wantArmed && now - this.lastRearmMs >= REARM_INTERVAL_MS) {
       this.lastRearmMs = now;
       this.arm();
     }
@@ -255,6 +255,11 @@ export class SpidarSession {
   /** Timeouts, retries and round-trip probes; call often (every Sim α step). */
   poll(): void {
     const now = this.clock();
+    const silentMs = Math.max(SILENT_RESTART_MS, 4000 / this.config.stateHz);
+    if (this.open && now - this.lastStateMs > silentMs) {
+      this.events.message(`No STATE from the SPIDAR-H for ${silentMs.toFixed(0)} ms; opening a new session.`, 'error');
+      this.restart();
+    }
     const p = this.pending;
     if (p && now - p.sentMs > REPLY_TIMEOUT_MS) {
       if (p.attempts >= REPLY_ATTEMPTS)
