@@ -227,3 +227,19 @@ test('a device of another protocol version is refused with a clear message', asy
   expect(await controlFrames(page)).toEqual(['HELLO']);
   await expect(page.locator('#hud')).toContainText('input mouse');
 });
+
+test('under the real-time clock the emulated device streams on its own clock, and the mouse moves its grips', async ({ page }) => {
+  const errors = await openApp(page, 'seed=7&predict=off&device=emulated');
+  await page.click('#spidar-connect');
+  await expect.poll(async () => (await status(page)).live, { timeout: 30_000 }).toBe(true);
+  await expect.poll(async () => (await status(page)).stateRateHz).toBeGreaterThan(100);
+  // The demo without a device: the pointer's hand target, mapped back through the calibration, places the grip.
+  const aim = await page.evaluate(() => {
+    const s = window.rvh.state();
+    const p: [number, number, number] = [s.avatar.waist.pos[0] - window.rvh.settings.mouseDepthM, s.avatar.right_hand.pos[1] - 0.1, s.avatar.right_hand.pos[2] + 0.1];
+    return { screen: window.rvh.screenPoint(p), home: window.rvh.spidar.emulator!.home('right') };
+  });
+  await page.mouse.move(aim.screen.x, aim.screen.y);
+  await expect.poll(async () => distance(await page.evaluate(() => window.rvh.spidar.emulator!.grip('right')), aim.home)).toBeGreaterThan(0.05);
+  expect(errors).toEqual([]);
+});
