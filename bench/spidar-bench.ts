@@ -25,6 +25,8 @@ const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const NATIVE_BENCH = join(ROOT, 'build/native/spidar_bench');
 const CHROMIUM = [process.env.RVH_CHROMIUM, '/usr/bin/chromium'].find((p) => p && existsSync(p));
 const TRIALS = Number(process.env.RVH_SPIDAR_TRIALS ?? 30);
+/** Lockstep latencies are whole simulated milliseconds that vary only with the schedules' phase: fewer trials do. */
+const LOCKSTEP_TRIALS = 6;
 const BENCH_PORT = 5191;
 
 export interface Spread {
@@ -115,7 +117,8 @@ function contactLatencyRealtime(page: Page, trials: number) {
     const emu = rvh.spidar.emulator!;
     const out: number[] = [];
     for (let i = 0; i < n; i++) {
-      await new Promise((r) => setTimeout(r, 700));
+      rvh.reset();
+      await new Promise((r) => setTimeout(r, 300 + ((i * 37) % 50)));
       const before = rvh.spidar.status().contactOnsetWallMs;
       const seen = emu.forces().length;
       rvh.punch({ hand: 'right', target: rvh.state().vh.head.pos, duration: 0.2 });
@@ -165,7 +168,9 @@ function contactLatencyLockstep(page: Page, trials: number) {
     const emu = rvh.spidar.emulator!;
     const out: number[] = [];
     for (let i = 0; i < n; i++) {
-      await rvh.step(600 + (i % 3));
+      // Both humans back in guard, then a few steps at a varying phase of the STATE and FORCE schedules.
+      rvh.reset();
+      await rvh.step(50 + (i % 3));
       const startDeviceMs = emu.deviceTimeMs;
       const seen = emu.forces().length;
       rvh.punch({ hand: 'right', target: rvh.state().vh.head.pos, duration: 0.2 });
@@ -185,6 +190,9 @@ function contactLatencyLockstep(page: Page, trials: number) {
   }, trials);
 }
 
+/** Progress on stderr, so the tables on stdout stay clean. */
+const progress = (what: string) => process.stderr.write(`spidar-bench: ${what}\n`);
+
 async function inChromium(trials: number): Promise<{ micro: MicroFigures; latency: Record<string, Spread> }> {
   // No file watching or HMR: an edit elsewhere in the tree must not reload the page mid-measurement.
   const server = await createServer({ root: ROOT, logLevel: 'error', server: { port: BENCH_PORT, strictPort: false, hmr: false, watch: null } });
@@ -197,6 +205,7 @@ async function inChromium(trials: number): Promise<{ micro: MicroFigures; latenc
   try {
     const page = await browser.newPage();
     await page.goto(`${url}bench/spidar-bench.html`);
+    progress('core timings in Chromium');
     const micro = await page.evaluate(() => window.spidarMicro);
     const latency: Record<string, Spread> = {};
 
@@ -204,16 +213,20 @@ async function inChromium(trials: number): Promise<{ micro: MicroFigures; latenc
     await page.evaluate(() => window.rvh.ready);
     await connect(page, false);
     latency['frame interval (real time, wall ms)'] = spread(await frameInterval(page));
+    progress('grip moves in real time');
     const grip = await gripLatencyRealtime(page, trials);
     latency['grip move → STATE at the page (real time, wall ms)'] = spread(grip.map((g) => g.toState));
     latency['grip move → avatar hand target (real time, wall ms)'] = spread(grip.map((g) => g.toTarget));
+    progress('punches in real time');
     latency['contact → FORCE at the device (real time, wall ms)'] = spread(await contactLatencyRealtime(page, Math.ceil(trials / 2)));
 
     await page.goto(`${url}?device=emulated&seed=1&predict=off&clock=manual`);
     await page.evaluate(() => window.rvh.ready);
     await connect(page, true);
-    latency['grip move → avatar hand target (lockstep, simulated ms)'] = spread(await gripLatencyLockstep(page, trials));
-    latency['contact → FORCE at the device (lockstep, simulated ms)'] = spread(await contactLatencyLockstep(page, Math.ceil(trials / 2)));
+    progress('grip moves in lockstep');
+    latency['grip move → avatar hand target (lockstep, simulated ms)'] = spread(await gripLatencyLockstep(page, Math.min(trials, LOCKSTEP_TRIALS)));
+    progress('punches in lockstep');
+    latency['contact → FORCE at the device (lockstep, simulated ms)'] = spread(await contactLatencyLockstep(page, Math.min(trials, LOCKSTEP_TRIALS)));
     return { micro, latency };
   } finally {
     await browser.close();
@@ -243,7 +256,7 @@ export async function runSpidarBench(trials = TRIALS): Promise<SpidarBenchResult
   console.log('SPIDAR-H core (WASM timings go through the ABI from JavaScript)\n');
   console.log(table(['', ...micro.map((m) => m.runtime)], figures.map(([label, key, digits]) => [label, ...micro.map((m) => (m[key] as number).toFixed(digits))])));
   if (!nat) console.log('\n(native figures: build them first with bash .ci/test-c.sh)');
-  console.log(`\nEmulated SPIDAR-H in headless Chromium (${trials} grip moves, ${Math.ceil(trials / 2)} punches per clock)\n`);
+  console.log(`\nEmulated SPIDAR-H in headless Chromium (real time: ${trials} grip moves, ${Math.ceil(trials / 2)} punches; lockstep: ${Math.min(trials, LOCKSTEP_TRIALS)} of each)\n`);
   console.log(table(['latency', 'n', 'median', 'p95', 'max'], Object.entries(browser.latency).map(([k, s]) => [k, String(s.n), s.medianMs.toFixed(1), s.p95Ms.toFixed(1), s.maxMs.toFixed(1)])));
   const result: SpidarBenchResult = { date: new Date().toISOString(), micro, latency: browser.latency };
   const dir = join(ROOT, 'bench/results');
