@@ -43,8 +43,8 @@ export function wireSpidarControls(host: SpidarHost, ui: SpidarControls, doc: Do
   doc.defaultView?.addEventListener('pageshow', visible);
   return () => {
     const s = host.status();
+    // Left enabled without Web Serial: a click says why nothing can connect.
     ui.connect.textContent = host.engaged ? 'Disconnect SPIDAR-H' : 'Connect SPIDAR-H';
-    ui.connect.disabled = !s.available;
     ui.calibration.hidden = !s.live;
   };
 }
