@@ -5,13 +5,13 @@ import { SimAlpha } from '../src/app/sim-alpha';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
 import type { Side } from '../src/body/roles';
 import { durationForPeakSpeed } from '../src/control/min-jerk';
-import { dist, type Vec3 } from '../src/control/vec';
+import { dist, type Vec3 } from '../src/math/vec';
 import type { Mujoco } from '../src/physics/load-mujoco';
 import { evalHandFit, fitHand, HandHistory } from '../src/mind/extrapolate';
 import { Mind } from '../src/mind/mind';
 import { DEFAULT_MIND_PARAMS, type MindParams } from '../src/mind/params';
 import { LocalPredictor, type Predictor } from '../src/mind/predictor';
-import { seededRandom } from '../src/mind/random';
+import { seededRandom } from '../src/math/random';
 import { SimBeta } from '../src/mind/sim-beta';
 
 export const ATTACKS = (['head', 'chest'] as const).flatMap((region) => (['left', 'right'] as const).flatMap((side) => (['left', 'right'] as const).map((hand) => ({ region, side, hand }))));

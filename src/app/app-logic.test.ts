@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { advanceAccumulator } from './clock';
 import { DEFAULT_SETTINGS, loadSettings, patchSettings, saveSettings, SettingsError } from './settings';
 import { parseUrlOptions } from './url-options';
-import { RollingStats } from './rolling-stats';
+import { RollingStats } from '../math/rolling-stats';
 
 describe('real-time accumulator', () => {
   it('runs whole steps and carries the remainder', () => {

@@ -1,6 +1,6 @@
 // window.rvh: the automation API used by the e2e tests and the evaluation tools (docs/automation.md).
 import type { Side } from '../body/roles';
-import type { Vec3 } from '../control/vec';
+import type { Vec3 } from '../math/vec';
 import type { TouchedPair } from '../physics/contact-log';
 import type { SpidarApi } from '../devices/spidar/api';
 import type { Settings } from './settings';

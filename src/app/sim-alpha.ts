@@ -6,15 +6,15 @@ import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
 import { controlBoth, rigHumans, type Rigs } from '../control/humans';
 import { reachTargets } from '../control/reach';
 import { durationForPeakSpeed } from '../control/min-jerk';
-import { dist, toVec3, type Vec3 } from '../control/vec';
-import { handTargets, type HandPlan } from '../input/hand-plan';
+import { dist, toVec3, type Vec3 } from '../math/vec';
+import { handTargets, type HandPlan } from '../mind/hand-plan';
 import { PUNCH_RETURN_S, punchEndS, type Punch } from '../input/punch';
 import { IDLE_SOURCE, type InputSource } from '../input/source';
 import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
 import { Sim, type HumanContact } from '../physics/sim';
 import type { Mind, MindSnapshot, MindWorld } from '../mind/mind';
-import { RollingStats } from './rolling-stats';
+import { RollingStats } from '../math/rolling-stats';
 
 export interface BodyState {
   pos: Vec3;

@@ -3,7 +3,7 @@ import { GUARD_STANCE_DEG } from './guard-stance';
 import { halfAxesM, layout, linkMassKg, defaultDistanceM } from './layout';
 import { BODY_PARAMS, type JointName, type LinkName, type Vec3 } from './params';
 import { bodyName, jointName, type HumanId, type Side, SIDES } from './roles';
-import { POSTURE_DAMPING_RATIO_S, POSTURE_STIFFNESS_NM_PER_RAD, scaleFor } from '../control/gains';
+import { POSTURE_DAMPING_RATIO_S, POSTURE_STIFFNESS_NM_PER_RAD, REFERENCE_HEIGHT_M, REFERENCE_WEIGHT_KG, scaleFor } from './posture';
 
 export interface SceneOptions {
   heightM: number;
@@ -15,7 +15,7 @@ export interface SceneOptions {
   timestepS: number;
 }
 
-export const DEFAULT_SCENE: SceneOptions = { heightM: 1.7, weightKg: 65, upperBody: false, timestepS: 0.001 };
+export const DEFAULT_SCENE: SceneOptions = { heightM: REFERENCE_HEIGHT_M, weightKg: REFERENCE_WEIGHT_KG, upperBody: false, timestepS: 0.001 };
 
 /** Collision bits: a human's geoms touch the other human and the floor, never themselves. */
 const CONTACT_BITS: Record<HumanId | 'floor', { contype: number; conaffinity: number }> = {

@@ -25,10 +25,6 @@ export function linkOfRole(role: Role): LinkName {
   return role.replace(/^(left|right)_/, '') as LinkName;
 }
 
-export function sideOfRole(role: Role): Side | undefined {
-  return role.startsWith('left_') ? 'left' : role.startsWith('right_') ? 'right' : undefined;
-}
-
 export function hand(side: Side): Role {
   return `${side}_hand`;
 }

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { durationForPeakSpeed, minimumJerk } from './min-jerk';
 import { pdForce, pdTorque } from './pd';
-import { quatErrorVec } from './vec';
+import { quatErrorVec } from '../math/vec';
 
 describe('task-space PD (paper 3.1)', () => {
   it('is k (x_g − x) + b (ẋ_g − ẋ)', () => {

@@ -1,24 +1,5 @@
-// Every controller gain in one place, with units, for the reference human (1.70 m, 65 kg).
-// Gains scale with the human's mass and size (see scaleFor) so a heavier or taller model behaves alike.
-import type { JointName } from '../body/params';
-
-export const REFERENCE_HEIGHT_M = 1.7;
-export const REFERENCE_WEIGHT_KG = 65;
-
-/** Joint-space posture hold (MuJoCo position actuators): stiffness per joint, N·m/rad. */
-export const POSTURE_STIFFNESS_NM_PER_RAD: Record<JointName, number> = {
-  waist: 400,
-  neck: 40,
-  shoulder: 40,
-  elbow: 20,
-  wrist: 4,
-  hip: 600,
-  knee: 600,
-  ankle: 200,
-  toe: 20,
-};
-/** Posture damping = ratio × stiffness, s (implicit in MuJoCo, so stable at any step). */
-export const POSTURE_DAMPING_RATIO_S = 0.08;
+// Every task-space controller gain in one place, with units, for the reference human (1.70 m, 65 kg).
+// Gains scale with the human's mass and size (body/posture.ts: scaleFor) so a heavier or taller model behaves alike.
 
 export interface TaskGains {
   /** Position spring, N/m. */
@@ -106,11 +87,4 @@ export function validateGainSettings(g: GainSettings): string[] {
     else if (k.endsWith('Kp') && v > 1e5) errors.push(`${k} must be at most 100000 N/m (got ${v})`);
   }
   return errors;
-}
-
-/** Factors to scale the reference gains to a human of another size. */
-export function scaleFor(heightM: number, weightKg: number): { force: number; torque: number } {
-  const m = weightKg / REFERENCE_WEIGHT_KG;
-  const l = heightM / REFERENCE_HEIGHT_M;
-  return { force: m, torque: m * l * l };
 }

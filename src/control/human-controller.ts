@@ -3,9 +3,10 @@
 import { hinges } from '../body/mjcf';
 import { SIDES, type HumanId, type Role } from '../body/roles';
 import type { BodyView } from '../physics/body-view';
-import { scaleFor, type ControlGains, type TaskGains } from './gains';
+import { scaleFor } from '../body/posture';
+import type { ControlGains, TaskGains } from './gains';
 import { pdForce, pdTorque } from './pd';
-import type { Quat, Vec3 } from './vec';
+import type { Quat, Vec3 } from '../math/vec';
 
 /** A body's PD target for this step: world position and velocity. */
 export interface BodyTarget {

@@ -1,5 +1,5 @@
 // Task-space PD (paper 3.1): f = k (x_g − x) + b (ẋ_g − ẋ), and its rotational twin, capped.
-import { add, clampNorm, quatErrorVec, scale, sub, type Vec3 } from './vec';
+import { add, clampNorm, quatErrorVec, scale, sub, type Vec3 } from '../math/vec';
 
 export function pdForce(x: ArrayLike<number>, v: ArrayLike<number>, xg: ArrayLike<number>, vg: ArrayLike<number>, k: number, b: number, maxN = Infinity): Vec3 {
   return clampNorm(add(scale(sub(xg, x), k), scale(sub(vg, v), b)), maxN);

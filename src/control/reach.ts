@@ -2,7 +2,7 @@
 import type { Role } from '../body/roles';
 import type { BodyTarget } from './human-controller';
 import { minimumJerk } from './min-jerk';
-import type { Vec3 } from './vec';
+import type { Vec3 } from '../math/vec';
 
 export interface Reach {
   role: Role;

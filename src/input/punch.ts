@@ -1,7 +1,7 @@
 // A scripted punch: minimum-jerk out to a world point, arriving after `duration`, then minimum-jerk back.
 import type { Side } from '../body/roles';
 import { minimumJerk } from '../control/min-jerk';
-import type { Vec3 } from '../control/vec';
+import type { Vec3 } from '../math/vec';
 import type { HandTarget } from './source';
 
 export interface Punch {

@@ -1,6 +1,6 @@
 // The input-source interface: per hand, a target position and velocity at time t (mouse, SPIDAR-H, script).
 import type { Side } from '../body/roles';
-import type { Vec3 } from '../control/vec';
+import type { Vec3 } from '../math/vec';
 
 export interface HandTarget {
   pos: Vec3;

@@ -1,7 +1,7 @@
 // The decision rule over predicted contacts (paper 3.4): high stops the prediction, medium keeps it going
 // for a window, low keeps it going; the decision contact is the most important and, among equals, the earliest.
 import type { Role } from '../body/roles';
-import type { Vec3 } from '../control/vec';
+import type { Vec3 } from '../math/vec';
 import { IMPORTANCE_RANK, type Importance, type Pattern } from './classify';
 
 export interface PredictedContact {

@@ -1,30 +1,8 @@
 // The user's hand trajectory from its past positions (paper appendix B): a weighted least-squares
 // polynomial per axis, S = Σ w_i (y_i − Σ a_k x_i^k)² → min, solved from the normal equations X a = Y with
 // X[p,q] = Σ w_k x_k^p x_k^q, Y[p] = Σ w_k x_k^p y_k; (x_0, y_0) the current sample, w_i = 1 − i/N.
-import type { Vec3 } from '../control/vec';
-
-/** Solve A x = b (n × n, row-major) by Gaussian elimination with partial pivoting; throws if singular. */
-export function solveLinear(a: number[][], b: number[]): number[] {
-  const n = b.length;
-  const m = a.map((row, i) => [...row, b[i]]);
-  for (let c = 0; c < n; c++) {
-    let piv = c;
-    for (let r = c + 1; r < n; r++) if (Math.abs(m[r][c]) > Math.abs(m[piv][c])) piv = r;
-    if (Math.abs(m[piv][c]) < 1e-300) throw new Error('normal equations are singular (too few distinct samples for the degree)');
-    [m[c], m[piv]] = [m[piv], m[c]];
-    for (let r = c + 1; r < n; r++) {
-      const f = m[r][c] / m[c][c];
-      for (let k = c; k <= n; k++) m[r][k] -= f * m[c][k];
-    }
-  }
-  const x = new Array<number>(n).fill(0);
-  for (let r = n - 1; r >= 0; r--) {
-    let s = m[r][n];
-    for (let k = r + 1; k < n; k++) s -= m[r][k] * x[k];
-    x[r] = s / m[r][r];
-  }
-  return x;
-}
+import { solveLinear } from '../math/linear';
+import type { Vec3 } from '../math/vec';
 
 /** Coefficients a_0..a_n of the weighted least-squares polynomial through (x_i, y_i) with weights w_i. */
 export function fitPolynomial(xs: readonly number[], ys: readonly number[], ws: readonly number[], degree: number): number[] {

@@ -2,9 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { humanRoles, type Role } from '../body/roles';
 import { classifyContact } from './classify';
 import { decisionContact, shouldStopPredicting, type PredictedContact } from './decision';
-import { evalHandFit, fitHand, fitPolynomial, HandHistory, recencyWeights, solveLinear } from './extrapolate';
+import { solveLinear } from '../math/linear';
+import { evalHandFit, fitHand, fitPolynomial, HandHistory, recencyWeights } from './extrapolate';
 import { DEFAULT_MIND_PARAMS, validateMindParams } from './params';
-import { seededRandom } from './random';
+import { seededRandom } from '../math/random';
 import { attackTarget, closestOnSegment, dodgeDuration, dodgeTarget, guardDuration, guardTarget } from './targets';
 import { attackTrigger } from './trigger';
 

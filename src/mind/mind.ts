@@ -3,7 +3,7 @@
 // and turn the new actions into reaches (Table 1). Also the spontaneous attacks.
 import { SIDES, hand, type Role, type Side } from '../body/roles';
 import type { Reach } from '../control/reach';
-import { add, dist, scale, sub, type Vec3 } from '../control/vec';
+import { add, dist, scale, sub, type Vec3 } from '../math/vec';
 import type { HumanContact } from '../physics/sim';
 import { PATTERN_GLYPH, type Pattern } from './classify';
 import type { PredictedContact } from './decision';

@@ -8,8 +8,8 @@ import type { HumanId, Role, Side } from '../body/roles';
 import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
 import { controlBoth, rigHumans, type Rigs } from '../control/humans';
 import { reachTargets, type Reach } from '../control/reach';
-import { sub, toVec3, type Vec3 } from '../control/vec';
-import { handPlanTarget, handTargets, type HandPlan } from '../input/hand-plan';
+import { rotateInverse, sub, toVec3, type Vec3 } from '../math/vec';
+import { handPlanTarget, handTargets, type HandPlan } from './hand-plan';
 import type { Mujoco } from '../physics/load-mujoco';
 import { DivergenceError, Sim } from '../physics/sim';
 import { generateSceneMjcf } from '../body/mjcf';
@@ -76,13 +76,7 @@ export class SimBeta {
     const b = this.sim.bodyId(human, role);
     const c = this.sim.pos(b, this.scratch.p);
     const q = this.sim.quat(b, this.scratch.q);
-    const d = sub(p, c);
-    // Rotate d by the conjugate of q.
-    const [w, x, y, z] = [q[0], -q[1], -q[2], -q[3]];
-    const tx = 2 * (y * d[2] - z * d[1]);
-    const ty = 2 * (z * d[0] - x * d[2]);
-    const tz = 2 * (x * d[1] - y * d[0]);
-    return [d[0] + w * tx + (y * tz - z * ty), d[1] + w * ty + (z * tx - x * tz), d[2] + w * tz + (x * ty - y * tx)];
+    return rotateInverse(q, sub(p, c));
   }
 
   record(bodies: { human: HumanId; role: Role }[]): number[] {

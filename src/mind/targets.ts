@@ -1,5 +1,5 @@
 // Target motions (paper 3.6, Table 1, Figs. 10–11) as pure functions.
-import { add, dist, dot, norm, scale, sub, type Vec3 } from '../control/vec';
+import { add, dist, dot, norm, scale, sub, type Vec3 } from '../math/vec';
 
 /** Closest point to b on the segment a–c (clamped to the segment). */
 export function closestOnSegment(a: Vec3, c: Vec3, b: Vec3): Vec3 {

@@ -1,5 +1,5 @@
 // When to start predicting (paper 3.3): the user's hand is fast and the VH lies in its direction of travel.
-import { dot, norm, sub, type Vec3 } from '../control/vec';
+import { dot, norm, sub, type Vec3 } from '../math/vec';
 
 export interface TriggerParams {
   triggerSpeedMps: number;

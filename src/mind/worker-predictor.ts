@@ -2,7 +2,7 @@
 // A crashed worker is reported and replaced on the next request.
 import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
-import type { FromWorker, ToWorker } from '../workers/protocol';
+import type { FromWorker, ToWorker } from './worker-protocol';
 import type { PredictionCallbacks, Predictor } from './predictor';
 import type { PredictionRequest } from './sim-beta';
 

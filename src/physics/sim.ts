@@ -143,12 +143,6 @@ export class Sim implements BodyView {
     if (id === undefined) throw new Error(`no body ${human}/${role} in this model`);
     return id;
   }
-  hasBody(human: HumanId, role: Role): boolean {
-    return this.bodyIds.has(`${human}/${role}`);
-  }
-  bodyRef(body: number): BodyRef | undefined {
-    return this.bodyRefs[body];
-  }
   humanMassKg(human: HumanId): number {
     return this.massKg[human];
   }
@@ -310,9 +304,6 @@ export class Sim implements BodyView {
 
   get geomTypePlane(): number {
     return this.mj.mjtGeom.mjGEOM_PLANE.value;
-  }
-  get geomTypeEllipsoid(): number {
-    return this.mj.mjtGeom.mjGEOM_ELLIPSOID.value;
   }
 
   dispose(): void {

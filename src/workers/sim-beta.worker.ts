@@ -2,7 +2,7 @@
 // between them so a newer request (which makes the older one stale) is seen and takes over at once.
 import { fetchWithProgress, loadMujocoFromBytes } from '../physics/load-mujoco';
 import { SimBeta, type PredictionRequest } from '../mind/sim-beta';
-import type { FromWorker, ToWorker } from './protocol';
+import type { FromWorker, ToWorker } from '../mind/worker-protocol';
 
 const STEPS_PER_CHUNK = 25;
 

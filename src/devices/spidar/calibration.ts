@@ -3,11 +3,10 @@
 // the screen), z up. World: the avatar stands at (D, 0) facing −x, so the user's right is world +y and
 // forward is world −x. A grip at its calibrated home maps onto the avatar's guard hand; moves from home
 // are rotated (and scaled) into the world.
-import { add, dot, scale, sub, type Vec3 } from '../../control/vec';
+import { mulMat3, mulMat3T, type Mat3 } from '../../math/mat3';
+import { add, dot, scale, sub, type Vec3 } from '../../math/vec';
 import type { MessageFields } from './codec';
 import { HANDS, WIRES_PER_HAND } from './protocol';
-
-export type Mat3 = [Vec3, Vec3, Vec3];
 
 /** Rows of the rotation device → world for a user facing the VH through the avatar's eyes. */
 export const DEVICE_TO_WORLD: Mat3 = [
@@ -70,26 +69,24 @@ export function lengthsFromCounts(hand: { anchors: readonly Vec3[]; home: Vec3; 
   return hand.anchors.map((a, i) => Math.hypot(...sub(hand.home, a)) + counts[i] * hand.metresPerCount);
 }
 
-const rotate = (m: Mat3, v: Vec3): Vec3 => [dot(m[0], v), dot(m[1], v), dot(m[2], v)];
-const rotateBack = (m: Mat3, v: Vec3): Vec3 => add(add(scale(m[0], v[0]), scale(m[1], v[1])), scale(m[2], v[2]));
 
 /** The world position of a device-frame grip centre: the avatar's guard hand plus the rotated move from home. */
 export function gripToWorld(cal: Calibration, hand: number, pDevice: Vec3, guardWorld: Vec3): Vec3 {
-  return add(guardWorld, scale(rotate(cal.deviceToWorld, sub(pDevice, cal.homeDevice[hand])), cal.scale));
+  return add(guardWorld, scale(mulMat3(cal.deviceToWorld, sub(pDevice, cal.homeDevice[hand])), cal.scale));
 }
 
 /** The device-frame grip centre that maps onto a world point (the inverse of gripToWorld). */
 export function worldToGrip(cal: Calibration, hand: number, pWorld: Vec3, guardWorld: Vec3): Vec3 {
-  return add(cal.homeDevice[hand], rotateBack(cal.deviceToWorld, scale(sub(pWorld, guardWorld), 1 / cal.scale)));
+  return add(cal.homeDevice[hand], mulMat3T(cal.deviceToWorld, scale(sub(pWorld, guardWorld), 1 / cal.scale)));
 }
 
 export function velocityToWorld(cal: Calibration, vDevice: Vec3): Vec3 {
-  return scale(rotate(cal.deviceToWorld, vDevice), cal.scale);
+  return scale(mulMat3(cal.deviceToWorld, vDevice), cal.scale);
 }
 
 /** A world force on the user's hand in the device frame (rotation only: newtons are not scaled). */
 export function forceToDevice(cal: Calibration, fWorld: Vec3): Vec3 {
-  return rotateBack(cal.deviceToWorld, fWorld);
+  return mulMat3T(cal.deviceToWorld, fWorld);
 }
 
 /** The guided step: the grips held still at home; samples[hand] are recent grip centres, device frame. */

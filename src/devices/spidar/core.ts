@@ -2,7 +2,7 @@
 // docs/spidar-protocol.md §5). The page uses its host codec and solvers; the emulator uses its device.
 // One compiled module, any number of instances: each instance has its own memory, so the driver's codec
 // and an emulated device never share state.
-import type { Vec3 } from '../../control/vec';
+import type { Vec3 } from '../../math/vec';
 import { CORE_ABI_VERSION, MAX_PAYLOAD_BYTES, WIRES, WIRES_PER_HAND } from './protocol';
 
 /** Where Vite serves the module (it is in public/). */

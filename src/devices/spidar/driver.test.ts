@@ -2,7 +2,7 @@
 // in Node, on a manual clock: every "ms" below is one step of host time and one device tick.
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Side } from '../../body/roles';
-import { add, norm, sub, type Vec3 } from '../../control/vec';
+import { add, norm, sub, type Vec3 } from '../../math/vec';
 import { forceToDevice } from './calibration';
 import { SpidarEmulator } from './emulator/emulator';
 import type { ContactForce } from './haptic-force';

@@ -2,9 +2,9 @@
 // the grips' positions (encoder counts → lengths → WASM position solve → world hand targets), and the
 // force path (Sim α contacts → haptic force → device frame → FORCE at the set rate, only while armed).
 import type { Side } from '../../body/roles';
-import { norm, scale, sub, type Vec3 } from '../../control/vec';
+import { norm, scale, sub, type Vec3 } from '../../math/vec';
 import type { HandTarget } from '../../input/source';
-import { RateMeter } from '../../ui/hud';
+import { RateMeter } from '../../math/rate-meter';
 import { CALIBRATION_SAMPLES, CalibrationError, calibrateHome, defaultCalibration, forceToDevice, geometryFromInfo, gripToWorld, lengthsFromCounts, velocityToWorld, type Calibration, type CalibrationStore } from './calibration';
 import type { MessageFields } from './codec';
 import type { CodecCounters, SpidarCore } from './core';

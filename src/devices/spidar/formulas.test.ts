@@ -1,6 +1,6 @@
 // The pure parts of the page side: calibration (frames, guided home, JSON, storage) and the haptic force.
 import { describe, expect, it } from 'vitest';
-import { add, norm, type Vec3 } from '../../control/vec';
+import { add, norm, type Vec3 } from '../../math/vec';
 import {
   CALIBRATION_SAMPLES,
   CalibrationError,

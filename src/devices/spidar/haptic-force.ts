@@ -2,7 +2,7 @@
 // the contact force on that avatar hand plus a tenth of the contact force on the avatar's torso, limited
 // to a maximum (4 N by default), never NaN. World frame; calibration.ts turns it into the device frame.
 import type { Role, Side } from '../../body/roles';
-import { add, scale, type Vec3 } from '../../control/vec';
+import { add, scale, type Vec3 } from '../../math/vec';
 
 /** Share of the torso's contact force added to each hand's. */
 export const TORSO_FORCE_SHARE = 0.1;

@@ -2,7 +2,7 @@
 // getPorts at start and on every `connect` event), runs one driver at a time, tells the page when the
 // avatar's hands can follow the grips, and passes Sim α's steps and the page's visibility to the driver.
 import type { Side } from '../../body/roles';
-import type { Vec3 } from '../../control/vec';
+import type { Vec3 } from '../../math/vec';
 import { calibrationJson, CalibrationStore, parseCalibration, worldToGrip, type Calibration } from './calibration';
 import { SpidarCore } from './core';
 import { SpidarDriver, type DriverSettings, type DriverStatus } from './driver';

@@ -3,7 +3,7 @@
 // safe values), PING/PONG round trips, replies matched by seq, retries, re-ARM after a watchdog trip,
 // a new session when STATE stops (the device restarted), and DISARM whenever the page asks. Bytes come in
 // through receive() and go out through the transmit callback.
-import { norm, type Vec3 } from '../../control/vec';
+import { norm, type Vec3 } from '../../math/vec';
 import { decodeFrame, encodeMessage, type MessageFields } from './codec';
 import type { CodecCounters, SpidarCore } from './core';
 import { FAULT_CODE, FLAG, FORCE_COMPONENT_LIMIT_N, HANDS, MSG, NAK_REASON, PROTOCOL_VERSION, STREAM_RANGE_HZ, WATCHDOG_RANGE_MS, WIRES_PER_HAND, positionStatusName, type MessageName } from './protocol';

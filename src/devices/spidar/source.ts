@@ -1,6 +1,6 @@
 // SPIDAR-H as an input source: the avatar's hands follow the calibrated grips (src/input/source.ts).
 import type { Side } from '../../body/roles';
-import type { Vec3 } from '../../control/vec';
+import type { Vec3 } from '../../math/vec';
 import type { HandTarget, InputSource } from '../../input/source';
 import type { SpidarDriver } from './driver';
 

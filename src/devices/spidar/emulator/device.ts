@@ -2,8 +2,8 @@
 // as firmware would call it, with grips placed by a script or by the mouse (grip position → encoder
 // counts), the commanded tensions turned into the force on each grip, and a record of every frame the
 // host sent. Test hooks: a firmware that speaks another protocol version, and garbage on the wire.
-import { add, scale, sub, type Vec3 } from '../../../control/vec';
-import { seededRandom } from '../../../mind/random';
+import { add, scale, sub, type Vec3 } from '../../../math/vec';
+import { seededRandom } from '../../../math/random';
 import { decodeFrame, decodePayload, encodeMessage, type MessageFields } from '../codec';
 import { CORE_IO_BYTES, SpidarCore } from '../core';
 import { FLAG, HANDS, MSG, WIRES_PER_HAND, type MessageName } from '../protocol';

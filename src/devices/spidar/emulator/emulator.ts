@@ -2,8 +2,8 @@
 // device behind it, with the device clock either following real time (demos) or advanced explicitly in
 // lockstep with Sim α (the manual clock, so tests do not depend on wall-clock speed).
 import type { Side } from '../../../body/roles';
-import type { Vec3 } from '../../../control/vec';
-import { seededRandom } from '../../../mind/random';
+import type { Vec3 } from '../../../math/vec';
+import { seededRandom } from '../../../math/random';
 import { HAND_INDEX } from '../protocol';
 import { DEVICE_TICK_US, EmulatedSpidar, type DeviceFlags, type ReceivedFrame } from './device';
 import { EmulatedSerialPort } from './port';

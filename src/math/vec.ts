@@ -1,4 +1,4 @@
-// Small 3-vector and quaternion helpers (pure; arrays in, arrays out).
+// Small 3-vector and quaternion helpers (pure; arrays in, arrays out). Quaternions are MuJoCo's (w x y z).
 export type Vec3 = [number, number, number];
 export type Quat = [number, number, number, number];
 
@@ -8,7 +8,6 @@ export const scale = (a: ArrayLike<number>, s: number): Vec3 => [a[0] * s, a[1] 
 export const dot = (a: ArrayLike<number>, b: ArrayLike<number>): number => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 export const norm = (a: ArrayLike<number>): number => Math.sqrt(dot(a, a));
 export const dist = (a: ArrayLike<number>, b: ArrayLike<number>): number => norm(sub(a, b));
-export const lerp = (a: ArrayLike<number>, b: ArrayLike<number>, s: number): Vec3 => [a[0] + (b[0] - a[0]) * s, a[1] + (b[1] - a[1]) * s, a[2] + (b[2] - a[2]) * s];
 export const toVec3 = (a: ArrayLike<number>): Vec3 => [a[0], a[1], a[2]];
 
 /** Clamp a vector's length to at most max. */
@@ -36,4 +35,13 @@ export function quatErrorVec(target: ArrayLike<number>, q: ArrayLike<number>): V
   if (s < 1e-12) return [0, 0, 0];
   const angle = 2 * Math.atan2(s, ew);
   return [(ex / s) * angle, (ey / s) * angle, (ez / s) * angle];
+}
+
+/** Rotate v by the inverse of unit quaternion q: a world direction in the frame q describes. */
+export function rotateInverse(q: ArrayLike<number>, v: ArrayLike<number>): Vec3 {
+  const [w, x, y, z] = [q[0], -q[1], -q[2], -q[3]];
+  const tx = 2 * (y * v[2] - z * v[1]);
+  const ty = 2 * (z * v[0] - x * v[2]);
+  const tz = 2 * (x * v[1] - y * v[0]);
+  return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
 }

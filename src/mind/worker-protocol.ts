@@ -1,8 +1,8 @@
 // Messages between the page and the Sim β worker.
 import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
-import type { PredictedContact } from '../mind/decision';
-import type { PredictionRequest, PredictionResult } from '../mind/sim-beta';
+import type { PredictedContact } from './decision';
+import type { PredictionRequest, PredictionResult } from './sim-beta';
 
 export type ToWorker = { type: 'init'; scene: SceneOptions; gains: ControlGains; wasmUrl: string } | { type: 'predict'; req: PredictionRequest };
 

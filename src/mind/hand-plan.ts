@@ -2,11 +2,11 @@
 // (appendix B), replay a scripted punch, or hold a point.
 import { SIDES, hand, type Side } from '../body/roles';
 import type { BodyTarget } from '../control/human-controller';
-import type { Vec3 } from '../control/vec';
-import type { HandFit } from '../mind/extrapolate';
-import { evalHandFit } from '../mind/extrapolate';
-import { punchTarget, type Punch } from './punch';
-import type { HandTarget } from './source';
+import type { Vec3 } from '../math/vec';
+import type { HandFit } from './extrapolate';
+import { evalHandFit } from './extrapolate';
+import { punchTarget, type Punch } from '../input/punch';
+import type { HandTarget } from '../input/source';
 
 export type HandPlan = { kind: 'fit'; fit: HandFit } | { kind: 'punch'; punch: Punch; home: Vec3 } | { kind: 'hold'; pos: Vec3; vel?: Vec3 };
 

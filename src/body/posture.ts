@@ -1,0 +1,29 @@
+// The body's own posture stiffness and how a human's size scales it: the model's position actuators hold
+// the guard stance (the 2005 system's joint PD), and every gain is given for the reference human.
+import type { JointName } from './params';
+
+/** The reference human of every gain, and the default body (paper 2.3), m and kg. */
+export const REFERENCE_HEIGHT_M = 1.7;
+export const REFERENCE_WEIGHT_KG = 65;
+
+/** Joint-space posture hold (MuJoCo position actuators): stiffness per joint, N·m/rad. */
+export const POSTURE_STIFFNESS_NM_PER_RAD: Record<JointName, number> = {
+  waist: 400,
+  neck: 40,
+  shoulder: 40,
+  elbow: 20,
+  wrist: 4,
+  hip: 600,
+  knee: 600,
+  ankle: 200,
+  toe: 20,
+};
+/** Posture damping = ratio × stiffness, s (implicit in MuJoCo, so stable at any step). */
+export const POSTURE_DAMPING_RATIO_S = 0.08;
+
+/** Factors to scale the reference gains (force ∝ mass, torque ∝ mass × length²) to a human of another size. */
+export function scaleFor(heightM: number, weightKg: number): { force: number; torque: number } {
+  const m = weightKg / REFERENCE_WEIGHT_KG;
+  const l = heightM / REFERENCE_HEIGHT_M;
+  return { force: m, torque: m * l * l };
+}
