@@ -12,7 +12,8 @@ import { Mind } from '../src/mind/mind';
 import { DEFAULT_MIND_PARAMS, type MindParams } from '../src/mind/params';
 import { LocalPredictor, type Predictor } from '../src/mind/predictor';
 import { seededRandom } from '../src/math/random';
-import { SimBeta } from '../src/mind/sim-beta';
+import { runRollout } from '../src/mind/sim-beta';
+import { World } from '../src/world/world';
 
 export const ATTACKS = (['head', 'chest'] as const).flatMap((region) => (['left', 'right'] as const).flatMap((side) => (['left', 'right'] as const).map((hand) => ({ region, side, hand }))));
 export type Attack = (typeof ATTACKS)[number];
@@ -41,31 +42,31 @@ export interface BetaFigure {
 export function benchSimBeta(mj: Mujoco, dt1sMs: number[], horizonS = 0.5): BetaFigure[] {
   const out: BetaFigure[] = [];
   for (const dt1Ms of dt1sMs) {
-    const beta = new SimBeta(mj, { ...DEFAULT_SCENE, timestepS: dt1Ms / 1000 });
+    const beta = new World(mj, { ...DEFAULT_SCENE, timestepS: dt1Ms / 1000 });
     const shortOf = new SimAlpha(mj, DEFAULT_SCENE);
-    shortOf.step(SETTLE_STEPS);
+    shortOf.run(SETTLE_STEPS);
     const head = shortOf.bodyPos('vh', 'head');
     const punch = shortOf.punch({ hand: 'left', target: [head[0] + 0.25, head[1] + 0.1, head[2] - 0.05], duration: 0.3 });
     const record = [{ human: 'avatar' as const, role: 'left_hand' as const }, { human: 'vh' as const, role: 'head' as const }];
     const req = { id: 1, state: shortOf.getState(), realTimeS: shortOf.time, vhReaches: [], handPlans: { left: { kind: 'punch' as const, punch, home: shortOf.guardHands.avatar.left }, right: { kind: 'hold' as const, pos: shortOf.guardHands.avatar.right } }, horizonS, mediumWindowS: 10, record };
-    beta.begin(req).finish();
+    runRollout(beta, req);
     const t0 = performance.now();
-    const r = beta.begin(req).finish();
+    const r = runRollout(beta, req);
     const wallMs = performance.now() - t0;
     let worst = 0;
     const stride = Math.round(dt1Ms);
     for (let i = 0; i < r.steps; i++) {
-      shortOf.step(stride);
+      shortOf.run(stride);
       const a = [...shortOf.bodyPos('avatar', 'left_hand'), ...shortOf.bodyPos('vh', 'head')];
       a.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - r.trajectory![i][k]))));
     }
     const landing = new SimAlpha(mj, DEFAULT_SCENE);
-    landing.step(SETTLE_STEPS);
+    landing.run(SETTLE_STEPS);
     const h2 = landing.bodyPos('vh', 'head');
     const p2 = landing.punch({ hand: 'right', target: [h2[0] + 0.05, h2[1], h2[2]], duration: 0.3 });
-    const pr = beta.begin({ id: 2, state: landing.getState(), realTimeS: landing.time, vhReaches: [], handPlans: { right: { kind: 'punch', punch: p2, home: landing.guardHands.avatar.right }, left: { kind: 'hold', pos: landing.guardHands.avatar.left } }, horizonS, mediumWindowS: 0.15 }).finish();
+    const pr = runRollout(beta, { id: 2, state: landing.getState(), realTimeS: landing.time, vhReaches: [], handPlans: { right: { kind: 'punch', punch: p2, home: landing.guardHands.avatar.right }, left: { kind: 'hold', pos: landing.guardHands.avatar.left } }, horizonS, mediumWindowS: 0.15 });
     const predicted = pr.contacts.find((c) => c.vhRole === 'head' && c.userRole === 'right_hand')?.predictedTimeS ?? NaN;
-    const actual = landing.step(500).find((p) => p.vh === 'head' && p.avatar === 'right_hand')?.firstContactS ?? NaN;
+    const actual = landing.run(500).find((p) => p.vh === 'head' && p.avatar === 'right_hand')?.firstContactS ?? NaN;
     out.push({ dt1Ms, horizonS, wallMs, speed: r.lookAheadS / (wallMs / 1000), trajectoryErrorM: worst, contactTimeErrorMs: (predicted - actual) * 1000 });
     beta.dispose();
     shortOf.dispose();
@@ -89,7 +90,7 @@ export function benchExtrapolation(mj: Mujoco, params: MindParams = DEFAULT_MIND
     const errs: Record<number, number[]> = { 100: [], 200: [] };
     for (const a of ATTACKS) {
       const w = new SimAlpha(mj, DEFAULT_SCENE);
-      w.step(SETTLE_STEPS);
+      w.run(SETTLE_STEPS);
       const target = attackPoint(w, a, () => 0);
       const from = w.bodyPos('avatar', `${a.hand}_hand`);
       const T = durationForPeakSpeed(dist(from, target), peakSpeedMps);
@@ -103,7 +104,7 @@ export function benchExtrapolation(mj: Mujoco, params: MindParams = DEFAULT_MIND
         hist.offer(w.time, p);
         // Fits taken while the hand is on its way out (the part a prediction uses), every 10 ms.
         if (hist.full && s % 10 === 0 && s < T * 1000) fits.push({ step: s, fit: fitHand(hist.newestFirst(), params.fitDegree) });
-        w.stepOnce();
+        w.tick();
       }
       for (const { step, fit } of fits) {
         for (const ahead of [100, 200]) {
@@ -135,13 +136,13 @@ export function runEpisode(mj: Mujoco, predictor: Predictor, a: Attack, peakSpee
   const w = new SimAlpha(mj, DEFAULT_SCENE);
   const random = seededRandom(seed);
   w.mind = new Mind({ ...params, predictionEnabled: reactive, spontaneousAttacks: false }, predictor, random, true);
-  w.step(SETTLE_STEPS);
+  w.run(SETTLE_STEPS);
   const target = attackPoint(w, a, () => (random() * 2 - 1) * 0.02);
   const from = w.bodyPos('avatar', `${a.hand}_hand` as `${Side}_hand`);
   w.punch({ hand: a.hand, target, duration: durationForPeakSpeed(dist(from, target), peakSpeedMps) });
   const t0 = performance.now();
   const steps = 600;
-  const pairs = w.step(steps);
+  const pairs = w.run(steps);
   const stepMs = (performance.now() - t0) / steps;
   const events = w.mind.events();
   const high = events.some((e) => e.kind === 'decision' && e.pattern === 1);
@@ -215,7 +216,7 @@ export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: 
   for (const a of ATTACKS) {
     const w = new SimAlpha(mj, DEFAULT_SCENE);
     w.mind = new Mind({ ...DEFAULT_MIND_PARAMS, spontaneousAttacks: false }, predictor, seededRandom(5), false);
-    w.step(SETTLE_STEPS);
+    w.run(SETTLE_STEPS);
     const target = attackPoint(w, a, () => 0);
     w.punch({ hand: a.hand, target, duration: durationForPeakSpeed(dist(w.bodyPos('avatar', `${a.hand}_hand`), target), peakSpeedMps) });
     let hit = false;
@@ -224,7 +225,7 @@ export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: 
       while (performance.now() - start < i * w.timestep * 1000) await yieldNow();
       const predicting = w.mind.snapshot().predicting;
       const t0 = performance.now();
-      const contacts = w.stepOnce();
+      const contacts = w.tick();
       (predicting ? during : other).push(performance.now() - t0);
       hit ||= contacts.some((c) => (c.vhRole === 'head' || c.vhRole === 'chest') && c.avatarRole === `${a.hand}_hand`);
     }

@@ -35,8 +35,8 @@ function time(steps: number, fn: () => void): { meanUs: number; medianUs: number
 /** The whole Sim α step: both controllers, one MuJoCo step, contacts; the humans standing in guard. */
 export function benchSimAlpha(mj: Mujoco, scene: string, runtime: string, steps: number): StepFigures {
   const world = new SimAlpha(mj, SCENES[scene]);
-  world.step(WARMUP_STEPS);
-  const f = time(steps, () => world.stepOnce());
+  world.run(WARMUP_STEPS);
+  const f = time(steps, () => world.tick());
   world.dispose();
   return { case: `Sim α step, ${scene} body`, runtime, steps, ...f };
 }

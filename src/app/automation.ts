@@ -4,8 +4,8 @@ import type { Vec3 } from '../math/vec';
 import type { TouchedPair } from '../physics/contact-log';
 import type { SpidarApi } from '../devices/spidar/api';
 import type { Settings } from './settings';
-import type { WorldState } from './sim-alpha';
-import type { MindEvent } from '../mind/mind';
+import type { SimAlphaSnapshot } from './sim-alpha';
+import type { MindEvent } from '../mind/events';
 
 export interface RvhApi {
   /** Resolves when the engine and the model are loaded and the first frame is drawn; rejects on failure. */
@@ -16,7 +16,7 @@ export interface RvhApi {
   step(n: number): Promise<TouchedPair[]>;
   /** The mind's log: predictions, their results, decisions (pattern, importance, times, bodies, states), attacks. */
   events(): MindEvent[];
-  state(): WorldState;
+  state(): SimAlphaSnapshot;
   reset(): void;
   punch(p: { hand: Side; target: Vec3; duration?: number }): { arriveS: number };
   /** Read any key; write a key (validated; the model regenerates for scene keys). Assign an object to patch several. */
@@ -34,7 +34,7 @@ export interface AutomationHost {
   manualClock: boolean;
   step(n: number): Promise<TouchedPair[]>;
   events(): MindEvent[];
-  state(): WorldState;
+  state(): SimAlphaSnapshot;
   reset(): void;
   punch(p: { hand: Side; target: Vec3; duration?: number }): { arriveS: number };
   getSettings(): Settings;

@@ -12,10 +12,10 @@ beforeAll(async () => {
 describe('Sim α standing', () => {
   it.each([false, true])('holds the guard without drifting (upper body: %s)', (upperBody) => {
     const w = new SimAlpha(mj, { ...DEFAULT_SCENE, upperBody });
-    w.step(5000);
-    const settled = w.state();
-    w.step(20000);
-    const later = w.state();
+    w.run(5000);
+    const settled = w.snapshot();
+    w.run(20000);
+    const later = w.snapshot();
     for (const h of ['vh', 'avatar'] as const) {
       for (const role of ['head', 'waist', 'left_hand', 'right_hand'] as const) {
         const a = settled[h][role].pos;

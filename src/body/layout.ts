@@ -76,7 +76,7 @@ export function layout(heightM: number): Layout {
 
 /**
  * Default VH–avatar distance: the avatar's straight arm, aimed from its shoulder, just reaches the front of
- * the VH's head (DESIGN.md §2: about 0.8 m).
+ * the VH's head (docs/design-notes.md §2: about 0.8 m).
  */
 export function defaultDistanceM(heightM: number): number {
   const l = layout(heightM);

@@ -137,7 +137,7 @@ export interface HumanPlacement {
   quat: [number, number, number, number];
 }
 
-/** VH at the origin facing +x; avatar at (D, 0) facing −x (DESIGN.md §2). */
+/** VH at the origin facing +x; avatar at (D, 0) facing −x (docs/design-notes.md §2). */
 export function humanPlacement(human: HumanId, opts: SceneOptions): HumanPlacement {
   const z = guardWaistHeightM(opts);
   return human === 'vh' ? { pos: [0, 0, z], quat: [1, 0, 0, 0] } : { pos: [sceneDistanceM(opts), 0, z], quat: [0, 0, 0, 1] };

@@ -1,4 +1,4 @@
-// Contact classification (paper 3.4, Fig. 8; DESIGN.md §4.3). Pairs are (VH body, user body).
+// Contact classification (paper 3.4, Fig. 8; docs/design-notes.md §4.3). Pairs are (VH body, user body).
 import type { Role } from '../body/roles';
 
 /** ① user's attack hits, ② VH's attack hits, ③ VH guards the user's attack, ④ user guards the VH's attack, ⑤ other. */

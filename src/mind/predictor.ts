@@ -4,7 +4,8 @@ import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
 import type { Mujoco } from '../physics/load-mujoco';
 import type { PredictedContact } from './decision';
-import { SimBeta, type PredictionRequest, type PredictionResult } from './sim-beta';
+import { World } from '../world/world';
+import { predictionSpeed, runRollout, type PredictionRequest, type PredictionResult } from './sim-beta';
 
 export interface PredictorStats {
   /** Wall time of the last prediction, ms. */
@@ -28,25 +29,23 @@ export interface Predictor {
 
 /** Sim β in this thread: the request runs to the end at once (results are used at their due time by the mind). */
 export class LocalPredictor implements Predictor {
-  private readonly beta: SimBeta;
+  private readonly beta: World;
 
   constructor(mj: Mujoco, scene: SceneOptions, gains?: ControlGains) {
-    this.beta = new SimBeta(mj, scene, gains);
+    this.beta = new World(mj, scene, gains);
   }
 
   request(req: PredictionRequest, cb: PredictionCallbacks): void {
     const t0 = performance.now();
     let result: PredictionResult;
     try {
-      const run = this.beta.begin(req);
-      while (!run.done) for (const c of run.advance(25)) cb.onContact?.(c);
-      result = run.result();
+      result = runRollout(this.beta, req, cb.onContact);
     } catch (e) {
       cb.onError((e as Error).message);
       return;
     }
     const wallMs = performance.now() - t0;
-    cb.onResult(result, { wallMs, speed: result.lookAheadS / Math.max(wallMs / 1000, 1e-9) });
+    cb.onResult(result, { wallMs, speed: predictionSpeed(result.lookAheadS, wallMs) });
   }
 
   dispose(): void {

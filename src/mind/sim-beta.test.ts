@@ -4,7 +4,8 @@ import { DEFAULT_SCENE } from '../body/mjcf';
 import type { HumanId, Role } from '../body/roles';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
-import { SimBeta } from './sim-beta';
+import { World } from '../world/world';
+import { runRollout } from './sim-beta';
 
 let mj: Mujoco;
 beforeAll(async () => {
@@ -23,7 +24,7 @@ const RECORD: { human: HumanId; role: Role }[] = [
 describe('Sim β', () => {
   it('reproduces Sim α’s own trajectory from the same state under the same controls', () => {
     const alpha = new SimAlpha(mj, DEFAULT_SCENE);
-    alpha.step(200);
+    alpha.run(200);
     const head = alpha.bodyPos('vh', 'head');
     // Aimed short of the VH, so no contact stops the prediction early.
     const punch = alpha.punch({ hand: 'left', target: [head[0] + 0.25, head[1] + 0.1, head[2] - 0.05], duration: 0.3 });
@@ -32,8 +33,8 @@ describe('Sim β', () => {
     const state = alpha.getState();
     const t0 = alpha.time;
 
-    const beta = new SimBeta(mj, DEFAULT_SCENE);
-    const run = beta.begin({
+    const beta = new World(mj, DEFAULT_SCENE);
+    const fromBeta = runRollout(beta, {
       id: 1,
       state,
       realTimeS: t0,
@@ -42,13 +43,12 @@ describe('Sim β', () => {
       horizonS: 0.5,
       mediumWindowS: 10,
       record: RECORD,
-    });
-    const fromBeta = run.finish().trajectory!;
+    }).trajectory!;
     expect(fromBeta.length).toBe(500);
 
     let worst = 0;
     for (let i = 0; i < 500; i++) {
-      alpha.stepOnce();
+      alpha.tick();
       const a = RECORD.flatMap((b) => alpha.bodyPos(b.human, b.role));
       a.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - fromBeta[i][k]))));
     }
@@ -61,11 +61,11 @@ describe('Sim β', () => {
 
   it('finds and classifies the contact of a punch and stops at the high one', () => {
     const alpha = new SimAlpha(mj, DEFAULT_SCENE);
-    alpha.step(200);
+    alpha.run(200);
     const head = alpha.bodyPos('vh', 'head');
     const punch = alpha.punch({ hand: 'right', target: [head[0] + 0.05, head[1], head[2]], duration: 0.25 });
-    const beta = new SimBeta(mj, { ...DEFAULT_SCENE, timestepS: 0.002 });
-    const r = beta.begin({ id: 7, state: alpha.getState(), realTimeS: alpha.time, vhReaches: [], handPlans: { right: { kind: 'punch', punch, home: alpha.guardHands.avatar.right } }, horizonS: 0.5, mediumWindowS: 0.15 }).finish();
+    const beta = new World(mj, { ...DEFAULT_SCENE, timestepS: 0.002 });
+    const r = runRollout(beta, { id: 7, state: alpha.getState(), realTimeS: alpha.time, vhReaches: [], handPlans: { right: { kind: 'punch', punch, home: alpha.guardHands.avatar.right } }, horizonS: 0.5, mediumWindowS: 0.15 });
     expect(r.stoppedBy).toBe('high');
     expect(r.decision).toMatchObject({ vhRole: 'head', userRole: 'right_hand', pattern: 1, importance: 'high' });
     expect(r.decision!.predictedTimeS).toBeGreaterThan(alpha.time);
@@ -81,8 +81,8 @@ describe('Sim β', () => {
   });
 
   it('refuses a state from a different model', () => {
-    const beta = new SimBeta(mj, DEFAULT_SCENE);
-    expect(() => beta.begin({ id: 1, state: new Float64Array(10), realTimeS: 0, vhReaches: [], handPlans: {}, horizonS: 0.1, mediumWindowS: 0.1 })).toThrow(/same model/);
+    const beta = new World(mj, DEFAULT_SCENE);
+    expect(() => runRollout(beta, { id: 1, state: new Float64Array(10), realTimeS: 0, vhReaches: [], handPlans: {}, horizonS: 0.1, mediumWindowS: 0.1 })).toThrow(/same model/);
     beta.dispose();
   });
 });

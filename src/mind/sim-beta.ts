@@ -1,20 +1,17 @@
-// Sim β (paper 3.3, Fig. 7): a second MuJoCo instance of the same model, seeded with Sim α's integration
-// state, stepped ahead with the same controllers; the VH continues its reaches and the user's hand follows
-// its plan (the extrapolated trajectory for the hand judged likely to hit). Contacts between the humans are
-// classified as they are found, and the decision rule says when to stop. Runs in the worker
-// (src/workers/sim-beta.worker.ts) and, for tests and benchmarks, in-process.
-import type { SceneOptions } from '../body/mjcf';
-import type { HumanId, Role, Side } from '../body/roles';
-import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
-import { controlBoth, rigHumans, type Rigs } from '../control/humans';
-import { reachTargets, type Reach } from '../control/reach';
-import { rotateInverse, sub, toVec3, type Vec3 } from '../math/vec';
-import { handPlanTarget, handTargets, type HandPlan } from './hand-plan';
-import type { Mujoco } from '../physics/load-mujoco';
-import { DivergenceError, Sim } from '../physics/sim';
-import { generateSceneMjcf } from '../body/mjcf';
+// Sim β (paper 3.3, Fig. 7): a second World of the same model, seeded with Sim α's integration state and
+// stepped ahead with the same controllers; the VH continues its reaches and the user's hand follows its plan
+// (the extrapolated trajectory for the hand judged likely to hit). A rollout classifies contacts between the
+// humans as they are found and stops by the decision rule. The worker (src/workers/sim-beta.worker.ts) and the
+// in-process predictor both run `rollout`.
+import type { Side } from '../body/roles';
+import type { Reach } from '../control/reach';
+import type { Vec3 } from '../math/vec';
+import { DivergenceError } from '../physics/sim';
+import type { BodyRefName, World } from '../world/world';
 import { classifyContact } from './classify';
+import { stepCommands } from './commands';
 import { decisionContact, shouldStopPredicting, type PredictedContact } from './decision';
+import { handPlanTarget, type HandPlan } from './hand-plan';
 
 export interface PredictionRequest {
   id: number;
@@ -27,7 +24,7 @@ export interface PredictionRequest {
   horizonS: number;
   mediumWindowS: number;
   /** Bodies whose positions to return every step (accuracy checks); usually none. */
-  record?: { human: HumanId; role: Role }[];
+  record?: BodyRefName[];
 }
 
 export type StopReason = 'high' | 'medium window' | 'horizon' | 'diverged';
@@ -47,132 +44,94 @@ export interface PredictionResult {
 }
 
 const HAND_PATH_INTERVAL_S = 0.01;
+/** Steps between the points where a rollout yields (to stream contacts, and to let a newer request pre-empt it). */
+export const ROLLOUT_CHUNK_STEPS = 25;
 
-export class SimBeta {
-  readonly sim: Sim;
-  private readonly rigs: Rigs;
-  private readonly scratch = { p: new Float64Array(3), q: new Float64Array(4), o: new Float64Array(3) };
-
-  constructor(mj: Mujoco, scene: SceneOptions, gains: ControlGains = DEFAULT_CONTROL_GAINS) {
-    this.sim = new Sim(mj, generateSceneMjcf(scene));
-    this.rigs = rigHumans(this.sim, scene, gains);
-  }
-
-  /** Start a prediction; step it with advance() until it reports done. */
-  begin(req: PredictionRequest): PredictionRun {
-    return new PredictionRun(this, req);
-  }
-
-  /** One Sim β step under the request's commands. */
-  stepOnce(req: PredictionRequest): void {
-    const t = this.sim.time;
-    this.sim.beginStep();
-    controlBoth(this.sim, this.rigs, { bodyTargets: reachTargets(req.vhReaches, t) }, { bodyTargets: handTargets(req.handPlans, t) });
-    this.sim.endStep();
-  }
-
-  /** A world point in a body's local frame (relative to its centre of mass, axes of the body frame). */
-  local(human: HumanId, role: Role, p: Vec3): Vec3 {
-    const b = this.sim.bodyId(human, role);
-    const c = this.sim.pos(b, this.scratch.p);
-    const q = this.sim.quat(b, this.scratch.q);
-    return rotateInverse(q, sub(p, c));
-  }
-
-  record(bodies: { human: HumanId; role: Role }[]): number[] {
-    return bodies.flatMap((b) => toVec3(this.sim.pos(this.sim.bodyId(b.human, b.role), this.scratch.o)));
-  }
-
-  dispose(): void {
-    this.sim.dispose();
-  }
+/** Simulated seconds per wall second. */
+export function predictionSpeed(lookAheadS: number, wallMs: number): number {
+  return lookAheadS / Math.max(wallMs / 1000, 1e-9);
 }
 
-/** One prediction in progress; the worker advances it in chunks so a newer request can pre-empt it. */
-export class PredictionRun {
-  private readonly contacts: PredictedContact[] = [];
-  private readonly seen = new Set<string>();
-  private readonly trajectory: number[][] | undefined;
-  private steps = 0;
-  private stoppedBy: StopReason | undefined;
-
-  constructor(
-    private readonly beta: SimBeta,
-    readonly req: PredictionRequest,
-  ) {
-    if (req.state.length !== beta.sim.stateSize) throw new Error(`Sim β state size ${beta.sim.stateSize} differs from Sim α's ${req.state.length}: are both on the same model?`);
-    beta.sim.setState(req.state);
-    this.trajectory = req.record?.length ? [] : undefined;
+/**
+ * One prediction: restore Sim α's state into `world`, step it under the request's commands, classify each new
+ * contact pair, and stop by the decision rule or the horizon. Yields the contacts found in each chunk of
+ * ROLLOUT_CHUNK_STEPS steps; returns the result.
+ */
+export function* rollout(world: World, req: PredictionRequest): Generator<PredictedContact[], PredictionResult, void> {
+  if (req.state.length !== world.stateSize) {
+    throw new Error(`Sim β state size ${world.stateSize} differs from Sim α's ${req.state.length}: are both on the same model?`);
   }
-
-  get done(): boolean {
-    return this.stoppedBy !== undefined;
-  }
-
-  /** Run up to maxSteps; returns contacts found in this chunk. */
-  advance(maxSteps: number): PredictedContact[] {
+  world.setState(req.state);
+  const contacts: PredictedContact[] = [];
+  const seen = new Set<string>();
+  const trajectory: number[][] | undefined = req.record?.length ? [] : undefined;
+  const end = req.realTimeS + req.horizonS;
+  const commands = (t: number) => stepCommands(req.vhReaches, req.handPlans, t);
+  let steps = 0;
+  let stoppedBy: StopReason | undefined;
+  while (!stoppedBy) {
     const found: PredictedContact[] = [];
-    const sim = this.beta.sim;
-    const end = this.req.realTimeS + this.req.horizonS;
-    for (let i = 0; i < maxSteps && !this.stoppedBy; i++) {
+    for (let i = 0; i < ROLLOUT_CHUNK_STEPS && !stoppedBy; i++) {
       try {
-        this.beta.stepOnce(this.req);
+        world.step(commands);
       } catch (e) {
         if (!(e instanceof DivergenceError)) throw e;
-        this.stoppedBy = 'diverged';
+        stoppedBy = 'diverged';
         break;
       }
-      this.steps++;
-      if (this.trajectory && this.req.record) this.trajectory.push(this.beta.record(this.req.record));
-      for (const c of sim.contacts) {
+      steps++;
+      if (trajectory && req.record) trajectory.push(world.positionsOf(req.record));
+      for (const c of world.contacts) {
         const key = `${c.vhRole}|${c.avatarRole}`;
-        if (this.seen.has(key)) continue;
-        this.seen.add(key);
+        if (seen.has(key)) continue;
+        seen.add(key);
         const pc: PredictedContact = {
           vhRole: c.vhRole,
           userRole: c.avatarRole,
           ...classifyContact(c.vhRole, c.avatarRole),
           pos: c.pos,
-          vhLocal: this.beta.local('vh', c.vhRole, c.pos),
-          userLocal: this.beta.local('avatar', c.avatarRole, c.pos),
-          realTimeS: this.req.realTimeS,
-          predictedTimeS: sim.time,
+          vhLocal: world.localPoint('vh', c.vhRole, c.pos),
+          userLocal: world.localPoint('avatar', c.avatarRole, c.pos),
+          realTimeS: req.realTimeS,
+          predictedTimeS: world.time,
           normalForceN: c.normalForceN,
         };
-        this.contacts.push(pc);
+        contacts.push(pc);
         found.push(pc);
       }
-      if (this.contacts.some((c) => c.importance === 'high')) this.stoppedBy = 'high';
-      else if (shouldStopPredicting(this.contacts, sim.time, this.req.mediumWindowS)) this.stoppedBy = 'medium window';
-      else if (sim.time >= end - 1e-9) this.stoppedBy = 'horizon';
+      if (contacts.some((c) => c.importance === 'high')) stoppedBy = 'high';
+      else if (shouldStopPredicting(contacts, world.time, req.mediumWindowS)) stoppedBy = 'medium window';
+      else if (world.time >= end - 1e-9) stoppedBy = 'horizon';
     }
-    return found;
+    yield found;
   }
+  const decision = decisionContact(contacts);
+  return {
+    id: req.id,
+    contacts,
+    decision,
+    lookAheadS: world.time - req.realTimeS,
+    steps,
+    stoppedBy,
+    handPath: plannedHandPath(req, decision?.predictedTimeS ?? world.time),
+    trajectory,
+  };
+}
 
-  result(): PredictionResult {
-    const decision = decisionContact(this.contacts);
-    // The planned hand path up to the decision contact (or the end of the look-ahead), for the overlay.
-    const handPath: Vec3[] = [];
-    const plan = Object.values(this.req.handPlans).find((p) => p.kind === 'fit') ?? Object.values(this.req.handPlans)[0];
-    const until = decision?.predictedTimeS ?? this.beta.sim.time;
-    if (plan) {
-      for (let t = this.req.realTimeS; t <= until + 1e-9; t += HAND_PATH_INTERVAL_S) handPath.push(handPlanTarget(plan, t).pos);
-    }
-    return {
-      id: this.req.id,
-      contacts: [...this.contacts],
-      decision,
-      lookAheadS: this.beta.sim.time - this.req.realTimeS,
-      steps: this.steps,
-      stoppedBy: this.stoppedBy ?? 'horizon',
-      handPath,
-      trajectory: this.trajectory,
-    };
+/** Run a rollout to its end in this thread, passing each contact on as it is found. */
+export function runRollout(world: World, req: PredictionRequest, onContact?: (c: PredictedContact) => void): PredictionResult {
+  const run = rollout(world, req);
+  for (;;) {
+    const next = run.next();
+    if (next.done) return next.value;
+    if (onContact) for (const c of next.value) onContact(c);
   }
+}
 
-  /** Run to the end (in-process use). */
-  finish(): PredictionResult {
-    while (!this.done) this.advance(1000);
-    return this.result();
-  }
+/** The planned user-hand path up to `untilS` (the decision contact, or the end of the look-ahead), for the overlay. */
+function plannedHandPath(req: PredictionRequest, untilS: number): Vec3[] {
+  const plan = Object.values(req.handPlans).find((p) => p.kind === 'fit') ?? Object.values(req.handPlans)[0];
+  const path: Vec3[] = [];
+  if (plan) for (let t = req.realTimeS; t <= untilS + 1e-9; t += HAND_PATH_INTERVAL_S) path.push(handPlanTarget(plan, t).pos);
+  return path;
 }

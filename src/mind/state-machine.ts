@@ -1,4 +1,4 @@
-// Target-action state machines (paper 3.5, Fig. 9; our reading in DESIGN.md §4.4): body {wait, dodge},
+// Target-action state machines (paper 3.5, Fig. 9; our reading in docs/design-notes.md §4.4): body {wait, dodge},
 // each arm {wait, attack, guard}, never both arms attacking. docs/state-machine.md is the full table,
 // and a test checks this code against every row of it.
 import type { Side } from '../body/roles';

@@ -17,7 +17,7 @@ export interface TriggerResult {
 }
 
 /**
- * targets: the VH's centre of mass, chest and head (DESIGN.md §4.1). The time to contact is the distance
+ * targets: the VH's centre of mass, chest and head (docs/design-notes.md §4.1). The time to contact is the distance
  * along the line of travel over the speed.
  */
 export function attackTrigger(handPos: Vec3, handVel: Vec3, targets: readonly Vec3[], p: TriggerParams): TriggerResult {

@@ -4,7 +4,7 @@ import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
 import type { FromWorker, ToWorker } from './worker-protocol';
 import type { PredictionCallbacks, Predictor } from './predictor';
-import type { PredictionRequest } from './sim-beta';
+import { predictionSpeed, type PredictionRequest } from './sim-beta';
 
 /** A prediction not answered within this wall time means the worker is dead or hung (generous: a restarted
  * worker first loads MuJoCo), ms. */
@@ -45,7 +45,7 @@ export class WorkerPredictor implements Predictor {
           if (p && p.id === m.result.id) {
             this.pending = undefined;
             clearTimeout(this.timer);
-            p.onResult(m.result, { wallMs: m.wallMs, speed: m.result.lookAheadS / Math.max(m.wallMs / 1000, 1e-9) });
+            p.onResult(m.result, { wallMs: m.wallMs, speed: predictionSpeed(m.result.lookAheadS, m.wallMs) });
           }
         } else {
           reject(new Error(m.message));

@@ -61,12 +61,12 @@ describe('physics boundary', () => {
   it('gives the contact force on the avatar pushing it away from the VH', async () => {
     const { SimAlpha } = await import('../app/sim-alpha');
     const w = new SimAlpha(mj, DEFAULT_SCENE);
-    w.step(100);
+    w.run(100);
     const head = w.bodyPos('vh', 'head');
     w.punch({ hand: 'right', target: [head[0], head[1], head[2]], duration: 0.2 });
     let seen = false;
     for (let i = 0; i < 300 && !seen; i++) {
-      for (const c of w.stepOnce()) {
+      for (const c of w.tick()) {
         if (c.vhRole !== 'head' || c.avatarRole !== 'right_hand' || c.normalForceN < 5) continue;
         seen = true;
         // The VH is at −x of the avatar, so the VH pushes the avatar's fist towards +x.

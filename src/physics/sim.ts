@@ -1,5 +1,5 @@
 // The physics boundary: the one module that owns MuJoCo objects (model, data, buffers) and talks to the
-// bindings. Everything else sees BodyView, plain typed arrays and plain objects (DESIGN.md §7).
+// bindings. Everything else sees BodyView, plain typed arrays and plain objects (docs/design-notes.md §7).
 import type { MjData, MjModel } from '@mujoco/mujoco';
 import { HUMANS, type HumanId, type Role } from '../body/roles';
 import type { BodyView, V3 } from './body-view';

@@ -1,4 +1,4 @@
-// Life-size projection (DESIGN.md §5): the projection screen is a window into the world. The camera sits at
+// Life-size projection (docs/design-notes.md §5): the projection screen is a window into the world. The camera sits at
 // the user's eye, looks straight at the screen plane, and its frustum passes through the screen's edges,
 // so a body 1 m tall behind the screen is drawn 1 m tall on it, wherever the eye is (an off-axis frustum).
 

@@ -1,12 +1,11 @@
-// The Sim β Web Worker: its own MuJoCo instance of the same model. Predictions run in chunks, yielding
-// between them so a newer request (which makes the older one stale) is seen and takes over at once.
+// The Sim β Web Worker: its own MuJoCo and World of the same model. A rollout yields after each chunk of steps;
+// the worker then lets queued messages in, so a newer request (which makes the older one stale) takes over at once.
 import { fetchWithProgress, loadMujocoFromBytes } from '../physics/load-mujoco';
-import { SimBeta, type PredictionRequest } from '../mind/sim-beta';
+import { rollout, type PredictionRequest } from '../mind/sim-beta';
+import { World } from '../world/world';
 import type { FromWorker, ToWorker } from '../mind/worker-protocol';
 
-const STEPS_PER_CHUNK = 25;
-
-let beta: SimBeta | undefined;
+let beta: World | undefined;
 let latest: PredictionRequest | undefined;
 let running = false;
 
@@ -28,17 +27,17 @@ async function run(): Promise<void> {
       const req = latest;
       latest = undefined;
       const t0 = performance.now();
-      const p = beta.begin(req);
-      let stale = false;
-      while (!p.done) {
-        for (const contact of p.advance(STEPS_PER_CHUNK)) post({ type: 'contact', id: req.id, contact });
-        await yieldToMessages();
-        if (latest) {
-          stale = true;
+      const chunks = rollout(beta, req);
+      for (;;) {
+        const next = chunks.next();
+        if (next.done) {
+          post({ type: 'result', result: next.value, wallMs: performance.now() - t0 });
           break;
         }
+        for (const contact of next.value) post({ type: 'contact', id: req.id, contact });
+        await yieldToMessages();
+        if (latest) break;
       }
-      if (!stale) post({ type: 'result', result: p.result(), wallMs: performance.now() - t0 });
     }
   } catch (e) {
     post({ type: 'error', message: `Sim β failed: ${(e as Error).message}` });
@@ -54,7 +53,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       beta?.dispose();
       beta = undefined;
       const mj = await loadMujocoFromBytes(await fetchWithProgress(m.wasmUrl));
-      beta = new SimBeta(mj, m.scene, m.gains);
+      beta = new World(mj, m.scene, m.gains);
       post({ type: 'ready' });
       void run();
     } else {

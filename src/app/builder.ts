@@ -1,0 +1,52 @@
+// Builds what the settings describe: the scene options, Sim α, the Sim β worker predictor (rebuilt only
+// when its model would differ) and the VH's mind (predict=off in the URL turns reactions off whatever the
+// settings say).
+import type { SceneOptions } from '../body/mjcf';
+import { seededRandom } from '../math/random';
+import { Mind } from '../mind/mind';
+import { WorkerPredictor } from '../mind/worker-predictor';
+import type { Mujoco } from '../physics/load-mujoco';
+import type { ViewOptions } from '../render/view';
+import { controlGainsOf, mindParamsOf, type Settings } from './settings';
+import { SimAlpha } from './sim-alpha';
+import type { UrlOptions } from './url-options';
+
+export function sceneOptionsOf(s: Settings): SceneOptions {
+  return { heightM: s.heightM, weightKg: s.weightKg, distanceM: s.distanceM ?? undefined, upperBody: s.upperBody, timestepS: s.timestepMs / 1000 };
+}
+
+export function viewOptionsOf(s: Settings): ViewOptions {
+  const screen = { widthM: s.screenWidthM, heightM: s.screenHeightM, bottomM: s.screenBottomM, distanceM: s.screenDistanceM };
+  return { shadows: s.shadows, camera: s.camera, screen };
+}
+
+export function buildSimAlpha(mj: Mujoco, s: Settings): SimAlpha {
+  return new SimAlpha(mj, sceneOptionsOf(s), controlGainsOf(s));
+}
+
+/** The Sim β worker, kept while the model and gains it would load stay the same. */
+export class PredictorCache {
+  private key = '';
+  predictor: WorkerPredictor | undefined;
+
+  constructor(
+    private readonly wasmUrl: string,
+    private readonly onCrash: (message: string) => void,
+  ) {}
+
+  for(s: Settings): WorkerPredictor {
+    const scene = { ...sceneOptionsOf(s), timestepS: s.simBetaTimestepS };
+    const gains = controlGainsOf(s);
+    const key = JSON.stringify({ scene, gains });
+    if (this.predictor && key === this.key) return this.predictor;
+    this.predictor?.dispose();
+    this.predictor = new WorkerPredictor(scene, gains, this.wasmUrl, this.onCrash);
+    this.key = key;
+    return this.predictor;
+  }
+}
+
+export function buildMind(s: Settings, url: UrlOptions, predictor: WorkerPredictor): Mind {
+  const params = { ...mindParamsOf(s), predictionEnabled: s.predictionEnabled && url.predict };
+  return new Mind(params, predictor, seededRandom(url.seed), url.manualClock);
+}

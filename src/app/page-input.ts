@@ -1,0 +1,70 @@
+// The page's input: the pointer drives the mouse source (move) and throws click-punches at the point under the
+// cursor, the wheel moves the hand plane, keys and buttons switch hands, cycle the cameras and reset.
+import type { MouseSource } from '../input/mouse-source';
+import { add, scale } from '../math/vec';
+import type { View } from '../render/view';
+import type { Settings } from './settings';
+import type { SimAlpha } from './sim-alpha';
+
+/** A click-punch aims this far beyond the surface point, so the fist lands rather than stops at the skin, m. */
+const PUNCH_FOLLOW_THROUGH_M = 0.05;
+/** One wheel notch moves the hand plane this far, m. */
+const WHEEL_DEPTH_STEP_M = 0.02;
+/** The V key's cycle of cameras. */
+const NEXT_CAMERA: Record<Settings['camera'], Settings['camera']> = { user: 'side', side: 'projector', projector: 'user' };
+
+export interface PageInputParts {
+  view: View;
+  mouse: MouseSource;
+  alpha: () => SimAlpha;
+  settings: () => Settings;
+  applySettings: (patch: Partial<Settings>) => void;
+}
+
+export function wirePageInput(p: PageInputParts): void {
+  const { view, mouse } = p;
+  const canvas = view.canvas;
+  const ndc = (ev: MouseEvent): [number, number] => {
+    const r = canvas.getBoundingClientRect();
+    return [((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1];
+  };
+  canvas.addEventListener('pointermove', (ev) => {
+    const ray = view.pointerRay(...ndc(ev));
+    mouse.pointerMoved(ray.origin, ray.dir);
+  });
+  canvas.addEventListener('pointerleave', () => mouse.release());
+  canvas.addEventListener('pointerdown', (ev) => {
+    if (ev.button !== 0) return;
+    const [x, y] = ndc(ev);
+    const picked = view.pickVh(x, y);
+    const ray = view.pointerRay(x, y);
+    const target = picked ? add(picked.point, scale(picked.dir, PUNCH_FOLLOW_THROUGH_M)) : mouse.planePoint(ray.origin, ray.dir);
+    if (!target) return;
+    p.alpha().punch({ hand: mouse.activeHand, target, peakSpeedMps: p.settings().punchPeakSpeedMps });
+  });
+  canvas.addEventListener(
+    'wheel',
+    (ev) => {
+      ev.preventDefault();
+      p.applySettings({ mouseDepthM: mouse.changeDepth(ev.deltaY > 0 ? -WHEEL_DEPTH_STEP_M : WHEEL_DEPTH_STEP_M) });
+    },
+    { passive: false },
+  );
+  const switchHand = () => p.applySettings({ activeHand: mouse.switchHand() });
+  const reset = () => p.alpha().reset();
+  document.getElementById('switch-hand')?.addEventListener('click', switchHand);
+  document.getElementById('reset')?.addEventListener('click', reset);
+  window.addEventListener('keydown', (ev) => {
+    if (ev.target instanceof HTMLInputElement || ev.target instanceof HTMLSelectElement) return;
+    const key = ev.key.toLowerCase();
+    if (key === 'h') switchHand();
+    else if (key === 'r') reset();
+    else if (key === 'v') p.applySettings({ camera: NEXT_CAMERA[p.settings().camera] });
+  });
+}
+
+/** The hand button's label. */
+export function showActiveHand(mouse: MouseSource): void {
+  const b = document.getElementById('switch-hand');
+  if (b) b.textContent = `Active hand: ${mouse.activeHand}`;
+}

@@ -1,0 +1,47 @@
+// The mind's event log (rvh.events()): predictions, their results, decisions, attacks, finished reaches, errors.
+import type { Role, Side } from '../body/roles';
+import type { Pattern } from './classify';
+import type { ActionState } from './state-machine';
+
+/** A part of the VH the state machines drive. */
+export type Part = 'body' | Side;
+
+export type MindEvent =
+  | { t: number; kind: 'prediction'; id: number; hand: Side; speedMps: number; timeToContactS: number }
+  | { t: number; kind: 'result'; id: number; lookAheadS: number; stoppedBy: string; contacts: number; wallMs: number }
+  | {
+      t: number;
+      kind: 'decision';
+      id: number;
+      pattern: Pattern;
+      importance: string;
+      vh: Role;
+      avatar: Role;
+      predictedTimeS: number;
+      from: ActionState;
+      to: ActionState;
+    }
+  | { t: number; kind: 'attack'; arm: Side; region: 'head' | 'chest'; strikeS: number }
+  | { t: number; kind: 'done'; part: Part; reason: 'finished' | 'contact'; to: ActionState }
+  | { t: number; kind: 'error'; message: string };
+
+export type LogEvent = (e: MindEvent) => void;
+
+/** The log keeps the newest events only, so a long session does not grow without bound. */
+export const MAX_LOGGED_EVENTS = 5000;
+
+/** An append-only list that forgets its oldest entries beyond a capacity. */
+export class BoundedLog<T> {
+  private entries: T[] = [];
+  constructor(private readonly capacity: number) {}
+  push(e: T): void {
+    this.entries.push(e);
+    if (this.entries.length > 2 * this.capacity) this.entries = this.entries.slice(-this.capacity);
+  }
+  items(): T[] {
+    return this.entries.slice(-this.capacity);
+  }
+  clear(): void {
+    this.entries = [];
+  }
+}

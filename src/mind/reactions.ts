@@ -1,0 +1,143 @@
+// Reactions (paper 3.5–3.6, Fig. 2's right half): the three state machines driven by the decision contact, and
+// the target motions they start: a dodge of head and chest, a guard of forearm and hand (Table 1, Figs. 10–11),
+// each a minimum-jerk reach. A part returns to wait when its reach ends, or a contact stops it.
+import { SIDES, type Role, type Side } from '../body/roles';
+import type { Reach } from '../control/reach';
+import { add, dist, scale, sub, type Vec3 } from '../math/vec';
+import type { PredictedContact } from './decision';
+import type { LogEvent, Part } from './events';
+import type { MindParams } from './params';
+import { transition, WAITING, type ActionEvent, type ActionState } from './state-machine';
+import { dodgeDuration, dodgeTarget, guardDuration, guardTarget } from './targets';
+import type { MindWorld } from './world-view';
+
+const PARTS = ['body', 'left', 'right'] as const;
+
+const stateOf = (s: ActionState, part: Part) => (part === 'body' ? s.body : s[part]);
+
+export class Reactions {
+  state: ActionState = WAITING;
+  private reaches: Record<Part, Reach[]> = { body: [], left: [], right: [] };
+  private partEnd: Record<Part, number> = { body: Infinity, left: Infinity, right: Infinity };
+
+  constructor(
+    private readonly params: MindParams,
+    private readonly log: LogEvent,
+  ) {}
+
+  reset(): void {
+    this.state = WAITING;
+    this.reaches = { body: [], left: [], right: [] };
+    this.partEnd = { body: Infinity, left: Infinity, right: Infinity };
+  }
+
+  /** All reaches the VH is following. */
+  all(): Reach[] {
+    return [...this.reaches.body, ...this.reaches.left, ...this.reaches.right];
+  }
+
+  /** Step the state machines; a part that returns to wait drops its reaches. Returns the state before. */
+  fire(e: ActionEvent): ActionState {
+    const from = this.state;
+    this.state = transition(this.state, e);
+    for (const part of PARTS) {
+      if (stateOf(this.state, part) === 'wait' && stateOf(from, part) !== 'wait') {
+        this.reaches[part] = [];
+        this.partEnd[part] = Infinity;
+      }
+    }
+    return from;
+  }
+
+  /** A part's reaches (an attack's strike) and the time the part returns to wait. */
+  start(part: Part, reaches: Reach[], endS: number): void {
+    this.reaches[part] = reaches;
+    this.partEnd[part] = endS;
+  }
+
+  /** Parts whose reach ended, or that a contact stopped, return to wait. */
+  finishReaches(w: MindWorld): void {
+    const t = w.time;
+    for (const part of PARTS) {
+      const armState = part === 'body' ? undefined : this.state[part];
+      if (stateOf(this.state, part) === 'wait') continue;
+      const roles = this.reaches[part].map((r) => r.role);
+      // A guard is meant to be hit; attacks stop on a light touch, dodges give up under a heavy one.
+      const limit = armState === 'guard' ? Infinity : armState === 'attack' ? this.params.attackStopContactN : this.params.reachAbandonContactN;
+      const hit = w.contacts.some((c) => roles.includes(c.vhRole) && c.normalForceN > limit);
+      if (hit || t >= this.partEnd[part]) {
+        this.fire({ kind: 'done', part });
+        this.log({ t, kind: 'done', part, reason: hit ? 'contact' : 'finished', to: { ...this.state } });
+      }
+    }
+  }
+
+  /** A prediction's decision contact: the state machines step, and a ① starts (or hurries) the dodge and guard. */
+  decide(w: MindWorld, d: PredictedContact, id: number): void {
+    const from = this.fire({ kind: 'decision', pattern: d.pattern, preferredGuard: this.betterGuardArm(w, d) });
+    if (d.pattern === 1) this.react(w, d, from);
+    this.log({ t: w.time, kind: 'decision', id, pattern: d.pattern, importance: d.importance, vh: d.vhRole, avatar: d.userRole, predictedTimeS: d.predictedTimeS, from, to: { ...this.state } });
+  }
+
+  private guardPoint(w: MindWorld, d: PredictedContact, arm: Side): Vec3 {
+    return guardTarget(w.bodyPos('avatar', d.userRole), d.pos, w.bodyPos('vh', `${arm}_forearm`), this.params.guardS);
+  }
+
+  private betterGuardArm(w: MindWorld, d: PredictedContact): Side {
+    const cost = (arm: Side) => dist(this.guardPoint(w, d, arm), w.bodyPos('vh', `${arm}_forearm`));
+    return cost('left') <= cost('right') ? 'left' : 'right';
+  }
+
+  /**
+   * Reaches for the new dodge and guard (Table 1, Figs. 10–11). A part that was already dodging or guarding
+   * keeps its target (a fresh dodge from where the body now is would add up) and only hurries if the new
+   * prediction puts the contact earlier.
+   */
+  private react(w: MindWorld, d: PredictedContact, from: ActionState): void {
+    const t0 = w.time;
+    const t1 = d.predictedTimeS;
+    const p = this.params;
+    const a = w.bodyPos('avatar', d.userRole);
+    const hurry = (part: Part, tf: number) => {
+      if (tf >= this.reaches[part][0].tf) return;
+      this.reaches[part] = this.reaches[part].map((r) => ({ ...r, from: w.bodyPos('vh', r.role), t0, tf }));
+      this.partEnd[part] = tf + p.reachHoldS;
+    };
+    const dodgeTf = t0 + dodgeDuration(t0, t1, p.dodgeTimeShare, p.dodgeMinDurationS);
+    if (this.state.body === 'dodge' && from.body === 'dodge' && this.reaches.body.length) hurry('body', dodgeTf);
+    else if (this.state.body === 'dodge') {
+      const primary: Role = d.vhRole === 'chest' ? 'chest' : 'head';
+      const follower: Role = primary === 'head' ? 'chest' : 'head';
+      const b = w.bodyPos('vh', primary);
+      const { r } = dodgeTarget(a, b, d.pos, p.dodgeS, p.dodgeU, p.dodgeMinDistanceM, a, p.dodgeBackShare);
+      const fb = w.bodyPos('vh', follower);
+      this.start(
+        'body',
+        [
+          { role: primary, from: b, to: r, t0, tf: dodgeTf },
+          { role: follower, from: fb, to: add(fb, scale(sub(r, b), p.dodgeFollowShare)), t0, tf: dodgeTf },
+        ],
+        dodgeTf + p.reachHoldS,
+      );
+    }
+    const guardTf = t0 + guardDuration(t0, t1, p.guardU, p.guardMinDurationS);
+    for (const arm of SIDES) {
+      if (this.state[arm] !== 'guard') continue;
+      if (from[arm] === 'guard' && this.reaches[arm].length) {
+        hurry(arm, guardTf);
+        continue;
+      }
+      const fa = w.bodyPos('vh', `${arm}_forearm`);
+      const hd = w.bodyPos('vh', `${arm}_hand`);
+      const q = this.guardPoint(w, d, arm);
+      this.start(
+        arm,
+        [
+          { role: `${arm}_forearm`, from: fa, to: q, t0, tf: guardTf },
+          { role: `${arm}_hand`, from: hd, to: add(q, sub(hd, fa)), t0, tf: guardTf },
+        ],
+        guardTf + p.reachHoldS,
+      );
+    }
+  }
+}
