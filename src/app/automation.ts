@@ -3,7 +3,7 @@ import type { Side } from '../body/roles';
 import type { Vec3 } from '../math/vec';
 import type { TouchedPair } from '../physics/contact-log';
 import type { SpidarApi } from '../devices/spidar/api';
-import type { Settings } from './settings';
+import type { Settings } from '../settings/settings';
 import type { SimAlphaSnapshot } from './sim-alpha';
 import type { MindEvent } from '../mind/events';
 

@@ -7,7 +7,7 @@ import { Mind } from '../mind/mind';
 import { WorkerPredictor } from '../mind/worker-predictor';
 import type { Mujoco } from '../physics/load-mujoco';
 import type { ViewOptions } from '../render/view';
-import { controlGainsOf, mindParamsOf, type Settings } from './settings';
+import { controlGainsOf, mindParamsOf, type Settings } from '../settings/settings';
 import { SimAlpha } from './sim-alpha';
 import type { UrlOptions } from './url-options';
 

@@ -26,7 +26,7 @@ import { buildMind, buildSimAlpha, PredictorCache, viewOptionsOf } from './build
 import { compareSimBeta, type FidelityFigure } from './fidelity';
 import { Loop } from './loop';
 import { showActiveHand, wirePageInput } from './page-input';
-import { loadSettings, MIND_KEYS, patchSettings, saveSettings, SCENE_KEYS, SPIDAR_KEYS, spidarSettingsOf, type Settings } from './settings';
+import { loadSettings, MIND_KEYS, patchSettings, saveSettings, SCENE_KEYS, SPIDAR_KEYS, spidarSettingsOf, type Settings } from '../settings/settings';
 import type { SimAlpha } from './sim-alpha';
 import { parseUrlOptions, type UrlOptions } from './url-options';
 
@@ -77,7 +77,12 @@ class App {
     wirePageInput({ view: this.view, mouse: this.mouse, alpha: () => this.alpha, settings: () => this.settings, applySettings: (p) => this.applySettings(p) });
     showActiveHand(this.mouse);
     const form = document.getElementById('settings-form') as HTMLFormElement;
-    this.refreshForm = buildSettingsForm(form, () => this.settings, (p) => this.applySettings(p));
+    this.refreshForm = buildSettingsForm(form, {
+      get: () => this.settings,
+      apply: (p) => this.applySettings(p),
+      replaceAll: (s) => this.applySettings(s),
+      lang: document.documentElement.lang === 'ja' ? 'ja' : 'en',
+    });
     this.spidar.start();
     requestAnimationFrame((t) => this.frame(t));
   }

@@ -3,7 +3,7 @@
 import type { MouseSource } from '../input/mouse-source';
 import { add, scale } from '../math/vec';
 import type { View } from '../render/view';
-import type { Settings } from './settings';
+import type { Settings } from '../settings/settings';
 import type { SimAlpha } from './sim-alpha';
 
 /** A click-punch aims this far beyond the surface point, so the fist lands rather than stops at the skin, m. */

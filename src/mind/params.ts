@@ -1,144 +1,359 @@
-// Every parameter of the predictive action model, with its unit, its default, where the default comes
-// from, and the paper's constraint on it (checked by validateMindParams). docs/mind-parameters.md lists them.
+// Every parameter of the predictive action model, declared once: unit, default, range, where the default comes
+// from, and the paper's constraints between them (validateMindParams). docs/settings.md is generated from here.
+import {
+  bool,
+  defaultsOf,
+  formatIssue,
+  int,
+  num,
+  validateValues,
+  type CrossCheck,
+  type ValuesOf,
+} from '../schema/param';
 
-export interface MindParams {
-  /** Trigger (3.3): the user's hand speed above which it may be attacking, m/s. Original: 2. */
-  triggerSpeedMps: number;
-  /** Trigger: largest angle between the hand's velocity and the line to a VH target, rad. Original: π/8. */
-  triggerAngleRad: number;
-  /** Trigger: largest estimated time to contact, s. Original: 0.5. */
-  triggerTimeToContactS: number;
-  /** Extrapolation (appendix B): samples N in the weighted least-squares fit. Original: 10. */
-  fitSamples: number;
-  /** Extrapolation: polynomial degree n < N. Original: 1. */
-  fitDegree: number;
-  /** Extrapolation: time between samples, s. Original: the 6 ms step of the 2005 system. */
-  fitSampleIntervalS: number;
-  /** Sim β step Δt1, s. */
-  simBetaTimestepS: number;
-  /** Sim β look-ahead horizon S(CΔt1 − Δt0), s. Original: 4 sub-steps × 10 repetitions. */
-  horizonS: number;
-  /** Medium-importance contact: keep predicting this long for something more important, s. */
-  mediumWindowS: number;
-  /** Dodge p' = p + s(p − a), s > 0. */
-  dodgeS: number;
-  /** Dodge r = b + u(b − q), u > 0. */
-  dodgeU: number;
-  /** Dodge: the body moves at least this far (original: 0.25 m), m. */
-  dodgeMinDistanceM: number;
-  /** Dodge duration as a share of the time to contact: 1 = the paper's t1 − t0, 0.5 = the original code's. */
-  dodgeTimeShare: number;
-  /** Dodge: shortest reach duration (original: 0.1 s), s. */
-  dodgeMinDurationS: number;
-  /** Dodge (ours): share of the dodge distance added along the punch direction, a lean away. 0 = the paper's r. */
-  dodgeBackShare: number;
-  /** Dodge: the chest moves this share of the head's displacement (and the head the chest's). */
-  dodgeFollowShare: number;
-  /** Guard p' = a + s(p − a), 0 < s < 1. */
-  guardS: number;
-  /** Guard duration u(t1 − t0), 0 < u < s. */
-  guardU: number;
-  /** Guard: shortest reach duration (original: 0.05 s), s. */
-  guardMinDurationS: number;
-  /** Reaches hold their end point this long before the part returns to wait, s. */
-  reachHoldS: number;
-  /** Spontaneous attacks: probability per 6 ms (original: 0.004). */
-  attackProbabilityPer6ms: number;
-  /** Attack: time from choosing the target to striking (original: 0.2), s. */
-  attackWindupS: number;
-  /** Attack: reach duration (original: 0.5), s. */
-  attackDurationS: number;
-  /** Attack: random spread of the target point (each axis, ±), m, and of the duration (±), s. */
-  attackTargetJitterM: number;
-  attackDurationJitterS: number;
-  /** Attack: probability of switching to the farther of head and chest (the paper's "randomly switched"). */
-  attackSwitchProbability: number;
-  /** Attack: the reach stops on a contact above this, N (original: 30). */
-  attackStopContactN: number;
-  /** Any reach is abandoned above this contact force, N (original: 100). */
-  reachAbandonContactN: number;
-  /** The VH reacts (predict=off turns the whole model off: the paper's "no reaction"). */
-  predictionEnabled: boolean;
-  spontaneousAttacks: boolean;
-  /** Manual clock: sim time between a prediction request and its result being used, s. */
-  manualClockLatencyS: number;
-}
+const trigger = { group: 'trigger', rebuilds: 'mind' } as const;
+const fit = { group: 'extrapolation', rebuilds: 'mind' } as const;
+const simBeta = { group: 'simBeta', rebuilds: 'mind' } as const;
+const dodge = { group: 'dodge', rebuilds: 'mind' } as const;
+const guard = { group: 'guard', rebuilds: 'mind' } as const;
+const reach = { group: 'reach', rebuilds: 'mind' } as const;
+const attack = { group: 'attack', rebuilds: 'mind' } as const;
 
-export const DEFAULT_MIND_PARAMS: MindParams = {
-  triggerSpeedMps: 2,
-  triggerAngleRad: Math.PI / 8,
-  triggerTimeToContactS: 0.5,
-  fitSamples: 10,
-  fitDegree: 1,
-  fitSampleIntervalS: 0.006,
-  simBetaTimestepS: 0.004,
-  horizonS: 0.5,
-  mediumWindowS: 0.15,
-  dodgeS: 0.5,
-  dodgeU: 1.5,
-  dodgeMinDistanceM: 0.25,
-  dodgeTimeShare: 0.5,
-  dodgeMinDurationS: 0.1,
-  dodgeFollowShare: 0.5,
-  dodgeBackShare: 0.5,
-  guardS: 0.6,
-  guardU: 0.4,
-  guardMinDurationS: 0.05,
-  reachHoldS: 0.2,
-  attackProbabilityPer6ms: 0.004,
-  attackWindupS: 0.2,
-  attackDurationS: 0.5,
-  attackTargetJitterM: 0.04,
-  attackDurationJitterS: 0.1,
-  attackSwitchProbability: 0.25,
-  attackStopContactN: 30,
-  reachAbandonContactN: 100,
-  predictionEnabled: true,
-  spontaneousAttacks: true,
-  manualClockLatencyS: 0.01,
-};
+export const MIND_SPECS = [
+  bool({
+    ...trigger,
+    key: 'predictionEnabled',
+    default: true,
+    unit: '',
+    label: { en: 'VH reacts (prediction)', ja: 'VH が反応する（予測）' },
+    source: 'predict=off in the URL forces it off (the paper’s “no reaction”)',
+  }),
+  num({
+    ...trigger,
+    key: 'triggerSpeedMps',
+    default: 2,
+    unit: 'm/s',
+    range: [0.1, 20],
+    step: 0.1,
+    label: { en: 'Trigger speed', ja: 'トリガー速度' },
+    source: 'original (paper 3.3 gives the rule, not the number)',
+  }),
+  num({
+    ...trigger,
+    key: 'triggerAngleRad',
+    default: Math.PI / 8,
+    unit: 'rad',
+    range: [0.01, 1.57],
+    step: 0.01,
+    label: { en: 'Trigger angle', ja: 'トリガー角度' },
+    source: 'original: π/8; inside (0, π/2) so the hand moves towards the target',
+  }),
+  num({
+    ...trigger,
+    key: 'triggerTimeToContactS',
+    default: 0.5,
+    unit: 's',
+    range: [0.01, 2],
+    step: 0.05,
+    label: { en: 'Trigger time to contact', ja: 'トリガー接触予想時間' },
+    source: 'original',
+  }),
+  int({
+    ...fit,
+    key: 'fitSamples',
+    default: 10,
+    unit: 'samples',
+    range: [2, 100],
+    step: 1,
+    label: { en: 'Fit samples N', ja: 'フィットのサンプル数 N' },
+    source: 'original (appendix B)',
+  }),
+  int({
+    ...fit,
+    key: 'fitDegree',
+    default: 1,
+    unit: '',
+    range: [0, 4],
+    step: 1,
+    label: { en: 'Fit degree n', ja: 'フィットの次数 n' },
+    source: 'original (appendix B: n < N); we measured degree 2 worse (npm run bench)',
+  }),
+  num({
+    ...fit,
+    key: 'fitSampleIntervalS',
+    default: 0.006,
+    unit: 's',
+    range: [0.0005, 0.05],
+    step: 0.001,
+    label: { en: 'Fit sample interval', ja: 'フィットのサンプル間隔' },
+    source: 'original: its 6 ms step',
+  }),
+  // Δt1 changes Sim β's model: the world (and with it the mind) is rebuilt.
+  num({
+    ...simBeta,
+    rebuilds: 'model',
+    key: 'simBetaTimestepS',
+    default: 0.004,
+    unit: 's',
+    range: [0.0005, 0.005],
+    step: 0.0005,
+    label: { en: 'Sim β Δt1', ja: 'Sim β の刻み Δt1' },
+    source: 'ours: the largest Δt1 that keeps Sim β within 5 mm of Sim α over 0.5 s and ≥ 30× real time (bench)',
+  }),
+  num({
+    ...simBeta,
+    key: 'horizonS',
+    default: 0.5,
+    unit: 's',
+    range: [0.01, 2],
+    step: 0.05,
+    label: { en: 'Sim β horizon', ja: 'Sim β の予測時間' },
+    source: 'original: 4 sub-steps × 10 repetitions; 0.5 s matches the trigger’s time to contact',
+  }),
+  num({
+    ...simBeta,
+    key: 'mediumWindowS',
+    default: 0.15,
+    unit: 's',
+    range: [0, 0.5],
+    step: 0.01,
+    label: { en: 'Medium-importance window', ja: '中重要度の待ち時間' },
+    source: 'ours (paper 3.4: “for a while”): 0.05 s missed a ① behind a ③ on cross punches',
+  }),
+  num({
+    ...simBeta,
+    key: 'manualClockLatencyS',
+    default: 0.01,
+    unit: 's',
+    range: [0, 0.2],
+    step: 0.005,
+    label: { en: 'Manual-clock prediction latency', ja: '手動クロック時の予測遅延' },
+    source: 'ours: like a worker round trip (measured ≈ 10–20 ms), so clock=manual runs are deterministic',
+  }),
+  num({
+    ...dodge,
+    key: 'dodgeS',
+    default: 0.5,
+    unit: '',
+    range: [0.01, 5],
+    step: 0.1,
+    label: { en: 'Dodge s', ja: '回避の s' },
+    source: 'paper 3.6: p′ = p + s(p − a), s > 0 (value ours)',
+  }),
+  num({
+    ...dodge,
+    key: 'dodgeU',
+    default: 1.5,
+    unit: '',
+    range: [0.01, 5],
+    step: 0.1,
+    label: { en: 'Dodge u', ja: '回避の u' },
+    source: 'paper 3.6: r = b + u(b − q), u > 0 (value ours)',
+  }),
+  num({
+    ...dodge,
+    key: 'dodgeMinDistanceM',
+    default: 0.25,
+    unit: 'm',
+    range: [0, 0.5],
+    step: 0.01,
+    label: { en: 'Dodge min distance', ja: '回避の最小移動距離' },
+    source: 'original: a dodge moves 0.25 m',
+  }),
+  num({
+    ...dodge,
+    key: 'dodgeTimeShare',
+    default: 0.5,
+    unit: '',
+    range: [0.05, 1],
+    step: 0.05,
+    label: { en: 'Dodge time share', ja: '回避時間の割合' },
+    source: 'original: half the time to contact; 1 = the paper’s t1 − t0',
+  }),
+  num({
+    ...dodge,
+    key: 'dodgeMinDurationS',
+    default: 0.1,
+    unit: 's',
+    range: [0.01, 1],
+    step: 0.01,
+    label: { en: 'Dodge min duration', ja: '回避の最短時間' },
+    source: 'original',
+  }),
+  num({
+    ...dodge,
+    key: 'dodgeFollowShare',
+    default: 0.5,
+    unit: '',
+    range: [0, 1],
+    step: 0.05,
+    label: { en: 'Dodge follow share', ja: '回避の追従割合' },
+    source: 'ours: Table 1 moves head and chest; the one not hit follows by this share',
+  }),
+  num({
+    ...dodge,
+    key: 'dodgeBackShare',
+    default: 0.5,
+    unit: '',
+    range: [0, 2],
+    step: 0.1,
+    label: { en: 'Dodge lean-away share', ja: '回避の後退割合' },
+    source: 'ours: the chest, held at the pelvis, cannot slip 0.25 m sideways in time; 0 = the paper’s r',
+  }),
+  num({
+    ...guard,
+    key: 'guardS',
+    default: 0.6,
+    unit: '',
+    range: [0.01, 0.99],
+    step: 0.05,
+    label: { en: 'Guard s', ja: 'ガードの s' },
+    source: 'paper 3.6: p′ = a + s(p − a), 0 < s < 1 (value ours)',
+  }),
+  num({
+    ...guard,
+    key: 'guardU',
+    default: 0.4,
+    unit: '',
+    range: [0.01, 0.99],
+    step: 0.05,
+    label: { en: 'Guard u', ja: 'ガードの u' },
+    source: 'paper 3.6: duration u(t1 − t0), 0 < u < s (value ours)',
+  }),
+  num({
+    ...guard,
+    key: 'guardMinDurationS',
+    default: 0.05,
+    unit: 's',
+    range: [0.01, 1],
+    step: 0.01,
+    label: { en: 'Guard min duration', ja: 'ガードの最短時間' },
+    source: 'original: 0.05 s',
+  }),
+  num({
+    ...reach,
+    key: 'reachHoldS',
+    default: 0.2,
+    unit: 's',
+    range: [0, 2],
+    step: 0.05,
+    label: { en: 'Reach hold', ja: '到達後の保持時間' },
+    source: 'ours: a finished reach holds its end point before the part returns to wait',
+  }),
+  num({
+    ...reach,
+    key: 'reachAbandonContactN',
+    default: 100,
+    unit: 'N',
+    range: [1, 2000],
+    step: 10,
+    label: { en: 'Reach abandon force', ja: '到達を中止する接触力' },
+    source: 'original: a reach is abandoned above 100 N contact force (guards excepted: they are meant to be hit)',
+  }),
+  bool({
+    ...attack,
+    key: 'spontaneousAttacks',
+    default: true,
+    unit: '',
+    label: { en: 'VH attacks on its own', ja: 'VH が自発的に攻撃する' },
+    source: 'the VH attacks when nothing threatens it',
+  }),
+  num({
+    ...attack,
+    key: 'attackProbabilityPer6ms',
+    default: 0.004,
+    unit: '',
+    range: [0, 1],
+    step: 0.001,
+    label: { en: 'Attack probability / 6 ms', ja: '攻撃確率（6 ms あたり）' },
+    source: 'original',
+  }),
+  num({
+    ...attack,
+    key: 'attackWindupS',
+    default: 0.2,
+    unit: 's',
+    range: [0, 2],
+    step: 0.05,
+    label: { en: 'Attack wind-up', ja: '攻撃の予備動作時間' },
+    source: 'original: 200 ms from choosing the target to striking',
+  }),
+  num({
+    ...attack,
+    key: 'attackDurationS',
+    default: 0.5,
+    unit: 's',
+    range: [0.05, 3],
+    step: 0.05,
+    label: { en: 'Attack duration', ja: '攻撃時間' },
+    source: 'original: a 0.5 s reach',
+  }),
+  num({
+    ...attack,
+    key: 'attackTargetJitterM',
+    default: 0.04,
+    unit: 'm',
+    range: [0, 0.2],
+    step: 0.01,
+    label: { en: 'Attack target jitter', ja: '攻撃目標のばらつき' },
+    source: 'ours (paper 3.6: “positions varied at random”), each axis ±',
+  }),
+  num({
+    ...attack,
+    key: 'attackDurationJitterS',
+    default: 0.1,
+    unit: 's',
+    range: [0, 1],
+    step: 0.01,
+    label: { en: 'Attack duration jitter', ja: '攻撃時間のばらつき' },
+    source: 'ours (paper 3.6: “times varied at random”), ±',
+  }),
+  num({
+    ...attack,
+    key: 'attackSwitchProbability',
+    default: 0.25,
+    unit: '',
+    range: [0, 1],
+    step: 0.05,
+    label: { en: 'Attack target switch probability', ja: '攻撃目標の切替確率' },
+    source: 'ours (paper 3.6: “switched at random to reduce bias”): the farther of head and chest',
+  }),
+  num({
+    ...attack,
+    key: 'attackStopContactN',
+    default: 30,
+    unit: 'N',
+    range: [1, 1000],
+    step: 5,
+    label: { en: 'Attack stop force', ja: '攻撃を止める接触力' },
+    source: 'original: an attack stops on a contact above 30 N',
+  }),
+] as const;
 
-type Check = [keyof MindParams, (p: MindParams) => boolean, string];
+export type MindParams = ValuesOf<typeof MIND_SPECS>;
 
-const CHECKS: Check[] = [
-  ['triggerSpeedMps', (p) => p.triggerSpeedMps > 0, 'must be > 0'],
-  ['triggerAngleRad', (p) => p.triggerAngleRad > 0 && p.triggerAngleRad < Math.PI / 2, 'must be in (0, π/2)'],
-  ['triggerTimeToContactS', (p) => p.triggerTimeToContactS > 0, 'must be > 0'],
-  ['fitSamples', (p) => Number.isInteger(p.fitSamples) && p.fitSamples >= 2 && p.fitSamples <= 100, 'must be a whole number from 2 to 100'],
-  ['fitDegree', (p) => Number.isInteger(p.fitDegree) && p.fitDegree >= 0 && p.fitDegree < p.fitSamples && p.fitDegree <= 4, 'must be a whole number with 0 ≤ n < N and n ≤ 4 (appendix B)'],
-  ['fitSampleIntervalS', (p) => p.fitSampleIntervalS > 0 && p.fitSampleIntervalS <= 0.05, 'must be in (0, 0.05] s'],
-  ['simBetaTimestepS', (p) => p.simBetaTimestepS >= 0.0005 && p.simBetaTimestepS <= 0.005, 'must be in [0.5, 5] ms'],
-  ['horizonS', (p) => p.horizonS > 0 && p.horizonS <= 2, 'must be in (0, 2] s'],
-  ['mediumWindowS', (p) => p.mediumWindowS >= 0 && p.mediumWindowS <= 0.5, 'must be in [0, 0.5] s'],
-  ['dodgeS', (p) => p.dodgeS > 0, 'must be > 0 (paper 3.6: s > 0)'],
-  ['dodgeU', (p) => p.dodgeU > 0, 'must be > 0 (paper 3.6: u > 0)'],
-  ['dodgeMinDistanceM', (p) => p.dodgeMinDistanceM >= 0 && p.dodgeMinDistanceM <= 0.5, 'must be in [0, 0.5] m'],
-  ['dodgeTimeShare', (p) => p.dodgeTimeShare > 0 && p.dodgeTimeShare <= 1, 'must be in (0, 1]'],
-  ['dodgeMinDurationS', (p) => p.dodgeMinDurationS > 0, 'must be > 0'],
-  ['dodgeBackShare', (p) => p.dodgeBackShare >= 0 && p.dodgeBackShare <= 2, 'must be in [0, 2]'],
-  ['dodgeFollowShare', (p) => p.dodgeFollowShare >= 0 && p.dodgeFollowShare <= 1, 'must be in [0, 1]'],
-  ['guardS', (p) => p.guardS > 0 && p.guardS < 1, 'must be in (0, 1) (paper 3.6: 0 < s < 1)'],
-  ['guardU', (p) => p.guardU > 0 && p.guardU < p.guardS, 'must satisfy 0 < u < s (paper 3.6)'],
-  ['guardMinDurationS', (p) => p.guardMinDurationS > 0, 'must be > 0'],
-  ['reachHoldS', (p) => p.reachHoldS >= 0, 'must be ≥ 0'],
-  ['attackProbabilityPer6ms', (p) => p.attackProbabilityPer6ms >= 0 && p.attackProbabilityPer6ms <= 1, 'must be a probability'],
-  ['attackWindupS', (p) => p.attackWindupS >= 0, 'must be ≥ 0'],
-  ['attackDurationS', (p) => p.attackDurationS > p.attackDurationJitterS, 'must exceed its jitter'],
-  ['attackTargetJitterM', (p) => p.attackTargetJitterM >= 0, 'must be ≥ 0'],
-  ['attackDurationJitterS', (p) => p.attackDurationJitterS >= 0, 'must be ≥ 0'],
-  ['attackSwitchProbability', (p) => p.attackSwitchProbability >= 0 && p.attackSwitchProbability <= 1, 'must be a probability'],
-  ['attackStopContactN', (p) => p.attackStopContactN > 0, 'must be > 0'],
-  ['reachAbandonContactN', (p) => p.reachAbandonContactN > 0, 'must be > 0'],
-  ['manualClockLatencyS', (p) => p.manualClockLatencyS >= 0 && p.manualClockLatencyS <= 0.2, 'must be in [0, 0.2] s'],
+export const DEFAULT_MIND_PARAMS: MindParams = defaultsOf(MIND_SPECS);
+
+/** The paper's constraints that tie parameters together. */
+export const MIND_CHECKS: readonly CrossCheck<MindParams>[] = [
+  {
+    keys: ['fitDegree', 'fitSamples'],
+    check: (p) => p.fitDegree < p.fitSamples,
+    message: 'the fit needs n < N (appendix B)',
+  },
+  {
+    keys: ['guardU', 'guardS'],
+    check: (p) => p.guardU < p.guardS,
+    message: 'guard u must be below s (paper 3.6: 0 < u < s < 1)',
+  },
+  {
+    keys: ['attackDurationS', 'attackDurationJitterS'],
+    check: (p) => p.attackDurationS > p.attackDurationJitterS,
+    message: 'the attack duration must exceed its jitter',
+  },
 ];
 
-/** The reasons a parameter set breaks the paper's constraints (empty = valid). */
+/** The reasons a parameter set breaks a range or the paper's constraints (empty = valid). */
 export function validateMindParams(p: MindParams): string[] {
-  const errors: string[] = [];
-  for (const [key, ok, why] of CHECKS) {
-    const v = p[key];
-    if (typeof v === 'number' && !Number.isFinite(v)) errors.push(`${key} must be a finite number`);
-    else if (!ok(p)) errors.push(`${key} ${why} (got ${JSON.stringify(v)})`);
-  }
-  return errors;
+  return validateValues(MIND_SPECS, MIND_CHECKS, p).map(formatIssue);
 }

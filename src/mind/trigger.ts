@@ -37,3 +37,40 @@ export function attackTrigger(handPos: Vec3, handVel: Vec3, targets: readonly Ve
   });
   return best;
 }
+
+export interface ApproachParams {
+  /** A hand is a threat when its predicted path comes this close to the centre of the VH's head or chest, m. */
+  threatRadiusM: number;
+  /** How far ahead the predicted path is searched, s. */
+  threatHorizonS: number;
+  /** Least speed towards that target, so a hand at rest, or moving away, is no threat, m/s. */
+  approachMinSpeedMps: number;
+}
+
+/** Where the approach search samples the predicted path, s. */
+const APPROACH_SAMPLE_S = 0.005;
+
+/**
+ * The approach trigger (ours, beside the paper's speed trigger): the hand's predicted path (`path`, absolute
+ * time → position) comes within threatRadiusM of a target within the horizon while the hand closes in on it.
+ * A slow punch is seen as well as a fast one; a hand moving away or passing by out of reach is not.
+ */
+export function approachTrigger(path: (t: number) => Vec3, nowS: number, handPos: Vec3, handVel: Vec3, targets: readonly Vec3[], p: ApproachParams): TriggerResult {
+  const speed = norm(handVel);
+  const none: TriggerResult = { attacking: false, speedMps: speed, target: -1, angleRad: Math.PI, timeToContactS: Infinity };
+  const closing = targets.map((t) => {
+    const to = sub(t, handPos);
+    const d = norm(to);
+    return d > 0 ? dot(to, handVel) / d : 0;
+  });
+  for (let dt = 0; dt <= p.threatHorizonS + 1e-9; dt += APPROACH_SAMPLE_S) {
+    const at = path(nowS + dt);
+    for (let i = 0; i < targets.length; i++) {
+      if (closing[i] < p.approachMinSpeedMps || norm(sub(targets[i], at)) > p.threatRadiusM) continue;
+      const to = sub(targets[i], handPos);
+      const angle = speed > 0 ? Math.acos(Math.min(1, Math.max(-1, dot(to, handVel) / (norm(to) * speed)))) : Math.PI;
+      return { attacking: true, speedMps: speed, target: i, angleRad: angle, timeToContactS: dt };
+    }
+  }
+  return none;
+}

@@ -1,112 +1,210 @@
-// The settings panel: one field per setting; a refused value shows why and changes nothing.
-import { type Settings } from '../app/settings';
+// The settings panel, generated from the schema: one fieldset per group, one field per setting, labels in the
+// page's language. A refused value shows why next to its own field and changes nothing. Reset, export and import
+// apply whole sets.
+import { constraintOf, type Lang, type ParamSpec } from '../schema/param';
+import {
+  DEFAULT_SETTINGS,
+  exportSettings,
+  importSettings,
+  SETTING_GROUPS,
+  SETTINGS_SCHEMA,
+  SettingsError,
+  type Settings,
+} from '../settings/settings';
 
-interface Field {
-  key: keyof Settings;
-  label: string;
-  kind: 'number' | 'bool' | 'choice' | 'text';
-  step?: number;
-  choices?: string[];
-  /** Empty input means null (e.g. distance = automatic). */
-  nullable?: boolean;
+export interface SettingsFormOptions {
+  get: () => Settings;
+  /** Applies one changed value; throws (a SettingsError or any Error) to refuse it. */
+  apply: (patch: Partial<Settings>) => void;
+  /** Applies a whole set (reset to defaults, import); throws to refuse it. */
+  replaceAll: (settings: Settings) => void;
+  lang?: Lang;
 }
 
-const FIELDS: Field[] = [
-  { key: 'heightM', label: 'Height (m)', kind: 'number', step: 0.01 },
-  { key: 'weightKg', label: 'Weight (kg)', kind: 'number', step: 1 },
-  { key: 'distanceM', label: 'Distance (m, empty = auto)', kind: 'number', step: 0.01, nullable: true },
-  { key: 'upperBody', label: 'Upper bodies only', kind: 'bool' },
-  { key: 'timestepMs', label: 'Sim α Δt0 (ms)', kind: 'number', step: 0.25 },
-  { key: 'punchPeakSpeedMps', label: 'Punch peak speed (m/s)', kind: 'number', step: 0.5 },
-  { key: 'mouseDepthM', label: 'Hand plane depth (m)', kind: 'number', step: 0.01 },
-  { key: 'maxLagPerFrameMs', label: 'Max lag per frame (ms)', kind: 'number', step: 5 },
-  { key: 'camera', label: 'Camera', kind: 'choice', choices: ['user', 'side', 'projector'] },
-  { key: 'screenWidthM', label: 'Screen width (m)', kind: 'number', step: 0.01 },
-  { key: 'screenHeightM', label: 'Screen height (m)', kind: 'number', step: 0.01 },
-  { key: 'screenBottomM', label: 'Screen bottom above floor (m)', kind: 'number', step: 0.01 },
-  { key: 'screenDistanceM', label: 'Eye to screen (m)', kind: 'number', step: 0.01 },
-  { key: 'shadows', label: 'Shadows', kind: 'bool' },
-  { key: 'overlay', label: 'Prediction overlay', kind: 'bool' },
-  { key: 'predictionEnabled', label: 'VH reacts (prediction)', kind: 'bool' },
-  { key: 'spontaneousAttacks', label: 'VH attacks on its own', kind: 'bool' },
-  { key: 'triggerSpeedMps', label: 'Trigger speed (m/s)', kind: 'number', step: 0.1 },
-  { key: 'triggerAngleRad', label: 'Trigger angle (rad)', kind: 'number', step: 0.01 },
-  { key: 'triggerTimeToContactS', label: 'Trigger time to contact (s)', kind: 'number', step: 0.05 },
-  { key: 'fitSamples', label: 'Fit samples N', kind: 'number', step: 1 },
-  { key: 'fitDegree', label: 'Fit degree n', kind: 'number', step: 1 },
-  { key: 'fitSampleIntervalS', label: 'Fit sample interval (s)', kind: 'number', step: 0.001 },
-  { key: 'simBetaTimestepS', label: 'Sim β Δt1 (s)', kind: 'number', step: 0.0005 },
-  { key: 'horizonS', label: 'Sim β horizon (s)', kind: 'number', step: 0.05 },
-  { key: 'mediumWindowS', label: 'Medium-importance window (s)', kind: 'number', step: 0.01 },
-  { key: 'dodgeS', label: 'Dodge s', kind: 'number', step: 0.1 },
-  { key: 'dodgeU', label: 'Dodge u', kind: 'number', step: 0.1 },
-  { key: 'dodgeMinDistanceM', label: 'Dodge min distance (m)', kind: 'number', step: 0.01 },
-  { key: 'dodgeTimeShare', label: 'Dodge time share', kind: 'number', step: 0.05 },
-  { key: 'dodgeBackShare', label: 'Dodge lean-away share', kind: 'number', step: 0.1 },
-  { key: 'guardS', label: 'Guard s (0 < u < s < 1)', kind: 'number', step: 0.05 },
-  { key: 'guardU', label: 'Guard u', kind: 'number', step: 0.05 },
-  { key: 'attackProbabilityPer6ms', label: 'Attack probability / 6 ms', kind: 'number', step: 0.001 },
-  { key: 'attackDurationS', label: 'Attack duration (s)', kind: 'number', step: 0.05 },
-  { key: 'handKp', label: 'Hand kp (N/m)', kind: 'number', step: 100 },
-  { key: 'handKd', label: 'Hand kd (N·s/m)', kind: 'number', step: 5 },
-  { key: 'handMaxForceN', label: 'Hand force cap (N)', kind: 'number', step: 10 },
-  { key: 'headKp', label: 'Head kp (N/m)', kind: 'number', step: 100 },
-  { key: 'headKd', label: 'Head kd (N·s/m)', kind: 'number', step: 5 },
-  { key: 'chestKp', label: 'Chest kp (N/m)', kind: 'number', step: 500 },
-  { key: 'chestKd', label: 'Chest kd (N·s/m)', kind: 'number', step: 20 },
-  { key: 'pelvisKp', label: 'Pelvis kp (N/m)', kind: 'number', step: 100 },
-  { key: 'pelvisKd', label: 'Pelvis kd (N·s/m)', kind: 'number', step: 10 },
-  { key: 'pelvisKr', label: 'Pelvis kr (N·m/rad)', kind: 'number', step: 10 },
-  { key: 'pelvisKw', label: 'Pelvis kw (N·m·s/rad)', kind: 'number', step: 5 },
-  { key: 'spidarBaudRate', label: 'SPIDAR-H baud rate', kind: 'number', step: 1 },
-  { key: 'spidarUsbFilters', label: 'SPIDAR-H USB filters (vendor:product hex, empty = any)', kind: 'text' },
-  { key: 'spidarMaxForceN', label: 'SPIDAR-H max force (N)', kind: 'number', step: 0.5 },
-  { key: 'spidarForceRateHz', label: 'SPIDAR-H FORCE rate (Hz)', kind: 'number', step: 50 },
-  { key: 'spidarTMinN', label: 'SPIDAR-H t_min (N)', kind: 'number', step: 0.1 },
-  { key: 'spidarTMaxN', label: 'SPIDAR-H t_max (N)', kind: 'number', step: 1 },
-  { key: 'spidarWatchdogMs', label: 'SPIDAR-H watchdog (ms)', kind: 'number', step: 10 },
-  { key: 'spidarStateHz', label: 'SPIDAR-H STATE rate (Hz)', kind: 'number', step: 50 },
-];
+type Input = HTMLInputElement | HTMLSelectElement;
 
-export function buildSettingsForm(form: HTMLFormElement, get: () => Settings, apply: (patch: Partial<Settings>) => void): () => void {
-  form.replaceChildren();
-  const hint = document.createElement('div');
-  hint.className = 'hint';
-  const inputs = new Map<keyof Settings, HTMLInputElement | HTMLSelectElement>();
-  for (const f of FIELDS) {
-    const label = document.createElement('label');
-    label.textContent = f.label;
-    let input: HTMLInputElement | HTMLSelectElement;
-    if (f.kind === 'choice') {
-      input = document.createElement('select');
-      for (const c of f.choices ?? []) input.add(new Option(c, c));
-    } else {
-      input = document.createElement('input');
-      input.type = f.kind === 'bool' ? 'checkbox' : f.kind === 'text' ? 'text' : 'number';
-      if (f.step) input.step = String(f.step);
-    }
-    input.name = f.key;
-    input.addEventListener('change', () => {
-      const raw = input instanceof HTMLInputElement && input.type === 'checkbox' ? input.checked : input.value;
-      const value = f.kind === 'number' ? (raw === '' && f.nullable ? null : Number(raw)) : raw;
-      try {
-        apply({ [f.key]: value } as Partial<Settings>);
-        hint.textContent = '';
-      } catch (e) {
-        hint.textContent = (e as Error).message;
-        refresh();
-      }
-    });
-    label.appendChild(input);
-    form.appendChild(label);
-    inputs.set(f.key, input);
+interface Field {
+  row: HTMLLabelElement;
+  input: Input;
+  error: HTMLElement;
+}
+
+const TEXT = {
+  reset: { en: 'Reset to defaults', ja: '初期値に戻す' },
+  export: { en: 'Export settings', ja: '設定を書き出す' },
+  import: { en: 'Import settings', ja: '設定を読み込む' },
+  imported: { en: 'Settings imported from', ja: '設定を読み込みました:' },
+  empty: { en: 'empty', ja: '空欄' },
+} as const;
+
+function inputFor(spec: ParamSpec, doc: Document): Input {
+  if (spec.kind === 'choice') {
+    const select = doc.createElement('select');
+    for (const c of spec.choices) select.add(new Option(c, c));
+    return select;
   }
-  form.appendChild(hint);
+  const input = doc.createElement('input');
+  if (spec.kind === 'boolean') input.type = 'checkbox';
+  else if (spec.kind === 'text') input.type = 'text';
+  else {
+    input.type = 'number';
+    input.step = String(spec.step);
+    input.min = String(spec.range[0]);
+    input.max = String(spec.range[1]);
+    if (spec.kind === 'nullable number') input.placeholder = spec.nullMeans.en;
+  }
+  return input;
+}
+
+/** The field's value as the user gave it: an empty number field is null where null is allowed, else "". */
+function valueOf(spec: ParamSpec, input: Input): unknown {
+  if (input instanceof HTMLInputElement && input.type === 'checkbox') return input.checked;
+  const raw = input.value;
+  if (spec.kind === 'number' || spec.kind === 'integer' || spec.kind === 'nullable number') {
+    if (raw.trim() === '') return spec.kind === 'nullable number' ? null : raw;
+    return Number(raw);
+  }
+  return raw;
+}
+
+function fieldRow(spec: ParamSpec, lang: Lang, doc: Document): Field {
+  const row = doc.createElement('label');
+  row.className = 'field';
+  row.dataset.key = spec.key;
+  row.title = `${constraintOf(spec)}. ${spec.source}`;
+  const name = doc.createElement('span');
+  name.className = 'field-name';
+  const nullNote = spec.kind === 'nullable number' ? `, ${TEXT.empty[lang]} = ${spec.nullMeans[lang]}` : '';
+  name.textContent = spec.unit || nullNote ? `${spec.label[lang]} (${spec.unit}${nullNote})` : spec.label[lang];
+  const input = inputFor(spec, doc);
+  input.name = spec.key;
+  const error = doc.createElement('span');
+  error.className = 'field-error';
+  error.setAttribute('role', 'alert');
+  error.hidden = true;
+  row.append(name, input, error);
+  return { row, input, error };
+}
+
+function button(doc: Document, label: string): HTMLButtonElement {
+  const b = doc.createElement('button');
+  b.type = 'button';
+  b.textContent = label;
+  return b;
+}
+
+/** Build the form; returns the function that brings its fields up to date with the settings. */
+export function buildSettingsForm(form: HTMLFormElement, opts: SettingsFormOptions): () => void {
+  const lang = opts.lang ?? 'en';
+  const doc = form.ownerDocument;
+  form.replaceChildren();
+  // Enter in a field must not submit (and reload) the page.
+  form.addEventListener('submit', (ev) => ev.preventDefault());
+  const fields = new Map<string, Field>();
+  const status = doc.createElement('div');
+  status.className = 'form-status';
+  status.setAttribute('role', 'alert');
+
+  const say = (el: HTMLElement, message: string, isError = true) => {
+    el.textContent = message;
+    el.hidden = message === '';
+    el.classList.toggle('error', isError);
+  };
+  const clearErrors = () => {
+    for (const f of fields.values()) say(f.error, '');
+    say(status, '');
+  };
+  /** Each issue next to the first field it names, else next to `at`, else under the form. */
+  const showError = (e: unknown, at?: Field) => {
+    const issues = e instanceof SettingsError ? e.issues : [{ keys: [], message: (e as Error).message }];
+    const shown = new Map<HTMLElement, string[]>();
+    for (const issue of issues) {
+      const el = (issue.keys.map((k) => fields.get(k)).find(Boolean) ?? at)?.error ?? status;
+      shown.set(el, [...(shown.get(el) ?? []), issue.message]);
+    }
+    for (const [el, messages] of shown) say(el, messages.join('; '));
+  };
+  const replaceAll = (settings: Settings, done = '') => {
+    try {
+      opts.replaceAll(settings);
+      clearErrors();
+      say(status, done, false);
+    } catch (e) {
+      clearErrors();
+      showError(e);
+    }
+    refresh();
+  };
+
+  for (const group of SETTING_GROUPS) {
+    const specs = SETTINGS_SCHEMA.filter((s) => s.group === group.id);
+    if (!specs.length) continue;
+    const fieldset = doc.createElement('fieldset');
+    fieldset.dataset.group = group.id;
+    const legend = doc.createElement('legend');
+    legend.textContent = group.label[lang];
+    fieldset.appendChild(legend);
+    for (const spec of specs) {
+      const field = fieldRow(spec, lang, doc);
+      field.input.addEventListener('change', () => {
+        try {
+          opts.apply({ [spec.key]: valueOf(spec, field.input) });
+          clearErrors();
+        } catch (e) {
+          clearErrors();
+          showError(e, field);
+          refresh();
+        }
+      });
+      fields.set(spec.key, field);
+      fieldset.appendChild(field.row);
+    }
+    form.appendChild(fieldset);
+  }
+
+  const actions = doc.createElement('div');
+  actions.className = 'form-actions';
+  const reset = button(doc, TEXT.reset[lang]);
+  reset.addEventListener('click', () => replaceAll({ ...DEFAULT_SETTINGS }));
+  const exportButton = button(doc, TEXT.export[lang]);
+  exportButton.addEventListener('click', () => {
+    const a = doc.createElement('a');
+    a.href = URL.createObjectURL(new Blob([exportSettings(opts.get())], { type: 'application/json' }));
+    a.download = 'rvh-settings.json';
+    a.click();
+    // The download has taken its copy once the click is handled.
+    setTimeout(() => URL.revokeObjectURL(a.href), 0);
+  });
+  const importLabel = doc.createElement('label');
+  importLabel.className = 'file-button';
+  importLabel.textContent = TEXT.import[lang];
+  const importInput = doc.createElement('input');
+  importInput.type = 'file';
+  importInput.accept = '.json,application/json';
+  importLabel.appendChild(importInput);
+  const importFile = async (file: File) => {
+    const json = await file.text();
+    try {
+      replaceAll(importSettings(opts.get(), json), `${TEXT.imported[lang]} ${file.name}`);
+    } catch (e) {
+      clearErrors();
+      showError(e);
+    }
+  };
+  importInput.addEventListener('change', () => {
+    const file = importInput.files?.[0];
+    importInput.value = '';
+    if (file) void importFile(file);
+  });
+  actions.append(reset, exportButton, importLabel);
+  status.hidden = true;
+  form.append(actions, status);
+
   const refresh = () => {
-    const s = get();
-    for (const [key, input] of inputs) {
-      const v = s[key];
-      if (input instanceof HTMLInputElement && input.type === 'checkbox') input.checked = Boolean(v);
+    const s = opts.get();
+    for (const [key, { input }] of fields) {
+      const v = s[key as keyof Settings];
+      if (input instanceof HTMLInputElement && input.type === 'checkbox') input.checked = v === true;
       else input.value = v === null ? '' : String(v);
     }
   };
