@@ -5,7 +5,19 @@ import prettier from 'eslint-config-prettier';
 import tseslint from 'typescript-eslint';
 
 export default tseslint.config(
-  { ignores: ['dist/', 'build/', 'node_modules/', 'public/', 'bench/.venv/', 'bench/results/', 'test-results/', 'wasm/', 'firmware/'] },
+  {
+    ignores: [
+      'dist/',
+      'build/',
+      'node_modules/',
+      'public/',
+      'bench/.venv/',
+      'bench/results/',
+      'test-results/',
+      'wasm/',
+      'firmware/',
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.strictTypeChecked,
   {

@@ -25,7 +25,12 @@ window.benchResult = (async () => {
   const mj = await loadMujocoFromBytes(await fetchWithProgress(wasmUrl));
   const simAlpha = runAll(mj, 'Chromium', steps);
   const simBeta = benchSimBeta(mj, [1, 2, 4]);
-  const predictor = new WorkerPredictor({ ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS }, DEFAULT_CONTROL_GAINS, wasmUrl, (m) => console.error(m));
+  const predictor = new WorkerPredictor(
+    { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS },
+    DEFAULT_CONTROL_GAINS,
+    wasmUrl,
+    (m) => console.error(m),
+  );
   await predictor.whenReady();
   const live = await benchLive(mj, predictor, 4);
   predictor.dispose();

@@ -15,7 +15,9 @@ import { seededRandom } from '../src/math/random';
 import { runRollout } from '../src/mind/sim-beta';
 import { World } from '../src/world/world';
 
-export const ATTACKS = (['head', 'chest'] as const).flatMap((region) => (['left', 'right'] as const).flatMap((side) => (['left', 'right'] as const).map((hand) => ({ region, side, hand }))));
+export const ATTACKS = (['head', 'chest'] as const).flatMap((region) =>
+  (['left', 'right'] as const).flatMap((side) => (['left', 'right'] as const).map((hand) => ({ region, side, hand }))),
+);
 export type Attack = (typeof ATTACKS)[number];
 
 /** The point of a region the punch aims at (as in e2e/mind.spec.ts), jittered by ±jitter per axis. */
@@ -46,9 +48,28 @@ export function benchSimBeta(mj: Mujoco, dt1sMs: number[], horizonS = 0.5): Beta
     const shortOf = new SimAlpha(mj, DEFAULT_SCENE);
     shortOf.run(SETTLE_STEPS);
     const head = shortOf.bodyPos('vh', 'head');
-    const punch = shortOf.punch({ hand: 'left', target: [head[0] + 0.25, head[1] + 0.1, head[2] - 0.05], duration: 0.3 });
-    const record = [{ human: 'avatar' as const, role: 'left_hand' as const }, { human: 'vh' as const, role: 'head' as const }];
-    const req = { id: 1, state: shortOf.getState(), realTimeS: shortOf.time, vhReaches: [], handPlans: { left: { kind: 'punch' as const, punch, home: shortOf.guardHands.avatar.left }, right: { kind: 'hold' as const, pos: shortOf.guardHands.avatar.right } }, horizonS, mediumWindowS: 10, record };
+    const punch = shortOf.punch({
+      hand: 'left',
+      target: [head[0] + 0.25, head[1] + 0.1, head[2] - 0.05],
+      duration: 0.3,
+    });
+    const record = [
+      { human: 'avatar' as const, role: 'left_hand' as const },
+      { human: 'vh' as const, role: 'head' as const },
+    ];
+    const req = {
+      id: 1,
+      state: shortOf.getState(),
+      realTimeS: shortOf.time,
+      vhReaches: [],
+      handPlans: {
+        left: { kind: 'punch' as const, punch, home: shortOf.guardHands.avatar.left },
+        right: { kind: 'hold' as const, pos: shortOf.guardHands.avatar.right },
+      },
+      horizonS,
+      mediumWindowS: 10,
+      record,
+    };
     runRollout(beta, req);
     const t0 = performance.now();
     const r = runRollout(beta, req);
@@ -64,10 +85,29 @@ export function benchSimBeta(mj: Mujoco, dt1sMs: number[], horizonS = 0.5): Beta
     landing.run(SETTLE_STEPS);
     const h2 = landing.bodyPos('vh', 'head');
     const p2 = landing.punch({ hand: 'right', target: [h2[0] + 0.05, h2[1], h2[2]], duration: 0.3 });
-    const pr = runRollout(beta, { id: 2, state: landing.getState(), realTimeS: landing.time, vhReaches: [], handPlans: { right: { kind: 'punch', punch: p2, home: landing.guardHands.avatar.right }, left: { kind: 'hold', pos: landing.guardHands.avatar.left } }, horizonS, mediumWindowS: 0.15 });
-    const predicted = pr.contacts.find((c) => c.vhRole === 'head' && c.userRole === 'right_hand')?.predictedTimeS ?? NaN;
+    const pr = runRollout(beta, {
+      id: 2,
+      state: landing.getState(),
+      realTimeS: landing.time,
+      vhReaches: [],
+      handPlans: {
+        right: { kind: 'punch', punch: p2, home: landing.guardHands.avatar.right },
+        left: { kind: 'hold', pos: landing.guardHands.avatar.left },
+      },
+      horizonS,
+      mediumWindowS: 0.15,
+    });
+    const predicted =
+      pr.contacts.find((c) => c.vhRole === 'head' && c.userRole === 'right_hand')?.predictedTimeS ?? NaN;
     const actual = landing.run(500).find((p) => p.vh === 'head' && p.avatar === 'right_hand')?.firstContactS ?? NaN;
-    out.push({ dt1Ms, horizonS, wallMs, speed: r.lookAheadS / (wallMs / 1000), trajectoryErrorM: worst, contactTimeErrorMs: (predicted - actual) * 1000 });
+    out.push({
+      dt1Ms,
+      horizonS,
+      wallMs,
+      speed: r.lookAheadS / (wallMs / 1000),
+      trajectoryErrorM: worst,
+      contactTimeErrorMs: (predicted - actual) * 1000,
+    });
     beta.dispose();
     shortOf.dispose();
     landing.dispose();
@@ -103,7 +143,8 @@ export function benchExtrapolation(mj: Mujoco, params: MindParams = DEFAULT_MIND
         track.push(p);
         hist.offer(w.time, p);
         // Fits taken while the hand is on its way out (the part a prediction uses), every 10 ms.
-        if (hist.full && s % 10 === 0 && s < T * 1000) fits.push({ step: s, fit: fitHand(hist.newestFirst(), params.fitDegree) });
+        if (hist.full && s % 10 === 0 && s < T * 1000)
+          fits.push({ step: s, fit: fitHand(hist.newestFirst(), params.fitDegree) });
         w.tick();
       }
       for (const { step, fit } of fits) {
@@ -116,7 +157,13 @@ export function benchExtrapolation(mj: Mujoco, params: MindParams = DEFAULT_MIND
     }
     for (const ahead of [100, 200]) {
       const e = errs[ahead];
-      out.push({ peakSpeedMps, aheadMs: ahead, meanErrorM: e.reduce((s, x) => s + x, 0) / e.length, maxErrorM: Math.max(...e), samples: e.length });
+      out.push({
+        peakSpeedMps,
+        aheadMs: ahead,
+        meanErrorM: e.reduce((s, x) => s + x, 0) / e.length,
+        maxErrorM: Math.max(...e),
+        samples: e.length,
+      });
     }
   }
   return out;
@@ -132,7 +179,15 @@ export interface EpisodeOutcome {
 }
 
 /** One attack: settle, punch at the region with a given peak speed, 600 steps. */
-export function runEpisode(mj: Mujoco, predictor: Predictor, a: Attack, peakSpeedMps: number, seed: number, reactive: boolean, params: MindParams = DEFAULT_MIND_PARAMS): EpisodeOutcome {
+export function runEpisode(
+  mj: Mujoco,
+  predictor: Predictor,
+  a: Attack,
+  peakSpeedMps: number,
+  seed: number,
+  reactive: boolean,
+  params: MindParams = DEFAULT_MIND_PARAMS,
+): EpisodeOutcome {
   const w = new SimAlpha(mj, DEFAULT_SCENE);
   const random = seededRandom(seed);
   w.mind = new Mind({ ...params, predictionEnabled: reactive, spontaneousAttacks: false }, predictor, random, true);
@@ -148,7 +203,12 @@ export function runEpisode(mj: Mujoco, predictor: Predictor, a: Attack, peakSpee
   const high = events.some((e) => e.kind === 'decision' && e.pattern === 1);
   const latency = high ? w.mind.lastDecisionLatencyMs : undefined;
   w.dispose();
-  return { landed: pairs.some((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === `${a.hand}_hand`), predictedHigh: high, stepMs, decisionLatencyMs: latency };
+  return {
+    landed: pairs.some((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === `${a.hand}_hand`),
+    predictedHigh: high,
+    stepMs,
+    decisionLatencyMs: latency,
+  };
 }
 
 export interface LandingFigure {
@@ -162,13 +222,19 @@ export interface LandingFigure {
 }
 
 /** 8 attacks × variations × 3 speeds, with and without reactive motion. */
-export function benchLanding(mj: Mujoco, variations: number, params: MindParams = DEFAULT_MIND_PARAMS): LandingFigure[] {
+export function benchLanding(
+  mj: Mujoco,
+  variations: number,
+  params: MindParams = DEFAULT_MIND_PARAMS,
+): LandingFigure[] {
   const predictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
   const out: LandingFigure[] = [];
   for (const peakSpeedMps of [2, 4, 6]) {
     for (const reactive of [true, false]) {
       const eps: EpisodeOutcome[] = [];
-      for (const a of ATTACKS) for (let v = 0; v < variations; v++) eps.push(runEpisode(mj, predictor, a, peakSpeedMps, 1000 * v + 17, reactive, params));
+      for (const a of ATTACKS)
+        for (let v = 0; v < variations; v++)
+          eps.push(runEpisode(mj, predictor, a, peakSpeedMps, 1000 * v + 17, reactive, params));
       const lat = eps.flatMap((e) => (e.decisionLatencyMs === undefined ? [] : [e.decisionLatencyMs]));
       out.push({
         peakSpeedMps,
@@ -205,10 +271,11 @@ export interface LiveFigure {
  */
 export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: number): Promise<LiveFigure> {
   const channel = new MessageChannel();
-  const yieldNow = () => new Promise<void>((resolve) => {
-    channel.port1.onmessage = () => resolve();
-    channel.port2.postMessage(null);
-  });
+  const yieldNow = () =>
+    new Promise<void>((resolve) => {
+      channel.port1.onmessage = () => resolve();
+      channel.port2.postMessage(null);
+    });
   const during: number[] = [];
   const other: number[] = [];
   const latencies: number[] = [];
@@ -218,7 +285,11 @@ export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: 
     w.mind = new Mind({ ...DEFAULT_MIND_PARAMS, spontaneousAttacks: false }, predictor, seededRandom(5), false);
     w.run(SETTLE_STEPS);
     const target = attackPoint(w, a, () => 0);
-    w.punch({ hand: a.hand, target, duration: durationForPeakSpeed(dist(w.bodyPos('avatar', `${a.hand}_hand`), target), peakSpeedMps) });
+    w.punch({
+      hand: a.hand,
+      target,
+      duration: durationForPeakSpeed(dist(w.bodyPos('avatar', `${a.hand}_hand`), target), peakSpeedMps),
+    });
     let hit = false;
     const start = performance.now();
     for (let i = 0; i < 600; i++) {
@@ -229,7 +300,8 @@ export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: 
       (predicting ? during : other).push(performance.now() - t0);
       hit ||= contacts.some((c) => (c.vhRole === 'head' || c.vhRole === 'chest') && c.avatarRole === `${a.hand}_hand`);
     }
-    if (w.mind.events().some((e) => e.kind === 'decision' && e.pattern === 1)) latencies.push(w.mind.lastDecisionLatencyMs);
+    if (w.mind.events().some((e) => e.kind === 'decision' && e.pattern === 1))
+      latencies.push(w.mind.lastDecisionLatencyMs);
     if (hit) landed++;
     w.dispose();
   }

@@ -28,7 +28,13 @@ async function inChromium(): Promise<BrowserBench> {
   const url = server.resolvedUrls?.local[0] ?? 'http://localhost:5190/';
   const browser = await chromium.launch({
     executablePath: CHROMIUM,
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+    args: [
+      '--no-sandbox',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+    ],
   });
   try {
     const page = await browser.newPage();
@@ -54,19 +60,42 @@ function native(): StepFigures[] {
   return Object.entries(SCENES).map(([scene, opts]) => {
     const file = join(tmpdir(), `rvh-bench-${scene}.xml`);
     writeFileSync(file, generateSceneMjcf(opts));
-    const out = JSON.parse(execFileSync(py, [join(ROOT, 'bench/native_step.py'), file, String(STEPS)], { encoding: 'utf8' }));
-    return { case: `mj_step only, ${scene} body`, runtime: `native ${out.mujoco}`, steps: STEPS, meanUs: out.meanUs, medianUs: out.medianUs, p99Us: out.p99Us };
+    const out = JSON.parse(
+      execFileSync(py, [join(ROOT, 'bench/native_step.py'), file, String(STEPS)], { encoding: 'utf8' }),
+    );
+    return {
+      case: `mj_step only, ${scene} body`,
+      runtime: `native ${out.mujoco}`,
+      steps: STEPS,
+      meanUs: out.meanUs,
+      medianUs: out.medianUs,
+      p99Us: out.p99Us,
+    };
   });
 }
 
 function stepTable(rows: StepFigures[]): string {
-  return table(['case', 'runtime', 'steps', 'mean µs', 'median µs', 'p99 µs'], rows.map((r) => [r.case, r.runtime, String(r.steps), r.meanUs.toFixed(1), r.medianUs.toFixed(1), r.p99Us.toFixed(1)]));
+  return table(
+    ['case', 'runtime', 'steps', 'mean µs', 'median µs', 'p99 µs'],
+    rows.map((r) => [
+      r.case,
+      r.runtime,
+      String(r.steps),
+      r.meanUs.toFixed(1),
+      r.medianUs.toFixed(1),
+      r.p99Us.toFixed(1),
+    ]),
+  );
 }
 
 /** The native C core and its bench executable (build/native/spidar_bench), for the native SPIDAR-H figures. */
 function buildNativeCore(): void {
-  execFileSync('cmake', ['-S', join(ROOT, 'wasm'), '-B', join(ROOT, 'build/native'), '-DCMAKE_BUILD_TYPE=Release'], { stdio: 'ignore' });
-  execFileSync('cmake', ['--build', join(ROOT, 'build/native'), '-j2', '--target', 'spidar_bench'], { stdio: 'ignore' });
+  execFileSync('cmake', ['-S', join(ROOT, 'wasm'), '-B', join(ROOT, 'build/native'), '-DCMAKE_BUILD_TYPE=Release'], {
+    stdio: 'ignore',
+  });
+  execFileSync('cmake', ['--build', join(ROOT, 'build/native'), '-j2', '--target', 'spidar_bench'], {
+    stdio: 'ignore',
+  });
 }
 
 function table(head: string[], body: string[][]): string {
@@ -87,12 +116,21 @@ async function main(): Promise<void> {
   const ratios = Object.keys(SCENES).map((scene) => {
     const pick = (rt: string) => rows.find((r) => r.case === `mj_step only, ${scene} body` && r.runtime.startsWith(rt));
     const nat = pick('native');
-    return { scene, nodeOverNative: (pick('Node')?.medianUs ?? NaN) / (nat?.medianUs ?? NaN), chromiumOverNative: (pick('Chromium')?.medianUs ?? NaN) / (nat?.medianUs ?? NaN) };
+    return {
+      scene,
+      nodeOverNative: (pick('Node')?.medianUs ?? NaN) / (nat?.medianUs ?? NaN),
+      chromiumOverNative: (pick('Chromium')?.medianUs ?? NaN) / (nat?.medianUs ?? NaN),
+    };
   });
   console.log('\nWASM / native (median mj_step):');
-  for (const r of ratios) console.log(`  ${r.scene} body: Node ${r.nodeOverNative.toFixed(2)}×, Chromium ${r.chromiumOverNative.toFixed(2)}×`);
+  for (const r of ratios)
+    console.log(
+      `  ${r.scene} body: Node ${r.nodeOverNative.toFixed(2)}×, Chromium ${r.chromiumOverNative.toFixed(2)}×`,
+    );
   const full = rows.find((r) => r.case === 'Sim α step, full body' && r.runtime === 'Chromium');
-  console.log(`\nTarget: full-body Sim α step ≤ 200 µs median in Chromium: ${full?.medianUs.toFixed(1)} µs (paper: 1,340 µs for two upper bodies on a Pentium 4)`);
+  console.log(
+    `\nTarget: full-body Sim α step ≤ 200 µs median in Chromium: ${full?.medianUs.toFixed(1)} µs (paper: 1,340 µs for two upper bodies on a Pentium 4)`,
+  );
   const dir = join(ROOT, 'bench/results');
   mkdirSync(dir, { recursive: true });
   const result = { date: new Date().toISOString(), steps: STEPS, rows, ratios };
@@ -111,23 +149,96 @@ async function mindFigures(mj: Mujoco, browser: BrowserBench) {
   const variations = Number(process.env.RVH_BENCH_VARIATIONS ?? 10);
   console.log('\n== Predictive action model ==');
   const betaNode = benchSimBeta(mj, [1, 2, 4]);
-  const betaRows = [...betaNode.map((b) => ({ ...b, runtime: 'Node' })), ...browser.simBeta.map((b) => ({ ...b, runtime: 'Chromium' }))];
-  console.log('\nSim β, two full bodies, a 0.5 s horizon (target ≤ 16.7 ms wall, ≥ 30× real time); accuracy against Sim α at Δt0 = 1 ms:');
-  console.log(table(['runtime', 'Δt1 ms', 'wall ms', 'sim s / wall s', 'max position error mm', 'contact time error ms'], betaRows.map((b) => [b.runtime, String(b.dt1Ms), b.wallMs.toFixed(1), b.speed.toFixed(1), (b.trajectoryErrorM * 1000).toFixed(2), b.contactTimeErrorMs.toFixed(1)])));
+  const betaRows = [
+    ...betaNode.map((b) => ({ ...b, runtime: 'Node' })),
+    ...browser.simBeta.map((b) => ({ ...b, runtime: 'Chromium' })),
+  ];
+  console.log(
+    '\nSim β, two full bodies, a 0.5 s horizon (target ≤ 16.7 ms wall, ≥ 30× real time); accuracy against Sim α at Δt0 = 1 ms:',
+  );
+  console.log(
+    table(
+      ['runtime', 'Δt1 ms', 'wall ms', 'sim s / wall s', 'max position error mm', 'contact time error ms'],
+      betaRows.map((b) => [
+        b.runtime,
+        String(b.dt1Ms),
+        b.wallMs.toFixed(1),
+        b.speed.toFixed(1),
+        (b.trajectoryErrorM * 1000).toFixed(2),
+        b.contactTimeErrorMs.toFixed(1),
+      ]),
+    ),
+  );
   const extra = benchExtrapolation(mj);
-  console.log('\nHand extrapolation (appendix B, degree 1, N = 10, 6 ms samples) vs Sim α, minimum-jerk punches of the 8 attacks:');
-  console.log(table(['peak speed m/s', 'ahead ms', 'mean error mm', 'max error mm', 'fits'], extra.map((e) => [String(e.peakSpeedMps), String(e.aheadMs), (e.meanErrorM * 1000).toFixed(0), (e.maxErrorM * 1000).toFixed(0), String(e.samples)])));
+  console.log(
+    '\nHand extrapolation (appendix B, degree 1, N = 10, 6 ms samples) vs Sim α, minimum-jerk punches of the 8 attacks:',
+  );
+  console.log(
+    table(
+      ['peak speed m/s', 'ahead ms', 'mean error mm', 'max error mm', 'fits'],
+      extra.map((e) => [
+        String(e.peakSpeedMps),
+        String(e.aheadMs),
+        (e.meanErrorM * 1000).toFixed(0),
+        (e.maxErrorM * 1000).toFixed(0),
+        String(e.samples),
+      ]),
+    ),
+  );
   const localPredictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
   const liveNode = await benchLive(mj, localPredictor, 4);
   localPredictor.dispose();
-  console.log('\nWhole system during prediction, 8 attacks at 4 m/s (paper, Pentium 4, upper bodies: Sim α 1.34 ms, step during prediction 4.60 ms, whole system 1.55 ms):');
-  console.log(table(['arrangement', 'steps predicting', 'step while predicting ms (mean / p99)', 'other steps ms', 'decision latency ms (mean / max)', 'landed'], [
-    ['Node, Sim β in the same thread', String(liveNode.stepsDuringPrediction), `${liveNode.meanStepDuringPredictionMs.toFixed(3)} / ${liveNode.p99StepDuringPredictionMs.toFixed(3)}`, liveNode.meanStepOtherwiseMs.toFixed(3), `${liveNode.meanDecisionLatencyMs.toFixed(1)} / ${liveNode.maxDecisionLatencyMs.toFixed(1)}`, `${liveNode.landed}/8`],
-    ['Chromium, Sim β in a Web Worker', String(browser.live.stepsDuringPrediction), `${browser.live.meanStepDuringPredictionMs.toFixed(3)} / ${browser.live.p99StepDuringPredictionMs.toFixed(3)}`, browser.live.meanStepOtherwiseMs.toFixed(3), `${browser.live.meanDecisionLatencyMs.toFixed(1)} / ${browser.live.maxDecisionLatencyMs.toFixed(1)}`, `${browser.live.landed}/8`],
-  ]));
+  console.log(
+    '\nWhole system during prediction, 8 attacks at 4 m/s (paper, Pentium 4, upper bodies: Sim α 1.34 ms, step during prediction 4.60 ms, whole system 1.55 ms):',
+  );
+  console.log(
+    table(
+      [
+        'arrangement',
+        'steps predicting',
+        'step while predicting ms (mean / p99)',
+        'other steps ms',
+        'decision latency ms (mean / max)',
+        'landed',
+      ],
+      [
+        [
+          'Node, Sim β in the same thread',
+          String(liveNode.stepsDuringPrediction),
+          `${liveNode.meanStepDuringPredictionMs.toFixed(3)} / ${liveNode.p99StepDuringPredictionMs.toFixed(3)}`,
+          liveNode.meanStepOtherwiseMs.toFixed(3),
+          `${liveNode.meanDecisionLatencyMs.toFixed(1)} / ${liveNode.maxDecisionLatencyMs.toFixed(1)}`,
+          `${liveNode.landed}/8`,
+        ],
+        [
+          'Chromium, Sim β in a Web Worker',
+          String(browser.live.stepsDuringPrediction),
+          `${browser.live.meanStepDuringPredictionMs.toFixed(3)} / ${browser.live.p99StepDuringPredictionMs.toFixed(3)}`,
+          browser.live.meanStepOtherwiseMs.toFixed(3),
+          `${browser.live.meanDecisionLatencyMs.toFixed(1)} / ${browser.live.maxDecisionLatencyMs.toFixed(1)}`,
+          `${browser.live.landed}/8`,
+        ],
+      ],
+    ),
+  );
   const landing = benchLanding(mj, variations);
-  console.log(`\nPunches that land on head or chest: 8 attacks × ${variations} seeded variations × 3 peak speeds (manual clock, ${DEFAULT_MIND_PARAMS.manualClockLatencyS * 1000} ms prediction latency):`);
-  console.log(table(['peak speed m/s', 'reactive motion', 'landed', 'share', '① predicted', 'mean step ms', 'decision latency ms'], landing.map((l) => [String(l.peakSpeedMps), l.reactive ? 'yes' : 'no (predict=off)', `${l.landed}/${l.punches}`, (l.landed / l.punches).toFixed(2), String(l.predictedHigh), l.meanStepMs.toFixed(3), Number.isNaN(l.meanDecisionLatencyMs) ? '—' : l.meanDecisionLatencyMs.toFixed(1)])));
+  console.log(
+    `\nPunches that land on head or chest: 8 attacks × ${variations} seeded variations × 3 peak speeds (manual clock, ${DEFAULT_MIND_PARAMS.manualClockLatencyS * 1000} ms prediction latency):`,
+  );
+  console.log(
+    table(
+      ['peak speed m/s', 'reactive motion', 'landed', 'share', '① predicted', 'mean step ms', 'decision latency ms'],
+      landing.map((l) => [
+        String(l.peakSpeedMps),
+        l.reactive ? 'yes' : 'no (predict=off)',
+        `${l.landed}/${l.punches}`,
+        (l.landed / l.punches).toFixed(2),
+        String(l.predictedHigh),
+        l.meanStepMs.toFixed(3),
+        Number.isNaN(l.meanDecisionLatencyMs) ? '—' : l.meanDecisionLatencyMs.toFixed(1),
+      ]),
+    ),
+  );
   return { betaRows, extrapolation: extra, live: { node: liveNode, chromium: browser.live }, landing };
 }
 

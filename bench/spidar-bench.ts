@@ -127,7 +127,10 @@ function contactLatencyRealtime(page: Page, trials: number) {
         await new Promise((r) => setTimeout(r, 5));
         const onset = rvh.spidar.status().contactOnsetWallMs;
         if (onset === undefined || onset === before) continue;
-        const f = emu.forces().slice(seen).find((x) => x.wallMs >= onset && Math.hypot(...x.right) > 0);
+        const f = emu
+          .forces()
+          .slice(seen)
+          .find((x) => x.wallMs >= onset && Math.hypot(...x.right) > 0);
         if (f) {
           out.push(f.wallMs - onset);
           break;
@@ -179,7 +182,10 @@ function contactLatencyLockstep(page: Page, trials: number) {
         const pairs = await rvh.step(1);
         if (contactMs === undefined && pairs.some((p) => p.avatar === 'right_hand')) contactMs = ms;
         if (contactMs === undefined) continue;
-        const f = emu.forces().slice(seen).find((x) => Math.hypot(...x.right) > 0);
+        const f = emu
+          .forces()
+          .slice(seen)
+          .find((x) => Math.hypot(...x.right) > 0);
         if (f) {
           out.push(f.deviceUs / 1000 - startDeviceMs - contactMs);
           break;
@@ -195,12 +201,22 @@ const progress = (what: string) => process.stderr.write(`spidar-bench: ${what}\n
 
 async function inChromium(trials: number): Promise<{ micro: MicroFigures; latency: Record<string, Spread> }> {
   // No file watching or HMR: an edit elsewhere in the tree must not reload the page mid-measurement.
-  const server = await createServer({ root: ROOT, logLevel: 'error', server: { port: BENCH_PORT, strictPort: false, hmr: false, watch: null } });
+  const server = await createServer({
+    root: ROOT,
+    logLevel: 'error',
+    server: { port: BENCH_PORT, strictPort: false, hmr: false, watch: null },
+  });
   await server.listen();
   const url = server.resolvedUrls?.local[0] ?? `http://localhost:${BENCH_PORT}/`;
   const browser = await chromium.launch({
     executablePath: CHROMIUM,
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+    args: [
+      '--no-sandbox',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--no-first-run',
+    ],
   });
   try {
     const page = await browser.newPage();
@@ -218,15 +234,21 @@ async function inChromium(trials: number): Promise<{ micro: MicroFigures; latenc
     latency['grip move → STATE at the page (real time, wall ms)'] = spread(grip.map((g) => g.toState));
     latency['grip move → avatar hand target (real time, wall ms)'] = spread(grip.map((g) => g.toTarget));
     progress('punches in real time');
-    latency['contact → FORCE at the device (real time, wall ms)'] = spread(await contactLatencyRealtime(page, Math.ceil(trials / 2)));
+    latency['contact → FORCE at the device (real time, wall ms)'] = spread(
+      await contactLatencyRealtime(page, Math.ceil(trials / 2)),
+    );
 
     await page.goto(`${url}?device=emulated&seed=1&predict=off&clock=manual`);
     await page.evaluate(() => window.rvh.ready);
     await connect(page, true);
     progress('grip moves in lockstep');
-    latency['grip move → avatar hand target (lockstep, simulated ms)'] = spread(await gripLatencyLockstep(page, Math.min(trials, LOCKSTEP_TRIALS)));
+    latency['grip move → avatar hand target (lockstep, simulated ms)'] = spread(
+      await gripLatencyLockstep(page, Math.min(trials, LOCKSTEP_TRIALS)),
+    );
     progress('punches in lockstep');
-    latency['contact → FORCE at the device (lockstep, simulated ms)'] = spread(await contactLatencyLockstep(page, Math.min(trials, LOCKSTEP_TRIALS)));
+    latency['contact → FORCE at the device (lockstep, simulated ms)'] = spread(
+      await contactLatencyLockstep(page, Math.min(trials, LOCKSTEP_TRIALS)),
+    );
     return { micro, latency };
   } finally {
     await browser.close();
@@ -241,7 +263,9 @@ function table(head: string[], rows: string[][]): string {
 }
 
 export async function runSpidarBench(trials = TRIALS): Promise<SpidarBenchResult> {
-  const micro = [runMicro(await SpidarCore.instantiate(await nodeSpidarModule()), `Node ${process.versions.node} (WASM)`)];
+  const micro = [
+    runMicro(await SpidarCore.instantiate(await nodeSpidarModule()), `Node ${process.versions.node} (WASM)`),
+  ];
   const browser = await inChromium(trials);
   micro.push({ ...browser.micro, runtime: 'Chromium (WASM)' });
   const nat = native();
@@ -254,10 +278,28 @@ export async function runSpidarBench(trials = TRIALS): Promise<SpidarBenchResult
     ['armed device tick, µs', 'deviceUsPerTick', 2],
   ];
   console.log('SPIDAR-H core (WASM timings go through the ABI from JavaScript)\n');
-  console.log(table(['', ...micro.map((m) => m.runtime)], figures.map(([label, key, digits]) => [label, ...micro.map((m) => (m[key] as number).toFixed(digits))])));
+  console.log(
+    table(
+      ['', ...micro.map((m) => m.runtime)],
+      figures.map(([label, key, digits]) => [label, ...micro.map((m) => (m[key] as number).toFixed(digits))]),
+    ),
+  );
   if (!nat) console.log('\n(native figures: build them first with bash .ci/test-c.sh)');
-  console.log(`\nEmulated SPIDAR-H in headless Chromium (real time: ${trials} grip moves, ${Math.ceil(trials / 2)} punches; lockstep: ${Math.min(trials, LOCKSTEP_TRIALS)} of each)\n`);
-  console.log(table(['latency', 'n', 'median', 'p95', 'max'], Object.entries(browser.latency).map(([k, s]) => [k, String(s.n), s.medianMs.toFixed(1), s.p95Ms.toFixed(1), s.maxMs.toFixed(1)])));
+  console.log(
+    `\nEmulated SPIDAR-H in headless Chromium (real time: ${trials} grip moves, ${Math.ceil(trials / 2)} punches; lockstep: ${Math.min(trials, LOCKSTEP_TRIALS)} of each)\n`,
+  );
+  console.log(
+    table(
+      ['latency', 'n', 'median', 'p95', 'max'],
+      Object.entries(browser.latency).map(([k, s]) => [
+        k,
+        String(s.n),
+        s.medianMs.toFixed(1),
+        s.p95Ms.toFixed(1),
+        s.maxMs.toFixed(1),
+      ]),
+    ),
+  );
   const result: SpidarBenchResult = { date: new Date().toISOString(), micro, latency: browser.latency };
   const dir = join(ROOT, 'bench/results');
   mkdirSync(dir, { recursive: true });

@@ -15,7 +15,12 @@ export interface MicroFigures {
 }
 
 /** The default geometry's right-hand anchors (§4.1). */
-const ANCHORS: [number, number, number][] = [[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]];
+const ANCHORS: [number, number, number][] = [
+  [1, 1, 1],
+  [1, -1, -1],
+  [-1, 1, -1],
+  [-1, -1, 1],
+];
 const CASES = 1024;
 const SOLVES = 100_000;
 const TICKS = 100_000;

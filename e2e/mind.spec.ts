@@ -2,12 +2,20 @@ import { expect, test, type Page } from '@playwright/test';
 import { openApp } from './helpers';
 
 /** The 8 attacks of the paper's section 4.3: left/right head, left/right chest, each with either hand. */
-const ATTACKS = (['head', 'chest'] as const).flatMap((region) => (['left', 'right'] as const).flatMap((side) => (['left', 'right'] as const).map((hand) => ({ region, side, hand }))));
+const ATTACKS = (['head', 'chest'] as const).flatMap((region) =>
+  (['left', 'right'] as const).flatMap((side) => (['left', 'right'] as const).map((hand) => ({ region, side, hand }))),
+);
 
 interface AttackOutcome {
   arriveS: number;
   landed: { vh: string; avatar: string; firstContactS: number }[];
-  firstHigh?: { t: number; predictedTimeS: number; vh: string; avatar: string; to: { body: string; left: string; right: string } };
+  firstHigh?: {
+    t: number;
+    predictedTimeS: number;
+    vh: string;
+    avatar: string;
+    to: { body: string; left: string; right: string };
+  };
   reacted: boolean;
 }
 
@@ -27,8 +35,18 @@ async function attack(page: Page, a: (typeof ATTACKS)[number]): Promise<AttackOu
     const landed = pairs.filter((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === fist);
     const decisions = rvh.events().filter((e) => e.kind === 'decision');
     const high = decisions.find((e) => e.kind === 'decision' && e.pattern === 1);
-    const reacted = decisions.some((e) => e.kind === 'decision' && (e.to.body === 'dodge' || e.to.left === 'guard' || e.to.right === 'guard'));
-    return { arriveS, landed, firstHigh: high && high.kind === 'decision' ? { t: high.t, predictedTimeS: high.predictedTimeS, vh: high.vh, avatar: high.avatar, to: high.to } : undefined, reacted };
+    const reacted = decisions.some(
+      (e) => e.kind === 'decision' && (e.to.body === 'dodge' || e.to.left === 'guard' || e.to.right === 'guard'),
+    );
+    return {
+      arriveS,
+      landed,
+      firstHigh:
+        high && high.kind === 'decision'
+          ? { t: high.t, predictedTimeS: high.predictedTimeS, vh: high.vh, avatar: high.avatar, to: high.to }
+          : undefined,
+      reacted,
+    };
   }, a);
 }
 
@@ -70,7 +88,11 @@ test('the HUD shows the mind and rvh.state() carries it', async ({ page }) => {
     window.rvh.reset();
     await window.rvh.step(300);
     const st = window.rvh.state();
-    window.rvh.punch({ hand: 'right', target: [st.vh.head.pos[0] + 0.05, st.vh.head.pos[1], st.vh.head.pos[2]], duration: 0.3 });
+    window.rvh.punch({
+      hand: 'right',
+      target: [st.vh.head.pos[0] + 0.05, st.vh.head.pos[1], st.vh.head.pos[2]],
+      duration: 0.3,
+    });
     await window.rvh.step(160);
     return window.rvh.state().mind;
   });

@@ -4,7 +4,9 @@ import { defineConfig } from '@playwright/test';
 
 // Never download a browser: RVH_CHROMIUM (or CHROMIUM_PATH), else Debian's /usr/bin/chromium, else a
 // Playwright browser the user installed themselves.
-const chromium = [process.env.RVH_CHROMIUM, process.env.CHROMIUM_PATH, '/usr/bin/chromium'].find((p) => p && existsSync(p));
+const chromium = [process.env.RVH_CHROMIUM, process.env.CHROMIUM_PATH, '/usr/bin/chromium'].find(
+  (p) => p && existsSync(p),
+);
 const PORT = Number(process.env.RVH_E2E_PORT ?? 5174);
 
 export default defineConfig({
@@ -18,7 +20,15 @@ export default defineConfig({
     viewport: { width: 1280, height: 720 },
     launchOptions: {
       executablePath: chromium,
-      args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+      args: [
+        '--no-sandbox',
+        '--disable-background-networking',
+        '--disable-component-update',
+        '--disable-sync',
+        '--no-first-run',
+        '--use-angle=swiftshader',
+        '--enable-unsafe-swiftshader',
+      ],
     },
   },
   webServer: {

@@ -31,10 +31,17 @@ test('both humans stand in guard for 10 s of simulated time', async ({ page }) =
     for (let i = 0; i < 20; i++) {
       await window.rvh.step(500);
       const s = window.rvh.state();
-      for (const h of ['vh', 'avatar'] as const) worst = Math.max(worst, Math.abs(s[h].head.pos[2] - start[h].head.pos[2]));
+      for (const h of ['vh', 'avatar'] as const)
+        worst = Math.max(worst, Math.abs(s[h].head.pos[2] - start[h].head.pos[2]));
     }
     const end = window.rvh.state();
-    return { worst, time: end.time, vhHand: end.vh.right_hand.pos[2], avHand: end.avatar.left_hand.pos[2], chest: end.vh.chest.pos[2] };
+    return {
+      worst,
+      time: end.time,
+      vhHand: end.vh.right_hand.pos[2],
+      avHand: end.avatar.left_hand.pos[2],
+      chest: end.vh.chest.pos[2],
+    };
   });
   expect(result.time).toBeCloseTo(10, 6);
   expect(result.worst).toBeLessThan(0.05);
@@ -48,7 +55,11 @@ test('a mouse move brings the avatar’s active hand towards the pointer', async
   const aim = await page.evaluate(() => {
     const s = window.rvh.state();
     const depth = window.rvh.settings.mouseDepthM;
-    const p: [number, number, number] = [s.avatar.waist.pos[0] - depth, s.avatar.right_hand.pos[1] - 0.12, s.avatar.right_hand.pos[2] + 0.12];
+    const p: [number, number, number] = [
+      s.avatar.waist.pos[0] - depth,
+      s.avatar.right_hand.pos[1] - 0.12,
+      s.avatar.right_hand.pos[2] + 0.12,
+    ];
     return { p, screen: window.rvh.screenPoint(p), before: s.avatar.right_hand.pos };
   });
   await page.mouse.move(aim.screen.x, aim.screen.y);
@@ -64,7 +75,10 @@ test('a mouse move brings the avatar’s active hand towards the pointer', async
 
 test('rvh.punch arrives at its target within 3 cm at the set time', async ({ page }) => {
   await openApp(page, STILL);
-  for (const [hand, duration] of [['left', 0.25], ['right', 0.15]] as const) {
+  for (const [hand, duration] of [
+    ['left', 0.25],
+    ['right', 0.15],
+  ] as const) {
     const r = await page.evaluate(
       async ({ hand, duration }) => {
         window.rvh.reset();
@@ -140,17 +154,28 @@ test('under the real-time clock Sim α follows the wall clock and the HUD report
 
 test('a physics engine that fails to load shows an error on the page', async ({ page }) => {
   // The engine binary itself (not Vite's `?import&url` module that names it).
-  await page.route((url) => url.pathname.endsWith('mujoco.wasm') && !url.search.includes('import'), (route) => route.fulfill({ status: 404, body: 'missing' }));
+  await page.route(
+    (url) => url.pathname.endsWith('mujoco.wasm') && !url.search.includes('import'),
+    (route) => route.fulfill({ status: 404, body: 'missing' }),
+  );
   await page.goto('/?clock=manual');
   await expect(page.locator('#error')).toBeVisible();
   await expect(page.locator('#error')).toContainText('could not start');
   await expect(page.locator('#error')).toContainText('404');
 });
 
-test('the projector view is life-size: the calibrated screen’s corners fall on the canvas corners', async ({ page }) => {
+test('the projector view is life-size: the calibrated screen’s corners fall on the canvas corners', async ({
+  page,
+}) => {
   await openApp(page, 'clock=manual&seed=7&predict=off');
   const r = await page.evaluate(() => {
-    window.rvh.settings = { camera: 'projector', screenWidthM: 1.6, screenHeightM: 1.2, screenBottomM: 0.6, screenDistanceM: 1.1 } as never;
+    window.rvh.settings = {
+      camera: 'projector',
+      screenWidthM: 1.6,
+      screenHeightM: 1.2,
+      screenBottomM: 0.6,
+      screenDistanceM: 1.1,
+    } as never;
     const head = window.rvh.state().avatar.head.pos;
     // The eye: 6 cm in front of and 3 cm above the avatar's head centre (docs/automation.md); it faces −x.
     const x = head[0] - 0.06 - 1.1;

@@ -17,7 +17,13 @@ test.beforeEach(async ({ page }) => {
 const status = (page: Page) => page.evaluate(() => window.rvh.spidar.status());
 const step = (page: Page, n: number) => page.evaluate((k) => window.rvh.step(k), n);
 /** The control frames the device received (no FORCE or PING stream). */
-const controlFrames = (page: Page) => page.evaluate(() => window.rvh.spidar.emulator!.received().filter((f) => f.name !== 'FORCE' && f.name !== 'PING').map((f) => f.name));
+const controlFrames = (page: Page) =>
+  page.evaluate(() =>
+    window.rvh.spidar
+      .emulator!.received()
+      .filter((f) => f.name !== 'FORCE' && f.name !== 'PING')
+      .map((f) => f.name),
+  );
 
 /** Press "Connect SPIDAR-H" (Web Serial's chooser needs this gesture) and step through the handshake. */
 async function connect(page: Page): Promise<void> {
@@ -35,8 +41,16 @@ test('connects: HELLO → INFO (version 1) → CONFIG → ARM, and the avatar fo
   expect(await controlFrames(page)).toEqual(['HELLO', 'CONFIG', 'ARM']);
   const frames = await page.evaluate(() => window.rvh.spidar.emulator!.received());
   expect(frames[0].fields).toEqual({ version: 1 });
-  expect(frames.find((f) => f.name === 'CONFIG')!.fields).toEqual({ t_min: 0.5, t_max: 20, watchdog_ms: 100, stream_hz: 500 });
-  expect(await page.evaluate(() => window.rvh.spidar.emulator!.flags())).toMatchObject({ armed: true, sessionOpen: true });
+  expect(frames.find((f) => f.name === 'CONFIG')!.fields).toEqual({
+    t_min: 0.5,
+    t_max: 20,
+    watchdog_ms: 100,
+    stream_hz: 500,
+  });
+  expect(await page.evaluate(() => window.rvh.spidar.emulator!.flags())).toMatchObject({
+    armed: true,
+    sessionOpen: true,
+  });
   await expect(page.locator('#hud')).toContainText('SPIDAR-H armed');
   await expect(page.locator('#hud')).toContainText('input SPIDAR-H');
   await expect(page.locator('#spidar-connect')).toHaveText('Disconnect SPIDAR-H');
@@ -49,7 +63,9 @@ test('connects: HELLO → INFO (version 1) → CONFIG → ARM, and the avatar fo
   expect(errors).toEqual([]);
 });
 
-test('moving the emulated grips moves the avatar’s hands to the calibrated positions; Calibrate makes a new home', async ({ page }) => {
+test('moving the emulated grips moves the avatar’s hands to the calibrated positions; Calibrate makes a new home', async ({
+  page,
+}) => {
   await openApp(page, EMULATED);
   await connect(page);
   await step(page, 300);
@@ -62,7 +78,10 @@ test('moving the emulated grips moves the avatar’s hands to the calibrated pos
     emu.moveGrip('left', add(emu.home('left'), [-0.04, 0.06, -0.05]));
     await window.rvh.step(600);
     const s = window.rvh.spidar.status();
-    return { targets: s.targets!, hands: { right: window.rvh.state().avatar.right_hand.pos, left: window.rvh.state().avatar.left_hand.pos } };
+    return {
+      targets: s.targets!,
+      hands: { right: window.rvh.state().avatar.right_hand.pos, left: window.rvh.state().avatar.left_hand.pos },
+    };
   });
   const shift = (side: 'left' | 'right') => moved.targets[side]!.map((v, i) => v - guard[side]![i]);
   shift('right').forEach((v, i) => expect(v).toBeCloseTo([-0.1, 0.05, 0.08][i], 3));
@@ -72,7 +91,9 @@ test('moving the emulated grips moves the avatar’s hands to the calibrated pos
 
   // The guided step: hold the grips (where they are now) and press Calibrate; that pose becomes the guard.
   await expect(page.locator('#spidar-calibration')).toBeVisible();
-  await expect(page.locator('#spidar-calibration')).toContainText('Hold both grips at your guard position (home), then press Calibrate');
+  await expect(page.locator('#spidar-calibration')).toContainText(
+    'Hold both grips at your guard position (home), then press Calibrate',
+  );
   await page.click('#spidar-calibrate');
   await step(page, 200);
   await expect(page.locator('#messages')).toContainText('SPIDAR-H calibrated');
@@ -80,11 +101,16 @@ test('moving the emulated grips moves the avatar’s hands to the calibrated pos
   expect(distance(after.targets!.right!, guard.right!)).toBeLessThan(1e-3);
   expect(distance(after.targets!.left!, guard.left!)).toBeLessThan(1e-3);
   expect(after.calibratedAt).not.toBeNull();
-  const grips = await page.evaluate(() => ({ right: window.rvh.spidar.emulator!.grip('right'), left: window.rvh.spidar.emulator!.grip('left') }));
+  const grips = await page.evaluate(() => ({
+    right: window.rvh.spidar.emulator!.grip('right'),
+    left: window.rvh.spidar.emulator!.grip('left'),
+  }));
 
   // Exportable as JSON …
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#spidar-export')]);
-  const file = JSON.parse(await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8')));
+  const file = JSON.parse(
+    await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8')),
+  );
   expect(file.format).toBe('rvh.spidar-calibration.v1');
   expect(distance(file.homeDevice[0], grips.right)).toBeLessThan(1e-4);
   expect(file.calibratedAt).toBe(after.calibratedAt);
@@ -130,7 +156,8 @@ test('a contact on the avatar’s hand produces FORCE frames in the right direct
   // 400 ms of simulated time at ≥ 250 Hz.
   expect(forces.length).toBeGreaterThanOrEqual(100);
   const norm = (v: number[]) => Math.hypot(v[0], v[1], v[2]);
-  for (const f of forces) for (const v of [f.right, f.left]) expect(v.every(Number.isFinite) && norm(v) <= MAX_FORCE_N + 1e-4).toBe(true);
+  for (const f of forces)
+    for (const v of [f.right, f.left]) expect(v.every(Number.isFinite) && norm(v) <= MAX_FORCE_N + 1e-4).toBe(true);
   const pushing = forces.filter((f) => norm(f.right) > 0.5);
   expect(pushing.length).toBeGreaterThan(0);
   // The VH pushes the fist back (+x world), which pulls the user's hand towards them: −y in the device frame;
@@ -140,7 +167,9 @@ test('a contact on the avatar’s hand produces FORCE frames in the right direct
   expect(Math.max(...pushing.map((f) => norm(f.right)))).toBeCloseTo(MAX_FORCE_N, 3);
 });
 
-test('unplugged: the mouse takes over within 100 ms with a message, the device goes to t_min; replugged: it reconnects without a reload', async ({ page }) => {
+test('unplugged: the mouse takes over within 100 ms with a message, the device goes to t_min; replugged: it reconnects without a reload', async ({
+  page,
+}) => {
   const errors = await openApp(page, EMULATED);
   await connect(page);
   await step(page, 50);
@@ -161,7 +190,10 @@ test('unplugged: the mouse takes over within 100 ms with a message, the device g
   await expect(page.locator('#hud')).toContainText('input mouse');
   // The device keeps running on its own supply; without FORCE its watchdog disarms it.
   await step(page, 150);
-  const device = await page.evaluate(() => ({ flags: window.rvh.spidar.emulator!.flags(), tensions: window.rvh.spidar.emulator!.tensions() }));
+  const device = await page.evaluate(() => ({
+    flags: window.rvh.spidar.emulator!.flags(),
+    tensions: window.rvh.spidar.emulator!.tensions(),
+  }));
   expect(device.flags).toMatchObject({ armed: false, watchdogTripped: true });
   for (const t of device.tensions) expect(t).toBeCloseTo(T_MIN_N, 6);
 
@@ -222,13 +254,17 @@ test('a device of another protocol version is refused with a clear message', asy
   await page.evaluate(() => window.rvh.spidar.emulator!.setFirmwareVersion(2));
   await connect(page);
   await step(page, 20);
-  await expect(page.locator('#messages')).toContainText('The SPIDAR-H speaks protocol version 2; this page speaks version 1');
+  await expect(page.locator('#messages')).toContainText(
+    'The SPIDAR-H speaks protocol version 2; this page speaks version 1',
+  );
   expect(await status(page)).toMatchObject({ link: 'failed', live: false });
   expect(await controlFrames(page)).toEqual(['HELLO']);
   await expect(page.locator('#hud')).toContainText('input mouse');
 });
 
-test('under the real-time clock the emulated device streams on its own clock, and the mouse moves its grips', async ({ page }) => {
+test('under the real-time clock the emulated device streams on its own clock, and the mouse moves its grips', async ({
+  page,
+}) => {
   const errors = await openApp(page, 'seed=7&predict=off&device=emulated');
   await page.click('#spidar-connect');
   await expect.poll(async () => (await status(page)).live, { timeout: 30_000 }).toBe(true);
@@ -236,10 +272,16 @@ test('under the real-time clock the emulated device streams on its own clock, an
   // The demo without a device: the pointer's hand target, mapped back through the calibration, places the grip.
   const aim = await page.evaluate(() => {
     const s = window.rvh.state();
-    const p: [number, number, number] = [s.avatar.waist.pos[0] - window.rvh.settings.mouseDepthM, s.avatar.right_hand.pos[1] - 0.1, s.avatar.right_hand.pos[2] + 0.1];
+    const p: [number, number, number] = [
+      s.avatar.waist.pos[0] - window.rvh.settings.mouseDepthM,
+      s.avatar.right_hand.pos[1] - 0.1,
+      s.avatar.right_hand.pos[2] + 0.1,
+    ];
     return { screen: window.rvh.screenPoint(p), home: window.rvh.spidar.emulator!.home('right') };
   });
   await page.mouse.move(aim.screen.x, aim.screen.y);
-  await expect.poll(async () => distance(await page.evaluate(() => window.rvh.spidar.emulator!.grip('right')), aim.home)).toBeGreaterThan(0.05);
+  await expect
+    .poll(async () => distance(await page.evaluate(() => window.rvh.spidar.emulator!.grip('right')), aim.home))
+    .toBeGreaterThan(0.05);
   expect(errors).toEqual([]);
 });

@@ -65,7 +65,9 @@ export function checkLayers(): LayerReport {
   let edges = 0;
   for (const file of files) {
     const info = ts.preProcessFile(readFileSync(file, 'utf8'), true, true);
-    const targets = info.importedFiles.flatMap((f) => resolveImport(file, f.fileName) ?? []).filter((t) => t.startsWith(SRC + '/'));
+    const targets = info.importedFiles
+      .flatMap((f) => resolveImport(file, f.fileName) ?? [])
+      .filter((t) => t.startsWith(SRC + '/'));
     graph.set(file, targets);
     for (const t of targets) {
       edges++;
@@ -75,7 +77,13 @@ export function checkLayers(): LayerReport {
       if (a !== b && rankOf(a) <= rankOf(b)) upward.push(`${relative(ROOT, file)} → ${relative(ROOT, t)}`);
     }
   }
-  return { files: files.length, edges, upward, unknownFolders: [...unknown], cycles: cyclesOf(graph).map((c) => c.map((f) => relative(ROOT, f))) };
+  return {
+    files: files.length,
+    edges,
+    upward,
+    unknownFolders: [...unknown],
+    cycles: cyclesOf(graph).map((c) => c.map((f) => relative(ROOT, f))),
+  };
 }
 
 /** Strongly connected components with more than one file (Tarjan). */

@@ -19,7 +19,13 @@ describe('real-time accumulator', () => {
 
 describe('URL options', () => {
   it('read clock=manual and seed=N, and report bad values', () => {
-    expect(parseUrlOptions('?clock=manual&seed=42')).toEqual({ manualClock: true, seed: 42, predict: true, device: 'serial', errors: [] });
+    expect(parseUrlOptions('?clock=manual&seed=42')).toEqual({
+      manualClock: true,
+      seed: 42,
+      predict: true,
+      device: 'serial',
+      errors: [],
+    });
     expect(parseUrlOptions('?predict=off').predict).toBe(false);
     expect(parseUrlOptions('?device=emulated').device).toBe('emulated');
     const bad = parseUrlOptions('?clock=fast&seed=abc&predict=maybe&device=usb');

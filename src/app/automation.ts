@@ -52,14 +52,19 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
       return true;
     },
     ownKeys: () => Reflect.ownKeys(host.getSettings()),
-    getOwnPropertyDescriptor: (_t, key) => ({ enumerable: true, configurable: true, value: host.getSettings()[key as keyof Settings] }),
+    getOwnPropertyDescriptor: (_t, key) => ({
+      enumerable: true,
+      configurable: true,
+      value: host.getSettings()[key as keyof Settings],
+    }),
   });
   const api: RvhApi = {
     ready,
     seed: host.seed,
     manualClock: host.manualClock,
     step: (n) => {
-      if (!Number.isInteger(n) || n < 0) return Promise.reject(new Error(`rvh.step(n) needs a whole number of steps, got ${n}`));
+      if (!Number.isInteger(n) || n < 0)
+        return Promise.reject(new Error(`rvh.step(n) needs a whole number of steps, got ${n}`));
       return host.step(n);
     },
     events: () => host.events(),

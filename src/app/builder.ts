@@ -12,11 +12,22 @@ import { SimAlpha } from './sim-alpha';
 import type { UrlOptions } from './url-options';
 
 export function sceneOptionsOf(s: Settings): SceneOptions {
-  return { heightM: s.heightM, weightKg: s.weightKg, distanceM: s.distanceM ?? undefined, upperBody: s.upperBody, timestepS: s.timestepMs / 1000 };
+  return {
+    heightM: s.heightM,
+    weightKg: s.weightKg,
+    distanceM: s.distanceM ?? undefined,
+    upperBody: s.upperBody,
+    timestepS: s.timestepMs / 1000,
+  };
 }
 
 export function viewOptionsOf(s: Settings): ViewOptions {
-  const screen = { widthM: s.screenWidthM, heightM: s.screenHeightM, bottomM: s.screenBottomM, distanceM: s.screenDistanceM };
+  const screen = {
+    widthM: s.screenWidthM,
+    heightM: s.screenHeightM,
+    bottomM: s.screenBottomM,
+    distanceM: s.screenDistanceM,
+  };
   return { shadows: s.shadows, camera: s.camera, screen };
 }
 

@@ -12,7 +12,12 @@ export interface FidelityFigure {
   betaTimestepS: number;
 }
 
-export async function compareSimBeta(alpha: SimAlpha, predictor: Predictor, betaTimestepS: number, steps: number): Promise<FidelityFigure> {
+export async function compareSimBeta(
+  alpha: SimAlpha,
+  predictor: Predictor,
+  betaTimestepS: number,
+  steps: number,
+): Promise<FidelityFigure> {
   if (alpha.mind?.params.predictionEnabled) {
     throw new Error('compareSimBeta needs the VH mind off (predict=off or predictionEnabled = false)');
   }

@@ -26,7 +26,16 @@ import { buildMind, buildSimAlpha, PredictorCache, viewOptionsOf } from './build
 import { compareSimBeta, type FidelityFigure } from './fidelity';
 import { Loop } from './loop';
 import { showActiveHand, wirePageInput } from './page-input';
-import { loadSettings, MIND_KEYS, patchSettings, saveSettings, SCENE_KEYS, SPIDAR_KEYS, spidarSettingsOf, type Settings } from '../settings/settings';
+import {
+  loadSettings,
+  MIND_KEYS,
+  patchSettings,
+  saveSettings,
+  SCENE_KEYS,
+  SPIDAR_KEYS,
+  spidarSettingsOf,
+  type Settings,
+} from '../settings/settings';
 import type { SimAlpha } from './sim-alpha';
 import { parseUrlOptions, type UrlOptions } from './url-options';
 
@@ -43,7 +52,9 @@ class App {
   spidar!: SpidarHost;
   spidarApi!: SpidarApi;
   readonly loop: Loop;
-  private readonly predictors = new PredictorCache(wasmUrl, (message) => notify(`${message}; it restarts with the next prediction.`, 'error'));
+  private readonly predictors = new PredictorCache(wasmUrl, (message) =>
+    notify(`${message}; it restarts with the next prediction.`, 'error'),
+  );
   private readonly fps = new RateMeter();
   private lastFrameMs = performance.now();
   private refreshForm: () => void = () => {};
@@ -74,7 +85,13 @@ class App {
   start(): void {
     this.view = new View(document.getElementById('view') as HTMLCanvasElement, viewOptionsOf(this.settings));
     this.buildWorld();
-    wirePageInput({ view: this.view, mouse: this.mouse, alpha: () => this.alpha, settings: () => this.settings, applySettings: (p) => this.applySettings(p) });
+    wirePageInput({
+      view: this.view,
+      mouse: this.mouse,
+      alpha: () => this.alpha,
+      settings: () => this.settings,
+      applySettings: (p) => this.applySettings(p),
+    });
     showActiveHand(this.mouse);
     const form = document.getElementById('settings-form') as HTMLFormElement;
     this.refreshForm = buildSettingsForm(form, {
@@ -109,7 +126,13 @@ class App {
     const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
     this.refreshSpidar = wireSpidarControls(
       host,
-      { connect: byId('spidar-connect'), calibration: byId('spidar-calibration'), calibrate: byId('spidar-calibrate'), exportButton: byId('spidar-export'), importInput: byId('spidar-import') },
+      {
+        connect: byId('spidar-connect'),
+        calibration: byId('spidar-calibration'),
+        calibrate: byId('spidar-calibrate'),
+        exportButton: byId('spidar-export'),
+        importInput: byId('spidar-import'),
+      },
       document,
       notify,
     );
@@ -120,7 +143,12 @@ class App {
   /** The avatar's hands follow the grips while the link is live, else the mouse (within a step of losing it). */
   private spidarLive(live: boolean, why: string): void {
     this.alpha.input = live ? this.spidar.source : this.mouse;
-    notify(live ? 'SPIDAR-H: the avatar’s hands follow the grips.' : `SPIDAR-H: ${why}; the mouse drives the avatar’s hands.`, live ? 'info' : 'error');
+    notify(
+      live
+        ? 'SPIDAR-H: the avatar’s hands follow the grips.'
+        : `SPIDAR-H: ${why}; the mouse drives the avatar’s hands.`,
+      live ? 'info' : 'error',
+    );
     this.refreshSpidar();
   }
 
@@ -157,7 +185,8 @@ class App {
 
   private mouseGeometry(): MouseGeometry {
     const sim = this.alpha.sim;
-    const shoulder = (side: Side): Vec3 => toVec3(sim.origin(sim.bodyId('avatar', `${side}_upper_arm`), new Float64Array(3)));
+    const shoulder = (side: Side): Vec3 =>
+      toVec3(sim.origin(sim.bodyId('avatar', `${side}_upper_arm`), new Float64Array(3)));
     const lay = layout(this.settings.heightM);
     return {
       avatarX: this.alpha.bodyPos('avatar', 'waist')[0],
@@ -168,7 +197,8 @@ class App {
 
   applySettings(patch: Partial<Settings>): void {
     const next = patchSettings(this.settings, patch);
-    const changed = (keys: ReadonlySet<string>) => Object.keys(patch).some((k) => keys.has(k) && next[k as keyof Settings] !== this.settings[k as keyof Settings]);
+    const changed = (keys: ReadonlySet<string>) =>
+      Object.keys(patch).some((k) => keys.has(k) && next[k as keyof Settings] !== this.settings[k as keyof Settings]);
     const rebuild = changed(SCENE_KEYS as ReadonlySet<string>);
     const previous = this.settings;
     this.settings = next;
@@ -178,7 +208,8 @@ class App {
         this.view.setOptions(viewOptionsOf(this.settings));
         if (Object.keys(patch).some((k) => MIND_KEYS.has(k))) this.buildMind();
       }
-      if (patch.camera !== undefined && patch.camera !== previous.camera) this.view.build(this.alpha.sim, this.avatarEye(), this.alpha.bodyPos('vh', 'chest'));
+      if (patch.camera !== undefined && patch.camera !== previous.camera)
+        this.view.build(this.alpha.sim, this.avatarEye(), this.alpha.bodyPos('vh', 'chest'));
     } catch (e) {
       this.settings = previous;
       this.buildWorld();
@@ -199,7 +230,10 @@ class App {
     this.loop.frame(nowMs, elapsedS);
     this.view.update(this.alpha.sim);
     const mind = this.alpha.mind?.snapshot();
-    this.view.setOverlay(this.settings.overlay && mind ? mind.handPath : [], this.settings.overlay ? mind?.decision?.pos : undefined);
+    this.view.setOverlay(
+      this.settings.overlay && mind ? mind.handPath : [],
+      this.settings.overlay ? mind?.decision?.pos : undefined,
+    );
     this.view.render();
     this.drawHud();
     requestAnimationFrame((t) => this.frame(t));
@@ -210,8 +244,20 @@ class App {
     if (!hud) return;
     const st = this.alpha.stepMicros.summary();
     const manual = this.url.manualClock;
-    const input = this.alpha.input === this.mouse ? `${this.mouse.name} (${this.mouse.activeHand} hand, plane ${this.mouse.depthM.toFixed(2)} m)` : this.alpha.input.name;
-    const figures = { fps: this.fps.rate(), stepMeanUs: st.mean, stepP99Us: st.p99, realTimeFactor: manual ? 0 : this.loop.simRate.rate(), droppedS: this.loop.droppedS, clock: manual ? 'manual' : 'real time', simTimeS: this.alpha.time, input } as const;
+    const input =
+      this.alpha.input === this.mouse
+        ? `${this.mouse.name} (${this.mouse.activeHand} hand, plane ${this.mouse.depthM.toFixed(2)} m)`
+        : this.alpha.input.name;
+    const figures = {
+      fps: this.fps.rate(),
+      stepMeanUs: st.mean,
+      stepP99Us: st.p99,
+      realTimeFactor: manual ? 0 : this.loop.simRate.rate(),
+      droppedS: this.loop.droppedS,
+      clock: manual ? 'manual' : 'real time',
+      simTimeS: this.alpha.time,
+      input,
+    } as const;
     const mind = formatMindHud(this.alpha.mind?.snapshot(), this.alpha.mind?.params.predictionEnabled ?? false);
     hud.textContent = `${formatHud(figures)}\n${mind}\n${formatSpidarHud(this.spidar.status())}`;
   }
@@ -236,11 +282,20 @@ async function boot(): Promise<App> {
   if (stored.warning) notify(stored.warning, 'error');
   loadingProgress('Loading the MuJoCo physics engine…', 0);
   const bytes = await fetchWithProgress(wasmUrl, (loaded, total) =>
-    loadingProgress(`Loading the MuJoCo physics engine… ${(loaded / 1e6).toFixed(1)}${total ? ` / ${(total / 1e6).toFixed(1)}` : ''} MB`, total ? loaded / total : undefined),
+    loadingProgress(
+      `Loading the MuJoCo physics engine… ${(loaded / 1e6).toFixed(1)}${total ? ` / ${(total / 1e6).toFixed(1)}` : ''} MB`,
+      total ? loaded / total : undefined,
+    ),
   );
   loadingProgress('Compiling the physics engine…');
   const mj = await loadMujocoFromBytes(bytes);
-  const emulator = url.device === 'emulated' ? await SpidarEmulator.create(await fetchSpidarCore(), { clock: url.manualClock ? 'manual' : 'realtime', seed: url.seed }) : undefined;
+  const emulator =
+    url.device === 'emulated'
+      ? await SpidarEmulator.create(await fetchSpidarCore(), {
+          clock: url.manualClock ? 'manual' : 'realtime',
+          seed: url.seed,
+        })
+      : undefined;
   emulator?.installAsNavigatorSerial(navigator);
   loadingProgress('Building the two humans…');
   const app = new App(mj, stored.settings, url, emulator);
@@ -258,7 +313,9 @@ const ready = boot().then(
   },
   (e: unknown) => {
     const msg = e instanceof Error ? e.message : String(e);
-    showFatal(`The virtual human could not start.\n\n${msg}\n\nReload the page to try again; if it keeps failing, check that the server is running (npm start).`);
+    showFatal(
+      `The virtual human could not start.\n\n${msg}\n\nReload the page to try again; if it keeps failing, check that the server is running (npm start).`,
+    );
     throw e;
   },
 );
@@ -275,7 +332,12 @@ installAutomation(
     state: () => need().alpha.snapshot(),
     reset: () => need().alpha.reset(),
     punch: (p) => {
-      const punch = need().alpha.punch({ hand: p.hand, target: p.target, duration: p.duration, peakSpeedMps: need().settings.punchPeakSpeedMps });
+      const punch = need().alpha.punch({
+        hand: p.hand,
+        target: p.target,
+        duration: p.duration,
+        peakSpeedMps: need().settings.punchPeakSpeedMps,
+      });
       return { arriveS: punch.startS + punch.durationS };
     },
     getSettings: () => ({ ...need().settings }),

@@ -11,7 +11,11 @@ const PUNCH_FOLLOW_THROUGH_M = 0.05;
 /** One wheel notch moves the hand plane this far, m. */
 const WHEEL_DEPTH_STEP_M = 0.02;
 /** The V key's cycle of cameras. */
-const NEXT_CAMERA: Record<Settings['camera'], Settings['camera']> = { user: 'side', side: 'projector', projector: 'user' };
+const NEXT_CAMERA: Record<Settings['camera'], Settings['camera']> = {
+  user: 'side',
+  side: 'projector',
+  projector: 'user',
+};
 
 export interface PageInputParts {
   view: View;
@@ -38,7 +42,9 @@ export function wirePageInput(p: PageInputParts): void {
     const [x, y] = ndc(ev);
     const picked = view.pickVh(x, y);
     const ray = view.pointerRay(x, y);
-    const target = picked ? add(picked.point, scale(picked.dir, PUNCH_FOLLOW_THROUGH_M)) : mouse.planePoint(ray.origin, ray.dir);
+    const target = picked
+      ? add(picked.point, scale(picked.dir, PUNCH_FOLLOW_THROUGH_M))
+      : mouse.planePoint(ray.origin, ray.dir);
     if (!target) return;
     p.alpha().punch({ hand: mouse.activeHand, target, peakSpeedMps: p.settings().punchPeakSpeedMps });
   });

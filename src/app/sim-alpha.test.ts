@@ -20,7 +20,10 @@ describe('Sim α standing', () => {
       for (const role of ['head', 'waist', 'left_hand', 'right_hand'] as const) {
         const a = settled[h][role].pos;
         const b = later[h][role].pos;
-        expect(Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]), `${h} ${role} moved between 5 s and 25 s`).toBeLessThan(0.002);
+        expect(
+          Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]),
+          `${h} ${role} moved between 5 s and 25 s`,
+        ).toBeLessThan(0.002);
       }
     }
     w.dispose();

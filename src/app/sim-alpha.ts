@@ -115,7 +115,9 @@ export class SimAlpha implements MindWorld {
     const t0 = performance.now();
     const t = this.world.time;
     this.punches = this.punches.filter((p) => t <= punchEndS(p));
-    const contacts = this.world.step((now) => stepCommands(this.mind ? this.mind.update(this) : [], this.handPlans(now), now));
+    const contacts = this.world.step((now) =>
+      stepCommands(this.mind ? this.mind.update(this) : [], this.handPlans(now), now),
+    );
     this.stepMicros.push((performance.now() - t0) * 1000);
     return contacts;
   }
@@ -141,13 +143,22 @@ export class SimAlpha implements MindWorld {
   /** Throw a minimum-jerk punch with the avatar's hand at a world point (replacing one already running). */
   punch(req: PunchRequest): Punch {
     const from = this.bodyPos('avatar', hand(req.hand));
-    if (req.duration === undefined && req.peakSpeedMps === undefined) throw new Error('a punch needs a duration or a peak speed');
+    if (req.duration === undefined && req.peakSpeedMps === undefined)
+      throw new Error('a punch needs a duration or a peak speed');
     const durationS = req.duration ?? durationForPeakSpeed(dist(from, req.target), req.peakSpeedMps ?? NaN);
     if (!(durationS > 0) || !req.target.every(Number.isFinite)) {
       throw new Error('a punch needs a finite target and a positive duration');
     }
     const home = this.guardHands.avatar[req.hand];
-    const p: Punch = { hand: req.hand, from, target: [...req.target], home, startS: this.world.time, durationS, returnS: PUNCH_RETURN_S };
+    const p: Punch = {
+      hand: req.hand,
+      from,
+      target: [...req.target],
+      home,
+      startS: this.world.time,
+      durationS,
+      returnS: PUNCH_RETURN_S,
+    };
     this.punches = [...this.punches.filter((q) => q.hand !== req.hand), p];
     return p;
   }
@@ -162,7 +173,12 @@ export class SimAlpha implements MindWorld {
       }
     }
     out.mind = this.mind?.snapshot();
-    out.contacts = w.contacts.map((c) => ({ vh: c.vhRole, avatar: c.avatarRole, pos: c.pos, normalForceN: c.normalForceN }));
+    out.contacts = w.contacts.map((c) => ({
+      vh: c.vhRole,
+      avatar: c.avatarRole,
+      pos: c.pos,
+      normalForceN: c.normalForceN,
+    }));
     return out;
   }
 

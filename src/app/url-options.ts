@@ -14,7 +14,8 @@ export function parseUrlOptions(search: string): UrlOptions {
   const q = new URLSearchParams(search);
   const errors: string[] = [];
   const clock = q.get('clock') ?? 'realtime';
-  if (clock !== 'manual' && clock !== 'realtime') errors.push(`clock=${clock} is not "manual" or "realtime"; using realtime`);
+  if (clock !== 'manual' && clock !== 'realtime')
+    errors.push(`clock=${clock} is not "manual" or "realtime"; using realtime`);
   const seedText = q.get('seed');
   let seed = Date.now() >>> 0;
   if (seedText !== null) {
@@ -24,6 +25,13 @@ export function parseUrlOptions(search: string): UrlOptions {
   const predict = q.get('predict') ?? 'on';
   if (predict !== 'on' && predict !== 'off') errors.push(`predict=${predict} is not "on" or "off"; using on`);
   const device = q.get('device') ?? 'serial';
-  if (device !== 'serial' && device !== 'emulated') errors.push(`device=${device} is not "serial" or "emulated"; using serial`);
-  return { manualClock: clock === 'manual', seed, predict: predict !== 'off', device: device === 'emulated' ? 'emulated' : 'serial', errors };
+  if (device !== 'serial' && device !== 'emulated')
+    errors.push(`device=${device} is not "serial" or "emulated"; using serial`);
+  return {
+    manualClock: clock === 'manual',
+    seed,
+    predict: predict !== 'off',
+    device: device === 'emulated' ? 'emulated' : 'serial',
+    errors,
+  };
 }

@@ -54,7 +54,10 @@ export function layout(heightM: number): Layout {
     waist: { pos: [0, 0, waistCentre], geomPos: [0, 0, 0] },
     chest: { pos: [0, 0, ax('waist')[2]], geomPos: [0, 0, ax('chest')[2]] },
     head: { pos: [0, 0, tall('chest', h)], geomPos: [0, 0, headCentre - shoulder] },
-    upper_arm: { pos: [0, ax('chest')[1] + ax('upper_arm')[1], tall('chest', h)], geomPos: [0, 0, -ax('upper_arm')[2]] },
+    upper_arm: {
+      pos: [0, ax('chest')[1] + ax('upper_arm')[1], tall('chest', h)],
+      geomPos: [0, 0, -ax('upper_arm')[2]],
+    },
     forearm: { pos: [0, 0, -tall('upper_arm', h)], geomPos: [0, 0, -ax('forearm')[2]] },
     hand: { pos: [0, 0, -tall('forearm', h)], geomPos: [0, 0, -ax('hand')[2]] },
     thigh: { pos: [0, ax('waist')[1] - ax('thigh')[1], -ax('waist')[2]], geomPos: [0, 0, -ax('thigh')[2]] },

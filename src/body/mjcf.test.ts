@@ -16,7 +16,13 @@ beforeAll(async () => {
 function compile(opts: SceneOptions) {
   const model = mj.MjModel.from_xml_string(generateSceneMjcf(opts));
   const name = (type: number, i: number) => mj.mj_id2name(model, type, i);
-  return { model, name, body: mj.mjtObj.mjOBJ_BODY.value, joint: mj.mjtObj.mjOBJ_JOINT.value, geom: mj.mjtObj.mjOBJ_GEOM.value };
+  return {
+    model,
+    name,
+    body: mj.mjtObj.mjOBJ_BODY.value,
+    joint: mj.mjtObj.mjOBJ_JOINT.value,
+    geom: mj.mjtObj.mjOBJ_GEOM.value,
+  };
 }
 
 describe('generated MJCF', () => {
@@ -30,9 +36,14 @@ describe('generated MJCF', () => {
   it('has 17 bodies and 36 hinge DOF plus a free root per human (full body)', () => {
     const { model, name, body, joint } = compile(DEFAULT_SCENE);
     for (const human of HUMANS) {
-      const bodies = Array.from({ length: model.nbody }, (_, b) => name(body, b)).filter((n) => n.startsWith(`${human}/`));
+      const bodies = Array.from({ length: model.nbody }, (_, b) => name(body, b)).filter((n) =>
+        n.startsWith(`${human}/`),
+      );
       expect(bodies).toHaveLength(17);
-      const joints = Array.from({ length: model.njnt }, (_, j) => ({ n: name(joint, j), t: (model.jnt_type as Int32Array)[j] })).filter((j) => j.n.startsWith(`${human}/`));
+      const joints = Array.from({ length: model.njnt }, (_, j) => ({
+        n: name(joint, j),
+        t: (model.jnt_type as Int32Array)[j],
+      })).filter((j) => j.n.startsWith(`${human}/`));
       expect(joints.filter((j) => j.t === mj.mjtJoint.mjJNT_HINGE.value)).toHaveLength(36);
       expect(joints.filter((j) => j.t === mj.mjtJoint.mjJNT_FREE.value)).toHaveLength(1);
     }
@@ -70,7 +81,11 @@ describe('generated MJCF', () => {
     const b = Array.from({ length: model.nbody }, (_, i) => name(body, i)).indexOf('vh/chest');
     const [left, up, fwd] = BODY_PARAMS.links.chest.axesRatio.map((r) => r * 1.7);
     const sorted = Array.from(inertia.slice(3 * b, 3 * b + 3)).sort((x, y) => x - y);
-    const expected = [(masses[b] / 20) * (left ** 2 + fwd ** 2), (masses[b] / 20) * (fwd ** 2 + up ** 2), (masses[b] / 20) * (left ** 2 + up ** 2)].sort((x, y) => x - y);
+    const expected = [
+      (masses[b] / 20) * (left ** 2 + fwd ** 2),
+      (masses[b] / 20) * (fwd ** 2 + up ** 2),
+      (masses[b] / 20) * (left ** 2 + up ** 2),
+    ].sort((x, y) => x - y);
     sorted.forEach((v, i) => expect(v).toBeCloseTo(expected[i], 9));
     model.delete();
   });

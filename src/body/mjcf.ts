@@ -3,7 +3,13 @@ import { GUARD_STANCE_DEG } from './guard-stance';
 import { halfAxesM, layout, linkMassKg, defaultDistanceM } from './layout';
 import { BODY_PARAMS, type JointName, type LinkName, type Vec3 } from './params';
 import { bodyName, jointName, type HumanId, type Side, SIDES } from './roles';
-import { POSTURE_DAMPING_RATIO_S, POSTURE_STIFFNESS_NM_PER_RAD, REFERENCE_HEIGHT_M, REFERENCE_WEIGHT_KG, scaleFor } from './posture';
+import {
+  POSTURE_DAMPING_RATIO_S,
+  POSTURE_STIFFNESS_NM_PER_RAD,
+  REFERENCE_HEIGHT_M,
+  REFERENCE_WEIGHT_KG,
+  scaleFor,
+} from './posture';
 
 export interface SceneOptions {
   heightM: number;
@@ -15,7 +21,12 @@ export interface SceneOptions {
   timestepS: number;
 }
 
-export const DEFAULT_SCENE: SceneOptions = { heightM: REFERENCE_HEIGHT_M, weightKg: REFERENCE_WEIGHT_KG, upperBody: false, timestepS: 0.001 };
+export const DEFAULT_SCENE: SceneOptions = {
+  heightM: REFERENCE_HEIGHT_M,
+  weightKg: REFERENCE_WEIGHT_KG,
+  upperBody: false,
+  timestepS: 0.001,
+};
 
 /** Collision bits: a human's geoms touch the other human and the floor, never themselves. */
 const CONTACT_BITS: Record<HumanId | 'floor', { contype: number; conaffinity: number }> = {
@@ -38,8 +49,14 @@ interface JointSpec {
 
 /** Parent → children of the body tree, each with the joint that connects it. */
 const TREE: Record<LinkName, JointSpec[]> = {
-  waist: [{ joint: 'waist', child: 'chest' }, { joint: 'hip', child: 'thigh' }],
-  chest: [{ joint: 'neck', child: 'head' }, { joint: 'shoulder', child: 'upper_arm' }],
+  waist: [
+    { joint: 'waist', child: 'chest' },
+    { joint: 'hip', child: 'thigh' },
+  ],
+  chest: [
+    { joint: 'neck', child: 'head' },
+    { joint: 'shoulder', child: 'upper_arm' },
+  ],
   upper_arm: [{ joint: 'elbow', child: 'forearm' }],
   forearm: [{ joint: 'wrist', child: 'hand' }],
   thigh: [{ joint: 'knee', child: 'shank' }],
@@ -81,7 +98,13 @@ export function hinges(human: HumanId, upperBody: boolean): HingeInfo[] {
       const sides: (Side | undefined)[] = BILATERAL.has(joint) && side === undefined ? [...SIDES] : [side];
       for (const s of sides) {
         for (const dof of BODY_PARAMS.joints[joint].dofs) {
-          out.push({ name: jointName(human, joint, dof.name, s), joint, dof: dof.name, side: s, guardRad: (GUARD_STANCE_DEG[joint][dof.name] * Math.PI) / 180 });
+          out.push({
+            name: jointName(human, joint, dof.name, s),
+            joint,
+            dof: dof.name,
+            side: s,
+            guardRad: (GUARD_STANCE_DEG[joint][dof.name] * Math.PI) / 180,
+          });
         }
         visit(child, s);
       }
@@ -110,7 +133,9 @@ function bodyXml(human: HumanId, link: LinkName, side: Side | undefined, opts: S
       lines.push(`${indent}  <body name="${bodyName(human, childRole as never)}" pos="${v3(p)}">`);
       for (const dof of BODY_PARAMS.joints[joint].dofs) {
         const axis = s === 'right' ? mirrorAxis(dof.axis) : dof.axis;
-        lines.push(`${indent}    <joint name="${jointName(human, joint, dof.name, s)}" axis="${v3(axis)}" range="${v3(dof.rangeDeg)}"/>`);
+        lines.push(
+          `${indent}    <joint name="${jointName(human, joint, dof.name, s)}" axis="${v3(axis)}" range="${v3(dof.rangeDeg)}"/>`,
+        );
       }
       lines.push(bodyXml(human, child, s, opts, `${indent}  `));
       lines.push(`${indent}  </body>`);
@@ -140,7 +165,9 @@ export interface HumanPlacement {
 /** VH at the origin facing +x; avatar at (D, 0) facing −x (docs/design-notes.md §2). */
 export function humanPlacement(human: HumanId, opts: SceneOptions): HumanPlacement {
   const z = guardWaistHeightM(opts);
-  return human === 'vh' ? { pos: [0, 0, z], quat: [1, 0, 0, 0] } : { pos: [sceneDistanceM(opts), 0, z], quat: [0, 0, 0, 1] };
+  return human === 'vh'
+    ? { pos: [0, 0, z], quat: [1, 0, 0, 0] }
+    : { pos: [sceneDistanceM(opts), 0, z], quat: [0, 0, 0, 1] };
 }
 
 function humanXml(human: HumanId, opts: SceneOptions): string {

@@ -3,7 +3,18 @@ import raw from '../../models/body-params.json';
 
 export type Vec3 = [number, number, number];
 
-export const LINK_NAMES = ['head', 'chest', 'waist', 'upper_arm', 'forearm', 'hand', 'thigh', 'shank', 'foot', 'toe'] as const;
+export const LINK_NAMES = [
+  'head',
+  'chest',
+  'waist',
+  'upper_arm',
+  'forearm',
+  'hand',
+  'thigh',
+  'shank',
+  'foot',
+  'toe',
+] as const;
 export type LinkName = (typeof LINK_NAMES)[number];
 
 export const JOINT_NAMES = ['waist', 'neck', 'shoulder', 'elbow', 'wrist', 'hip', 'knee', 'ankle', 'toe'] as const;

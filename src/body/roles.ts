@@ -10,7 +10,8 @@ export const CENTRAL_ROLES = ['waist', 'chest', 'head'] as const;
 export const ARM_LINKS = ['upper_arm', 'forearm', 'hand'] as const;
 export const LEG_LINKS = ['thigh', 'shank', 'foot', 'toe'] as const;
 
-export type Role = (typeof CENTRAL_ROLES)[number] | `${Side}_${(typeof ARM_LINKS)[number] | (typeof LEG_LINKS)[number]}`;
+export type Role =
+  (typeof CENTRAL_ROLES)[number] | `${Side}_${(typeof ARM_LINKS)[number] | (typeof LEG_LINKS)[number]}`;
 
 /** Bodies of one human in tree order (parents first). */
 export function humanRoles(upperBody: boolean): Role[] {

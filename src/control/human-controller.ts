@@ -50,14 +50,27 @@ function groupOfTarget(role: Role): PostureGroup | undefined {
   return undefined;
 }
 
-export function buildRig(view: BodyView, human: HumanId, opts: { upperBody: boolean; heightM: number; weightKg: number; gravityMps2: number }, gains: ControlGains): HumanRig {
+export function buildRig(
+  view: BodyView,
+  human: HumanId,
+  opts: { upperBody: boolean; heightM: number; weightKg: number; gravityMps2: number },
+  gains: ControlGains,
+): HumanRig {
   const waist = view.bodyId(human, 'waist');
   const p = view.pos(waist, new Float64Array(3));
   const q = view.quat(waist, new Float64Array(4));
   const s = scaleFor(opts.heightM, opts.weightKg);
-  const scaleGains = (g: TaskGains): TaskGains => ({ kp: g.kp * s.force, kd: g.kd * s.force, kr: g.kr * s.torque, kw: g.kw * s.torque, maxForceN: g.maxForceN * s.force });
+  const scaleGains = (g: TaskGains): TaskGains => ({
+    kp: g.kp * s.force,
+    kd: g.kd * s.force,
+    kr: g.kr * s.torque,
+    kw: g.kw * s.torque,
+    maxForceN: g.maxForceN * s.force,
+  });
   const bodies = new Map<Role, number>();
-  for (const side of SIDES) for (const l of ['hand', 'forearm', 'upper_arm'] as const) bodies.set(`${side}_${l}`, view.bodyId(human, `${side}_${l}`));
+  for (const side of SIDES)
+    for (const l of ['hand', 'forearm', 'upper_arm'] as const)
+      bodies.set(`${side}_${l}`, view.bodyId(human, `${side}_${l}`));
   bodies.set('head', view.bodyId(human, 'head'));
   bodies.set('chest', view.bodyId(human, 'chest'));
   bodies.set('waist', waist);

@@ -9,7 +9,12 @@ export type Rigs = Record<HumanId, HumanRig>;
 
 /** Build both rigs; call right after the sim is reset to the guard stance (the pelvis targets come from it). */
 export function rigHumans(view: BodyView, scene: SceneOptions, gains: ControlGains = DEFAULT_CONTROL_GAINS): Rigs {
-  const opts = { upperBody: scene.upperBody, heightM: scene.heightM, weightKg: scene.weightKg, gravityMps2: view.gravityMps2 };
+  const opts = {
+    upperBody: scene.upperBody,
+    heightM: scene.heightM,
+    weightKg: scene.weightKg,
+    gravityMps2: view.gravityMps2,
+  };
   return { vh: buildRig(view, 'vh', opts, gains), avatar: buildRig(view, 'avatar', opts, gains) };
 }
 

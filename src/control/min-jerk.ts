@@ -7,7 +7,13 @@ export interface TrajectoryPoint {
 }
 
 /** Position and velocity on the minimum-jerk path from x0 (at t0) to xf (at tf); held at the ends. */
-export function minimumJerk(x0: ArrayLike<number>, xf: ArrayLike<number>, t0: number, tf: number, t: number): TrajectoryPoint {
+export function minimumJerk(
+  x0: ArrayLike<number>,
+  xf: ArrayLike<number>,
+  t0: number,
+  tf: number,
+  t: number,
+): TrajectoryPoint {
   const T = tf - t0;
   const tau = T > 0 ? Math.min(Math.max((t - t0) / T, 0), 1) : 1;
   const s = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);

@@ -2,7 +2,14 @@ import { describe, expect, it } from 'vitest';
 import { MouseSource } from './mouse-source';
 import { punchTarget, type Punch } from './punch';
 
-const geometry = { avatarX: 0.75, shoulders: { left: [0.75, -0.2, 1.33] as [number, number, number], right: [0.75, 0.2, 1.33] as [number, number, number] }, reachM: 0.6 };
+const geometry = {
+  avatarX: 0.75,
+  shoulders: {
+    left: [0.75, -0.2, 1.33] as [number, number, number],
+    right: [0.75, 0.2, 1.33] as [number, number, number],
+  },
+  reachM: 0.6,
+};
 
 describe('mouse source', () => {
   it('puts the active hand where the pointer ray meets the plane in front of the avatar', () => {
@@ -32,7 +39,15 @@ describe('mouse source', () => {
 });
 
 describe('scripted punch', () => {
-  const p: Punch = { hand: 'left', from: [0.5, 0, 1.3], target: [0.1, 0, 1.5], home: [0.45, 0, 1.3], startS: 1, durationS: 0.2, returnS: 0.3 };
+  const p: Punch = {
+    hand: 'left',
+    from: [0.5, 0, 1.3],
+    target: [0.1, 0, 1.5],
+    home: [0.45, 0, 1.3],
+    startS: 1,
+    durationS: 0.2,
+    returnS: 0.3,
+  };
   it('arrives at the target at start + duration, returns home, then ends', () => {
     expect(punchTarget(p, 1)!.pos).toEqual([0.5, 0, 1.3]);
     expect(punchTarget(p, 1.2)!.pos.map((x) => +x.toFixed(12))).toEqual([0.1, 0, 1.5]);

@@ -59,7 +59,8 @@ export class MouseSource implements InputSource {
   changeDepth(deltaM: number): number {
     this.depthM = Math.min(0.8, Math.max(0.1, this.depthM + deltaM));
     const t = this.targets[this.activeHand];
-    if (t) this.targets[this.activeHand] = this.withinReach([this.geom.avatarX - this.depthM, t[1], t[2]], this.activeHand);
+    if (t)
+      this.targets[this.activeHand] = this.withinReach([this.geom.avatarX - this.depthM, t[1], t[2]], this.activeHand);
     return this.depthM;
   }
 

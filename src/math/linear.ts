@@ -6,7 +6,8 @@ export function solveLinear(a: number[][], b: number[]): number[] {
   for (let c = 0; c < n; c++) {
     let piv = c;
     for (let r = c + 1; r < n; r++) if (Math.abs(m[r][c]) > Math.abs(m[piv][c])) piv = r;
-    if (Math.abs(m[piv][c]) < 1e-300) throw new Error('normal equations are singular (too few distinct samples for the degree)');
+    if (Math.abs(m[piv][c]) < 1e-300)
+      throw new Error('normal equations are singular (too few distinct samples for the degree)');
     [m[c], m[piv]] = [m[piv], m[c]];
     for (let r = c + 1; r < n; r++) {
       const f = m[r][c] / m[c][c];

@@ -36,7 +36,11 @@ export class SpontaneousAttacks {
       this.strike = undefined;
       if (state[strike.arm] === 'attack') {
         const from = w.bodyPos('vh', hand(strike.arm));
-        reactions.start(strike.arm, [{ role: hand(strike.arm), from, to: strike.target, t0: t, tf: t + strike.durationS }], t + strike.durationS + p.reachHoldS);
+        reactions.start(
+          strike.arm,
+          [{ role: hand(strike.arm), from, to: strike.target, t0: t, tf: t + strike.durationS }],
+          t + strike.durationS + p.reachHoldS,
+        );
       }
       return;
     }
@@ -46,7 +50,14 @@ export class SpontaneousAttacks {
     const arm: Side = this.random() < 0.5 ? 'left' : 'right';
     if (state[arm] !== 'wait') return;
     reactions.fire({ kind: 'attack', arm });
-    const target = attackTarget(w.bodyPos('vh', hand(arm)), w.bodyPos('avatar', 'head'), w.bodyPos('avatar', 'chest'), p.attackSwitchProbability, p.attackTargetJitterM, this.random);
+    const target = attackTarget(
+      w.bodyPos('vh', hand(arm)),
+      w.bodyPos('avatar', 'head'),
+      w.bodyPos('avatar', 'chest'),
+      p.attackSwitchProbability,
+      p.attackTargetJitterM,
+      this.random,
+    );
     const durationS = p.attackDurationS + (2 * this.random() - 1) * p.attackDurationJitterS;
     this.strike = { arm, atS: t + p.attackWindupS, target: target.pos, durationS };
     reactions.start(arm, [], Infinity);

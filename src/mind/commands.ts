@@ -5,6 +5,10 @@ import { reachTargets, type Reach } from '../control/reach';
 import type { StepCommands } from '../world/world';
 import { handTargets, type HandPlan } from './hand-plan';
 
-export function stepCommands(vhReaches: readonly Reach[], handPlans: Partial<Record<Side, HandPlan>>, t: number): StepCommands {
+export function stepCommands(
+  vhReaches: readonly Reach[],
+  handPlans: Partial<Record<Side, HandPlan>>,
+  t: number,
+): StepCommands {
   return { vh: { bodyTargets: reachTargets(vhReaches, t) }, avatar: { bodyTargets: handTargets(handPlans, t) } };
 }

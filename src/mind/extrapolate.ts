@@ -5,7 +5,12 @@ import { solveLinear } from '../math/linear';
 import type { Vec3 } from '../math/vec';
 
 /** Coefficients a_0..a_n of the weighted least-squares polynomial through (x_i, y_i) with weights w_i. */
-export function fitPolynomial(xs: readonly number[], ys: readonly number[], ws: readonly number[], degree: number): number[] {
+export function fitPolynomial(
+  xs: readonly number[],
+  ys: readonly number[],
+  ws: readonly number[],
+  degree: number,
+): number[] {
   const n = degree + 1;
   const X = Array.from({ length: n }, () => new Array<number>(n).fill(0));
   const Y = new Array<number>(n).fill(0);
@@ -41,7 +46,13 @@ export function fitHand(samples: readonly Sample[], degree: number): HandFit {
   const t0 = samples[0].t;
   const xs = samples.map((s) => s.t - t0);
   const ws = recencyWeights(samples.length);
-  const axis = (i: number) => fitPolynomial(xs, samples.map((s) => s.pos[i]), ws, degree);
+  const axis = (i: number) =>
+    fitPolynomial(
+      xs,
+      samples.map((s) => s.pos[i]),
+      ws,
+      degree,
+    );
   return { t0, coeffs: [axis(0), axis(1), axis(2)] };
 }
 

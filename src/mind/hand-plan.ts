@@ -8,7 +8,8 @@ import { evalHandFit } from './extrapolate';
 import { punchTarget, type Punch } from '../input/punch';
 import type { HandTarget } from '../input/source';
 
-export type HandPlan = { kind: 'fit'; fit: HandFit } | { kind: 'punch'; punch: Punch; home: Vec3 } | { kind: 'hold'; pos: Vec3; vel?: Vec3 };
+export type HandPlan =
+  { kind: 'fit'; fit: HandFit } | { kind: 'punch'; punch: Punch; home: Vec3 } | { kind: 'hold'; pos: Vec3; vel?: Vec3 };
 
 export function handPlanTarget(plan: HandPlan, t: number): HandTarget {
   switch (plan.kind) {

@@ -23,19 +23,28 @@ describe('weighted least-squares extrapolation (appendix B)', () => {
     const ys = [1, 0.2, -0.9, -2.2];
     const w = recencyWeights(4);
     const s = (f: (i: number) => number) => xs.reduce((acc, _x, i) => acc + w[i] * f(i), 0);
-    const X = [[s(() => 1), s((i) => xs[i])], [s((i) => xs[i]), s((i) => xs[i] ** 2)]];
+    const X = [
+      [s(() => 1), s((i) => xs[i])],
+      [s((i) => xs[i]), s((i) => xs[i] ** 2)],
+    ];
     const Y = [s((i) => ys[i]), s((i) => xs[i] * ys[i])];
     expect(fitPolynomial(xs, ys, w, 1)).toEqual(solveLinear(X, Y).map((v) => expect.closeTo(v, 12)));
   });
   it('extrapolates a straight punch exactly at degree 1 and stays close on noisy data', () => {
     const v = [-4, 0.5, 0.8];
-    const samples = Array.from({ length: 10 }, (_, i) => ({ t: 1 - i * 0.006, pos: [0.5 + v[0] * -i * 0.006, v[1] * -i * 0.006, 1.3 + v[2] * -i * 0.006] as [number, number, number] }));
+    const samples = Array.from({ length: 10 }, (_, i) => ({
+      t: 1 - i * 0.006,
+      pos: [0.5 + v[0] * -i * 0.006, v[1] * -i * 0.006, 1.3 + v[2] * -i * 0.006] as [number, number, number],
+    }));
     const fit = fitHand(samples, 1);
     const ahead = evalHandFit(fit, 1.1);
     expect(ahead.pos[0]).toBeCloseTo(0.5 + v[0] * 0.1, 9);
     expect(ahead.vel[2]).toBeCloseTo(v[2], 9);
     const rand = seededRandom(5);
-    const noisy = samples.map((s) => ({ t: s.t, pos: s.pos.map((p) => p + (rand() - 0.5) * 0.002) as [number, number, number] }));
+    const noisy = samples.map((s) => ({
+      t: s.t,
+      pos: s.pos.map((p) => p + (rand() - 0.5) * 0.002) as [number, number, number],
+    }));
     const n = evalHandFit(fitHand(noisy, 1), 1.1);
     expect(Math.abs(n.pos[0] - ahead.pos[0])).toBeLessThan(0.03);
     expect(Math.abs(n.vel[0] - v[0])).toBeLessThan(0.5);
@@ -95,19 +104,39 @@ describe('contact classification (Fig. 8)', () => {
 });
 
 describe('decision rule (3.4)', () => {
-  const c = (vh: Role, user: Role, t: number): PredictedContact => ({ vhRole: vh, userRole: user, ...classifyContact(vh, user), pos: [0, 0, 0], vhLocal: [0, 0, 0], userLocal: [0, 0, 0], realTimeS: 0, predictedTimeS: t, normalForceN: 1 });
+  const c = (vh: Role, user: Role, t: number): PredictedContact => ({
+    vhRole: vh,
+    userRole: user,
+    ...classifyContact(vh, user),
+    pos: [0, 0, 0],
+    vhLocal: [0, 0, 0],
+    userLocal: [0, 0, 0],
+    realTimeS: 0,
+    predictedTimeS: t,
+    normalForceN: 1,
+  });
   it('picks the most important contact, the earliest among equals', () => {
-    const mixed = [c('waist', 'left_hand', 0.1), c('left_hand', 'right_hand', 0.2), c('right_hand', 'left_hand', 0.15), c('chest', 'left_hand', 0.3), c('head', 'right_hand', 0.25)];
+    const mixed = [
+      c('waist', 'left_hand', 0.1),
+      c('left_hand', 'right_hand', 0.2),
+      c('right_hand', 'left_hand', 0.15),
+      c('chest', 'left_hand', 0.3),
+      c('head', 'right_hand', 0.25),
+    ];
     expect(decisionContact(mixed)).toMatchObject({ vhRole: 'head', predictedTimeS: 0.25 });
     expect(decisionContact(mixed.slice(0, 3))).toMatchObject({ vhRole: 'right_hand', predictedTimeS: 0.15 });
-    expect(decisionContact([c('waist', 'left_hand', 0.1), c('left_hand', 'left_forearm', 0.05)])).toMatchObject({ pattern: 4 });
+    expect(decisionContact([c('waist', 'left_hand', 0.1), c('left_hand', 'left_forearm', 0.05)])).toMatchObject({
+      pattern: 4,
+    });
     expect(decisionContact([])).toBeUndefined();
   });
   it('stops at a high contact, after the window past a medium one, never for low ones alone', () => {
     expect(shouldStopPredicting([c('head', 'left_hand', 0.2)], 0.2, 0.15)).toBe(true);
     expect(shouldStopPredicting([c('left_hand', 'left_hand', 0.2)], 0.3, 0.15)).toBe(false);
     expect(shouldStopPredicting([c('left_hand', 'left_hand', 0.2)], 0.35, 0.15)).toBe(true);
-    expect(shouldStopPredicting([c('waist', 'left_hand', 0.2), c('left_hand', 'left_forearm', 0.1)], 5, 0.15)).toBe(false);
+    expect(shouldStopPredicting([c('waist', 'left_hand', 0.2), c('left_hand', 'left_forearm', 0.1)], 5, 0.15)).toBe(
+      false,
+    );
   });
 });
 

@@ -68,7 +68,13 @@ export class Mind {
 
   snapshot(): MindSnapshot {
     const s = this.scheduler;
-    return { state: { ...this.state }, predicting: s.predicting, contactsSoFar: s.contactsSoFar, betaSpeed: s.betaSpeed, ...structuredClone(this.last) };
+    return {
+      state: { ...this.state },
+      predicting: s.predicting,
+      contactsSoFar: s.contactsSoFar,
+      betaSpeed: s.betaSpeed,
+      ...structuredClone(this.last),
+    };
   }
 
   /** Manual clock: a promise to await before stepping on, when the result due now has not arrived yet. */
@@ -86,7 +92,14 @@ export class Mind {
         this.last = { ...this.last, lastLookAheadS: r.lookAheadS, handPath: r.handPath };
         const d = r.decision;
         if (d) {
-          this.last.decision = { pattern: d.pattern, glyph: PATTERN_GLYPH[d.pattern], vh: d.vhRole, avatar: d.userRole, predictedTimeS: d.predictedTimeS, pos: d.pos };
+          this.last.decision = {
+            pattern: d.pattern,
+            glyph: PATTERN_GLYPH[d.pattern],
+            vh: d.vhRole,
+            avatar: d.userRole,
+            predictedTimeS: d.predictedTimeS,
+            pos: d.pos,
+          };
           this.reactions.decide(w, d, r.id);
           this.lastDecisionLatencyMs = performance.now() - this.scheduler.onsetWallMs;
         }

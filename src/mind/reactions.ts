@@ -63,7 +63,12 @@ export class Reactions {
       if (stateOf(this.state, part) === 'wait') continue;
       const roles = this.reaches[part].map((r) => r.role);
       // A guard is meant to be hit; attacks stop on a light touch, dodges give up under a heavy one.
-      const limit = armState === 'guard' ? Infinity : armState === 'attack' ? this.params.attackStopContactN : this.params.reachAbandonContactN;
+      const limit =
+        armState === 'guard'
+          ? Infinity
+          : armState === 'attack'
+            ? this.params.attackStopContactN
+            : this.params.reachAbandonContactN;
       const hit = w.contacts.some((c) => roles.includes(c.vhRole) && c.normalForceN > limit);
       if (hit || t >= this.partEnd[part]) {
         this.fire({ kind: 'done', part });
@@ -76,7 +81,18 @@ export class Reactions {
   decide(w: MindWorld, d: PredictedContact, id: number): void {
     const from = this.fire({ kind: 'decision', pattern: d.pattern, preferredGuard: this.betterGuardArm(w, d) });
     if (d.pattern === 1) this.react(w, d, from);
-    this.log({ t: w.time, kind: 'decision', id, pattern: d.pattern, importance: d.importance, vh: d.vhRole, avatar: d.userRole, predictedTimeS: d.predictedTimeS, from, to: { ...this.state } });
+    this.log({
+      t: w.time,
+      kind: 'decision',
+      id,
+      pattern: d.pattern,
+      importance: d.importance,
+      vh: d.vhRole,
+      avatar: d.userRole,
+      predictedTimeS: d.predictedTimeS,
+      from,
+      to: { ...this.state },
+    });
   }
 
   private guardPoint(w: MindWorld, d: PredictedContact, arm: Side): Vec3 {

@@ -85,7 +85,12 @@ export class PredictionScheduler {
     const targets = [w.vhCentreOfMass(), w.bodyPos('vh', 'chest'), w.bodyPos('vh', 'head')];
     for (const side of SIDES) {
       if (!this.histories[side].full) continue;
-      const trig = attackTrigger(w.bodyPos('avatar', hand(side)), w.bodyVel('avatar', hand(side)), targets, this.params);
+      const trig = attackTrigger(
+        w.bodyPos('avatar', hand(side)),
+        w.bodyVel('avatar', hand(side)),
+        targets,
+        this.params,
+      );
       if (!trig.attacking) continue;
       this.onsetWallMs = performance.now();
       this.request(w, side, vhReaches, trig.speedMps, trig.timeToContactS);
@@ -114,7 +119,15 @@ export class PredictionScheduler {
         pending.result = r;
         this.betaSpeed = stats.speed;
         const contacts = r.contacts.length;
-        this.log({ t: w.time, kind: 'result', id, lookAheadS: r.lookAheadS, stoppedBy: r.stoppedBy, contacts, wallMs: stats.wallMs });
+        this.log({
+          t: w.time,
+          kind: 'result',
+          id,
+          lookAheadS: r.lookAheadS,
+          stoppedBy: r.stoppedBy,
+          contacts,
+          wallMs: stats.wallMs,
+        });
         pending.arrived?.();
       },
       onError: (message) => {

@@ -28,7 +28,15 @@ describe('Sim β', () => {
     const head = alpha.bodyPos('vh', 'head');
     // Aimed short of the VH, so no contact stops the prediction early.
     const punch = alpha.punch({ hand: 'left', target: [head[0] + 0.25, head[1] + 0.1, head[2] - 0.05], duration: 0.3 });
-    const reaches = [{ role: 'right_hand' as Role, from: alpha.bodyPos('vh', 'right_hand'), to: [0.45, -0.05, 1.45] as [number, number, number], t0: alpha.time, tf: alpha.time + 0.4 }];
+    const reaches = [
+      {
+        role: 'right_hand' as Role,
+        from: alpha.bodyPos('vh', 'right_hand'),
+        to: [0.45, -0.05, 1.45] as [number, number, number],
+        t0: alpha.time,
+        tf: alpha.time + 0.4,
+      },
+    ];
     alpha.mind = { update: () => reaches, reset: () => undefined, snapshot: () => undefined } as never;
     const state = alpha.getState();
     const t0 = alpha.time;
@@ -39,7 +47,10 @@ describe('Sim β', () => {
       state,
       realTimeS: t0,
       vhReaches: reaches,
-      handPlans: { left: { kind: 'punch', punch, home: alpha.guardHands.avatar.left }, right: { kind: 'hold', pos: alpha.guardHands.avatar.right } },
+      handPlans: {
+        left: { kind: 'punch', punch, home: alpha.guardHands.avatar.left },
+        right: { kind: 'hold', pos: alpha.guardHands.avatar.right },
+      },
       horizonS: 0.5,
       mediumWindowS: 10,
       record: RECORD,
@@ -65,7 +76,15 @@ describe('Sim β', () => {
     const head = alpha.bodyPos('vh', 'head');
     const punch = alpha.punch({ hand: 'right', target: [head[0] + 0.05, head[1], head[2]], duration: 0.25 });
     const beta = new World(mj, { ...DEFAULT_SCENE, timestepS: 0.002 });
-    const r = runRollout(beta, { id: 7, state: alpha.getState(), realTimeS: alpha.time, vhReaches: [], handPlans: { right: { kind: 'punch', punch, home: alpha.guardHands.avatar.right } }, horizonS: 0.5, mediumWindowS: 0.15 });
+    const r = runRollout(beta, {
+      id: 7,
+      state: alpha.getState(),
+      realTimeS: alpha.time,
+      vhReaches: [],
+      handPlans: { right: { kind: 'punch', punch, home: alpha.guardHands.avatar.right } },
+      horizonS: 0.5,
+      mediumWindowS: 0.15,
+    });
     expect(r.stoppedBy).toBe('high');
     expect(r.decision).toMatchObject({ vhRole: 'head', userRole: 'right_hand', pattern: 1, importance: 'high' });
     expect(r.decision!.predictedTimeS).toBeGreaterThan(alpha.time);
@@ -82,7 +101,17 @@ describe('Sim β', () => {
 
   it('refuses a state from a different model', () => {
     const beta = new World(mj, DEFAULT_SCENE);
-    expect(() => runRollout(beta, { id: 1, state: new Float64Array(10), realTimeS: 0, vhReaches: [], handPlans: {}, horizonS: 0.1, mediumWindowS: 0.1 })).toThrow(/same model/);
+    expect(() =>
+      runRollout(beta, {
+        id: 1,
+        state: new Float64Array(10),
+        realTimeS: 0,
+        vhReaches: [],
+        handPlans: {},
+        horizonS: 0.1,
+        mediumWindowS: 0.1,
+      }),
+    ).toThrow(/same model/);
     beta.dispose();
   });
 });

@@ -59,7 +59,9 @@ export function predictionSpeed(lookAheadS: number, wallMs: number): number {
  */
 export function* rollout(world: World, req: PredictionRequest): Generator<PredictedContact[], PredictionResult, void> {
   if (req.state.length !== world.stateSize) {
-    throw new Error(`Sim β state size ${world.stateSize} differs from Sim α's ${req.state.length}: are both on the same model?`);
+    throw new Error(
+      `Sim β state size ${world.stateSize} differs from Sim α's ${req.state.length}: are both on the same model?`,
+    );
   }
   world.setState(req.state);
   const contacts: PredictedContact[] = [];
@@ -119,7 +121,11 @@ export function* rollout(world: World, req: PredictionRequest): Generator<Predic
 }
 
 /** Run a rollout to its end in this thread, passing each contact on as it is found. */
-export function runRollout(world: World, req: PredictionRequest, onContact?: (c: PredictedContact) => void): PredictionResult {
+export function runRollout(
+  world: World,
+  req: PredictionRequest,
+  onContact?: (c: PredictedContact) => void,
+): PredictionResult {
   const run = rollout(world, req);
   for (;;) {
     const next = run.next();
@@ -132,6 +138,7 @@ export function runRollout(world: World, req: PredictionRequest, onContact?: (c:
 function plannedHandPath(req: PredictionRequest, untilS: number): Vec3[] {
   const plan = Object.values(req.handPlans).find((p) => p.kind === 'fit') ?? Object.values(req.handPlans)[0];
   const path: Vec3[] = [];
-  if (plan) for (let t = req.realTimeS; t <= untilS + 1e-9; t += HAND_PATH_INTERVAL_S) path.push(handPlanTarget(plan, t).pos);
+  if (plan)
+    for (let t = req.realTimeS; t <= untilS + 1e-9; t += HAND_PATH_INTERVAL_S) path.push(handPlanTarget(plan, t).pos);
   return path;
 }

@@ -16,15 +16,28 @@ function rows(): Row[] {
     .split('\n')
     .filter((l) => /^\| \d+ \|/.test(l))
     .map((l) => {
-      const c = l.split('|').slice(1, -1).map((x) => x.trim());
-      return { n: Number(c[0]), from: { body: c[1], left: c[2], right: c[3] } as ActionState, event: c[4], to: { body: c[5], left: c[6], right: c[7] } as ActionState };
+      const c = l
+        .split('|')
+        .slice(1, -1)
+        .map((x) => x.trim());
+      return {
+        n: Number(c[0]),
+        from: { body: c[1], left: c[2], right: c[3] } as ActionState,
+        event: c[4],
+        to: { body: c[5], left: c[6], right: c[7] } as ActionState,
+      };
     });
 }
 
 function events(text: string): ActionEvent[] {
   const pref = /^① \(better placed: (left|right)\)$/.exec(text);
   if (pref) return [{ kind: 'decision', pattern: 1, preferredGuard: pref[1] as 'left' | 'right' }];
-  if (text === '② / ③ / ④ / ⑤') return ([2, 3, 4, 5] as Pattern[]).flatMap((pattern) => (['left', 'right'] as const).map((preferredGuard) => ({ kind: 'decision', pattern, preferredGuard }) as ActionEvent));
+  if (text === '② / ③ / ④ / ⑤')
+    return ([2, 3, 4, 5] as Pattern[]).flatMap((pattern) =>
+      (['left', 'right'] as const).map(
+        (preferredGuard) => ({ kind: 'decision', pattern, preferredGuard }) as ActionEvent,
+      ),
+    );
   const done = /^(body|left|right) reach done$/.exec(text);
   if (done) return [{ kind: 'done', part: done[1] as 'body' | 'left' | 'right' }];
   const attack = /^(left|right) attack starts$/.exec(text);
@@ -41,12 +54,18 @@ describe('state machines (docs/state-machine.md)', () => {
     for (const r of table) expect(r.from.left === 'attack' && r.from.right === 'attack').toBe(false);
   });
   it.each(rows().map((r) => [r.n, r]))('row %i', (_n, r) => {
-    for (const e of events(r.event)) expect(transition(r.from, e), `${JSON.stringify(r.from)} + ${r.event}`).toEqual(r.to);
+    for (const e of events(r.event))
+      expect(transition(r.from, e), `${JSON.stringify(r.from)} + ${r.event}`).toEqual(r.to);
   });
   it('never lets both arms attack', () => {
     for (const r of table) expect(r.to.left === 'attack' && r.to.right === 'attack').toBe(false);
   });
   it('holds the paper’s example', () => {
-    expect(transition({ body: 'wait', left: 'wait', right: 'attack' }, { kind: 'decision', pattern: 1, preferredGuard: 'right' })).toEqual({ body: 'dodge', left: 'guard', right: 'wait' });
+    expect(
+      transition(
+        { body: 'wait', left: 'wait', right: 'attack' },
+        { kind: 'decision', pattern: 1, preferredGuard: 'right' },
+      ),
+    ).toEqual({ body: 'dodge', left: 'guard', right: 'wait' });
   });
 });

@@ -18,7 +18,16 @@ export function closestOnSegment(a: Vec3, c: Vec3, b: Vec3): Vec3 {
  * the punch's direction, so a body that cannot slip far sideways (the chest, held at the pelvis) also
  * leans away from the fist; 0 gives the paper's r exactly.
  */
-export function dodgeTarget(a: Vec3, b: Vec3, p: Vec3, s: number, u: number, minDistanceM: number, sideHint: Vec3, backShare = 0): { r: Vec3; q: Vec3 } {
+export function dodgeTarget(
+  a: Vec3,
+  b: Vec3,
+  p: Vec3,
+  s: number,
+  u: number,
+  minDistanceM: number,
+  sideHint: Vec3,
+  backShare = 0,
+): { r: Vec3; q: Vec3 } {
   const pPrime = add(p, scale(sub(p, a), s));
   const q = closestOnSegment(a, pPrime, b);
   let away = scale(sub(b, q), u);
@@ -56,7 +65,14 @@ export function dodgeDuration(t0: number, t1: number, share: number, minS: numbe
  * Attack (3.6): the user's head or chest, whichever is nearer the VH's hand, switched to the other with
  * probability switchP; the point jittered by ±jitterM per axis. random() in [0, 1).
  */
-export function attackTarget(vhHand: Vec3, userHead: Vec3, userChest: Vec3, switchP: number, jitterM: number, random: () => number): { region: 'head' | 'chest'; pos: Vec3 } {
+export function attackTarget(
+  vhHand: Vec3,
+  userHead: Vec3,
+  userChest: Vec3,
+  switchP: number,
+  jitterM: number,
+  random: () => number,
+): { region: 'head' | 'chest'; pos: Vec3 } {
   let region: 'head' | 'chest' = dist(vhHand, userHead) <= dist(vhHand, userChest) ? 'head' : 'chest';
   if (random() < switchP) region = region === 'head' ? 'chest' : 'head';
   const base = region === 'head' ? userHead : userChest;

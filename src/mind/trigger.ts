@@ -22,7 +22,13 @@ export interface TriggerResult {
  */
 export function attackTrigger(handPos: Vec3, handVel: Vec3, targets: readonly Vec3[], p: TriggerParams): TriggerResult {
   const speed = norm(handVel);
-  let best: TriggerResult = { attacking: false, speedMps: speed, target: -1, angleRad: Math.PI, timeToContactS: Infinity };
+  let best: TriggerResult = {
+    attacking: false,
+    speedMps: speed,
+    target: -1,
+    angleRad: Math.PI,
+    timeToContactS: Infinity,
+  };
   if (speed <= p.triggerSpeedMps) return best;
   targets.forEach((t, i) => {
     const to = sub(t, handPos);
@@ -55,9 +61,22 @@ const APPROACH_SAMPLE_S = 0.005;
  * time → position) comes within threatRadiusM of a target within the horizon while the hand closes in on it.
  * A slow punch is seen as well as a fast one; a hand moving away or passing by out of reach is not.
  */
-export function approachTrigger(path: (t: number) => Vec3, nowS: number, handPos: Vec3, handVel: Vec3, targets: readonly Vec3[], p: ApproachParams): TriggerResult {
+export function approachTrigger(
+  path: (t: number) => Vec3,
+  nowS: number,
+  handPos: Vec3,
+  handVel: Vec3,
+  targets: readonly Vec3[],
+  p: ApproachParams,
+): TriggerResult {
   const speed = norm(handVel);
-  const none: TriggerResult = { attacking: false, speedMps: speed, target: -1, angleRad: Math.PI, timeToContactS: Infinity };
+  const none: TriggerResult = {
+    attacking: false,
+    speedMps: speed,
+    target: -1,
+    angleRad: Math.PI,
+    timeToContactS: Infinity,
+  };
   const closing = targets.map((t) => {
     const to = sub(t, handPos);
     const d = norm(to);

@@ -39,8 +39,7 @@ export class WorkerPredictor implements Predictor {
         if (m.type === 'ready') resolve();
         else if (m.type === 'contact') {
           if (this.pending?.id === m.id) this.pending.onContact?.(m.contact);
-        }
-        else if (m.type === 'result') {
+        } else if (m.type === 'result') {
           const p = this.pending;
           if (p && p.id === m.result.id) {
             this.pending = undefined;
@@ -62,7 +61,12 @@ export class WorkerPredictor implements Predictor {
       };
     });
     this.ready.catch(() => undefined);
-    worker.postMessage({ type: 'init', scene: this.scene, gains: this.gains, wasmUrl: this.wasmUrl } satisfies ToWorker);
+    worker.postMessage({
+      type: 'init',
+      scene: this.scene,
+      gains: this.gains,
+      wasmUrl: this.wasmUrl,
+    } satisfies ToWorker);
   }
 
   private fail(message: string): void {

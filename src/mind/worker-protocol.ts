@@ -4,7 +4,9 @@ import type { ControlGains } from '../control/gains';
 import type { PredictedContact } from './decision';
 import type { PredictionRequest, PredictionResult } from './sim-beta';
 
-export type ToWorker = { type: 'init'; scene: SceneOptions; gains: ControlGains; wasmUrl: string } | { type: 'predict'; req: PredictionRequest };
+export type ToWorker =
+  | { type: 'init'; scene: SceneOptions; gains: ControlGains; wasmUrl: string }
+  | { type: 'predict'; req: PredictionRequest };
 
 export type FromWorker =
   | { type: 'ready' }

@@ -17,7 +17,13 @@ export class ContactLog {
       const key = `${c.vhRole}|${c.avatarRole}`;
       const seen = this.pairs.get(key);
       if (seen) seen.peakNormalForceN = Math.max(seen.peakNormalForceN, c.normalForceN);
-      else this.pairs.set(key, { vh: c.vhRole, avatar: c.avatarRole, firstContactS: timeS, peakNormalForceN: c.normalForceN });
+      else
+        this.pairs.set(key, {
+          vh: c.vhRole,
+          avatar: c.avatarRole,
+          firstContactS: timeS,
+          peakNormalForceN: c.normalForceN,
+        });
     }
   }
 

@@ -31,5 +31,7 @@ export async function fetchWithProgress(url: string, onProgress?: Progress): Pro
 
 /** Instantiate MuJoCo from the module's bytes (browser: fetched with progress; Node: read from disk). */
 export async function loadMujocoFromBytes(wasmBinary: Uint8Array): Promise<Mujoco> {
-  return loadMujoco({ wasmBinary: wasmBinary.buffer.slice(wasmBinary.byteOffset, wasmBinary.byteOffset + wasmBinary.byteLength) });
+  return loadMujoco({
+    wasmBinary: wasmBinary.buffer.slice(wasmBinary.byteOffset, wasmBinary.byteOffset + wasmBinary.byteLength),
+  });
 }

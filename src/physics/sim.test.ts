@@ -13,7 +13,9 @@ beforeAll(async () => {
 describe('physics boundary', () => {
   it('reports a bad model with MuJoCo’s message', () => {
     expect(() => new Sim(mj, '<mujoco><worldbody><geom type="sphere"/></worldbody>')).toThrow(ModelError);
-    expect(() => new Sim(mj, '<mujoco><worldbody><body><geom type="ellipsoid" size="0.1"/></body></worldbody></mujoco>')).toThrow(/ellipsoid|size/i);
+    expect(
+      () => new Sim(mj, '<mujoco><worldbody><body><geom type="ellipsoid" size="0.1"/></body></worldbody></mujoco>'),
+    ).toThrow(/ellipsoid|size/i);
   });
 
   it('gives body velocities that match finite differences of positions', () => {

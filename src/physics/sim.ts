@@ -253,9 +253,17 @@ export class Sim implements BodyView {
           // is what geom1 exerts on geom2.
           const fr = c.frame as Float64Array;
           const sign = a.human === 'vh' ? 1 : -1;
-          const world: [number, number, number] = [0, 1, 2].map((k) => sign * (f[0] * fr[k] + f[1] * fr[3 + k] + f[2] * fr[6 + k])) as [number, number, number];
+          const world: [number, number, number] = [0, 1, 2].map(
+            (k) => sign * (f[0] * fr[k] + f[1] * fr[3 + k] + f[2] * fr[6 + k]),
+          ) as [number, number, number];
           const [vhRef, avRef] = a.human === 'vh' ? [a, b] : [b, a];
-          this.contacts.push({ vhRole: vhRef.role, avatarRole: avRef.role, pos: [p[0], p[1], p[2]], normalForceN: f[0], forceOnAvatarN: world });
+          this.contacts.push({
+            vhRole: vhRef.role,
+            avatarRole: avRef.role,
+            pos: [p[0], p[1], p[2]],
+            normalForceN: f[0],
+            forceOnAvatarN: world,
+          });
         }
         c.delete();
       }
@@ -270,7 +278,8 @@ export class Sim implements BodyView {
     return Float64Array.from(this.stateBuffer.GetView() as Float64Array);
   }
   setState(state: Float64Array): void {
-    if (state.length !== this.stateSize) throw new Error(`state has ${state.length} numbers, the model needs ${this.stateSize}`);
+    if (state.length !== this.stateSize)
+      throw new Error(`state has ${state.length} numbers, the model needs ${this.stateSize}`);
     this.mj.mj_setState(this.model, this.data, state as unknown as number[], this.stateSpec);
     // Positions for readers, without mj_forward, which would overwrite the restored solver warm start.
     this.mj.mj_kinematics(this.model, this.data);
@@ -321,7 +330,9 @@ function copyRow(src: Float64Array, at: number, n: number, out: Float64Array): F
 
 function parseBodyName(name: string): BodyRef | undefined {
   const [human, role] = name.split('/');
-  return (HUMANS as readonly string[]).includes(human) && role ? { human: human as HumanId, role: role as Role } : undefined;
+  return (HUMANS as readonly string[]).includes(human) && role
+    ? { human: human as HumanId, role: role as Role }
+    : undefined;
 }
 
 /** Emscripten throws numbers (pointers) or Errors; turn either into text. */

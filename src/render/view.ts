@@ -30,8 +30,14 @@ export class View {
   private readonly raycaster = new THREE.Raycaster();
   private readonly sun: THREE.DirectionalLight;
   private readonly m4 = new THREE.Matrix4();
-  private readonly handPath = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0xffd040 }));
-  private readonly contactMark = new THREE.Mesh(new THREE.SphereGeometry(0.025, 16, 10), new THREE.MeshBasicMaterial({ color: 0xff3030 }));
+  private readonly handPath = new THREE.Line(
+    new THREE.BufferGeometry(),
+    new THREE.LineBasicMaterial({ color: 0xffd040 }),
+  );
+  private readonly contactMark = new THREE.Mesh(
+    new THREE.SphereGeometry(0.025, 16, 10),
+    new THREE.MeshBasicMaterial({ color: 0xff3030 }),
+  );
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -76,11 +82,19 @@ export class View {
       const colour = new THREE.Color(g.rgba[0], g.rgba[1], g.rgba[2]);
       let mesh: THREE.Mesh;
       if (g.type === sim.geomTypePlane) {
-        mesh = new THREE.Mesh(new THREE.PlaneGeometry(2 * g.size[0], 2 * g.size[1]), new THREE.MeshStandardMaterial({ color: colour, roughness: 0.95 }));
+        mesh = new THREE.Mesh(
+          new THREE.PlaneGeometry(2 * g.size[0], 2 * g.size[1]),
+          new THREE.MeshStandardMaterial({ color: colour, roughness: 0.95 }),
+        );
         mesh.receiveShadow = true;
       } else {
         const ownView = g.body?.human === 'avatar' && this.opts.camera !== 'side';
-        const material = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.6, transparent: ownView, opacity: ownView ? 0.55 : 1 });
+        const material = new THREE.MeshStandardMaterial({
+          color: colour,
+          roughness: 0.6,
+          transparent: ownView,
+          opacity: ownView ? 0.55 : 1,
+        });
         mesh = new THREE.Mesh(sphere, material);
         mesh.castShadow = true;
         mesh.receiveShadow = !ownView;
@@ -134,10 +148,22 @@ export class View {
       const r = 9 * geom;
       const [sx, sy, sz] = size;
       this.m4.set(
-        xmat[r] * sx, xmat[r + 1] * sy, xmat[r + 2] * sz, xpos[p],
-        xmat[r + 3] * sx, xmat[r + 4] * sy, xmat[r + 5] * sz, xpos[p + 1],
-        xmat[r + 6] * sx, xmat[r + 7] * sy, xmat[r + 8] * sz, xpos[p + 2],
-        0, 0, 0, 1,
+        xmat[r] * sx,
+        xmat[r + 1] * sy,
+        xmat[r + 2] * sz,
+        xpos[p],
+        xmat[r + 3] * sx,
+        xmat[r + 4] * sy,
+        xmat[r + 5] * sz,
+        xpos[p + 1],
+        xmat[r + 6] * sx,
+        xmat[r + 7] * sy,
+        xmat[r + 8] * sz,
+        xpos[p + 2],
+        0,
+        0,
+        0,
+        1,
       );
       mesh.matrix.copy(this.m4);
     }
@@ -147,7 +173,10 @@ export class View {
   resize(): void {
     const w = this.canvas.clientWidth;
     const h = this.canvas.clientHeight;
-    if (this.canvas.width !== Math.floor(w * this.renderer.getPixelRatio()) || this.canvas.height !== Math.floor(h * this.renderer.getPixelRatio())) {
+    if (
+      this.canvas.width !== Math.floor(w * this.renderer.getPixelRatio()) ||
+      this.canvas.height !== Math.floor(h * this.renderer.getPixelRatio())
+    ) {
       this.renderer.setSize(w, h, false);
       this.camera.aspect = w / Math.max(h, 1);
       this.camera.updateProjectionMatrix();
@@ -180,13 +209,21 @@ export class View {
   /** The VH body under the pointer, if any. */
   pickVh(ndcX: number, ndcY: number): PickedPoint | undefined {
     this.raycaster.setFromCamera(new THREE.Vector2(ndcX, ndcY), this.camera);
-    const hits = this.raycaster.intersectObjects(this.meshes.filter((m) => m.mesh.userData.human === 'vh').map((m) => m.mesh), false);
+    const hits = this.raycaster.intersectObjects(
+      this.meshes.filter((m) => m.mesh.userData.human === 'vh').map((m) => m.mesh),
+      false,
+    );
     const hit = hits[0];
     if (!hit) return undefined;
     const o = fromThree(this.raycaster.ray.origin);
     const p = fromThree(hit.point);
     const len = Math.hypot(p[0] - o[0], p[1] - o[1], p[2] - o[2]);
-    return { human: 'vh', role: hit.object.userData.role as Role, point: p, dir: [(p[0] - o[0]) / len, (p[1] - o[1]) / len, (p[2] - o[2]) / len] };
+    return {
+      human: 'vh',
+      role: hit.object.userData.role as Role,
+      point: p,
+      dir: [(p[0] - o[0]) / len, (p[1] - o[1]) / len, (p[2] - o[2]) / len],
+    };
   }
 
   dispose(): void {

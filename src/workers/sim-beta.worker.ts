@@ -61,6 +61,10 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
       void run();
     }
   } catch (e) {
-    post({ type: 'error', id: m.type === 'predict' ? m.req.id : undefined, message: `Sim β worker: ${(e as Error).message}` });
+    post({
+      type: 'error',
+      id: m.type === 'predict' ? m.req.id : undefined,
+      message: `Sim β worker: ${(e as Error).message}`,
+    });
   }
 };

@@ -10,7 +10,10 @@ const vectors = JSON.parse(readFileSync(vectorsPath, 'utf8'));
 const { module, instance } = await WebAssembly.instantiate(readFileSync(wasmPath), {});
 const x = instance.exports;
 let checks = 0;
-const check = (cond, msg) => { checks++; assert.ok(cond, msg); };
+const check = (cond, msg) => {
+  checks++;
+  assert.ok(cond, msg);
+};
 
 check(WebAssembly.Module.imports(module).length === 0, 'no imports');
 check(x.spidar_abi_version() === 1 && x.spidar_protocol_version() === 1, 'ABI and protocol version 1');
@@ -25,7 +28,8 @@ function encode(type, seq, payload) {
   const n = x.spidar_host_encode(type, seq, payload.length);
   return mem().slice(x.spidar_host_out_buffer(), x.spidar_host_out_buffer() + n);
 }
-function feed(bytes) { // returns decoded frames
+function feed(bytes) {
+  // returns decoded frames
   const frames = [];
   for (let at = 0; at < bytes.length; at += IO) {
     const chunk = bytes.subarray(at, at + IO);
@@ -34,8 +38,11 @@ function feed(bytes) { // returns decoded frames
     const view = new DataView(x.memory.buffer, x.spidar_host_frames_buffer());
     for (let i = 0, off = 0; i < count; i++) {
       const len = view.getUint16(off + 2, true);
-      frames.push({ type: view.getUint8(off), seq: view.getUint8(off + 1),
-        payload: mem().slice(x.spidar_host_frames_buffer() + off + 4, x.spidar_host_frames_buffer() + off + 4 + len) });
+      frames.push({
+        type: view.getUint8(off),
+        seq: view.getUint8(off + 1),
+        payload: mem().slice(x.spidar_host_frames_buffer() + off + 4, x.spidar_host_frames_buffer() + off + 4 + len),
+      });
       off += 4 + len;
     }
   }
@@ -44,20 +51,31 @@ function feed(bytes) { // returns decoded frames
 const counters = () => Array.from(new Uint32Array(x.memory.buffer, x.spidar_host_counters(), 5));
 
 x.spidar_host_reset();
-for (const f of vectors.frames) check(hex(encode(f.type, f.seq, fromHex(f.payload_hex))) === f.wire_hex, `encode ${f.name}`);
+for (const f of vectors.frames)
+  check(hex(encode(f.type, f.seq, fromHex(f.payload_hex))) === f.wire_hex, `encode ${f.name}`);
 check(x.spidar_host_encode(1, 0, 241) === 0, 'payload over 240 bytes refused');
 const all = Uint8Array.from(vectors.frames.flatMap((f) => [...fromHex(f.wire_hex)]));
 let decoded = [];
-for (let at = 0, size = 1; at < all.length; at += size, size = (size * 7) % 23 + 1) decoded.push(...feed(all.subarray(at, at + size)));
+for (let at = 0, size = 1; at < all.length; at += size, size = ((size * 7) % 23) + 1)
+  decoded.push(...feed(all.subarray(at, at + size)));
 check(decoded.length === vectors.frames.length, 'every vector frame decoded from odd chunks');
-decoded.forEach((d, i) => check(d.type === vectors.frames[i].type && d.seq === vectors.frames[i].seq &&
-  hex(d.payload) === vectors.frames[i].payload_hex, `decode ${vectors.frames[i].name}`));
+decoded.forEach((d, i) =>
+  check(
+    d.type === vectors.frames[i].type &&
+      d.seq === vectors.frames[i].seq &&
+      hex(d.payload) === vectors.frames[i].payload_hex,
+    `decode ${vectors.frames[i].name}`,
+  ),
+);
 for (const s of vectors.stream) {
   x.spidar_host_reset();
   const got = s.chunks_hex.flatMap((c) => feed(fromHex(c)));
   check(got.length === s.frames.length, `stream ${s.name}`);
   const [frames, bad_cobs, bad_crc, too_short, oversize] = counters();
-  check(JSON.stringify({ frames, bad_cobs, bad_crc, too_short, oversize }) === JSON.stringify(s.counters), `counters ${s.name}`);
+  check(
+    JSON.stringify({ frames, bad_cobs, bad_crc, too_short, oversize }) === JSON.stringify(s.counters),
+    `counters ${s.name}`,
+  );
 }
 x.spidar_host_reset();
 const big = new Uint8Array(100000).map((_, i) => (i * 2654435761) >>> 24);
@@ -74,7 +92,8 @@ for (const c of vectors.position) {
   a[16] = c.grip_radius;
   const status = x.spidar_position_solve();
   check(statusNames[status] === c.status, `position ${c.name}: ${statusNames[status]}`);
-  if (c.position) check(Math.hypot(...c.position.map((v, k) => v - f32()[32 + k])) <= c.tolerance_m, `position ${c.name}`);
+  if (c.position)
+    check(Math.hypot(...c.position.map((v, k) => v - f32()[32 + k])) <= c.tolerance_m, `position ${c.name}`);
 }
 for (const c of vectors.tension) {
   const a = f32();
@@ -87,8 +106,15 @@ for (const c of vectors.tension) {
   const flags = x.spidar_tension_solve();
   check(Boolean(flags & 1) === c.clamped && Boolean(flags & 2) === c.fault, `tension ${c.name} flags`);
   const t = Array.from(f32().subarray(32, 36));
-  check(t.every((v) => v >= Math.fround(c.t_min) && v <= Math.fround(c.t_max)), `tension ${c.name} bounds`);
-  if (c.tensions) check(t.every((v, i) => Math.abs(v - c.tensions[i]) <= c.tolerance_n), `tension ${c.name} values`);
+  check(
+    t.every((v) => v >= Math.fround(c.t_min) && v <= Math.fround(c.t_max)),
+    `tension ${c.name} bounds`,
+  );
+  if (c.tensions)
+    check(
+      t.every((v, i) => Math.abs(v - c.tensions[i]) <= c.tolerance_n),
+      `tension ${c.name} values`,
+    );
 }
 
 // ---- emulated device ----
@@ -107,11 +133,18 @@ function tick(ms = 1) {
     const n = x.spidar_dev_step(now >>> 0, bytes.length);
     received.push(...feed(mem().slice(x.spidar_dev_tx_buffer(), x.spidar_dev_tx_buffer() + n)));
     const t = tensions();
-    check(t.every((v) => Number.isFinite(v) && v >= 0.5 && v <= 20), 'device tensions within bounds');
+    check(
+      t.every((v) => Number.isFinite(v) && v >= 0.5 && v <= 20),
+      'device tensions within bounds',
+    );
     now += 1000;
   }
 }
-const f32le = (...vs) => { const b = Buffer.alloc(4 * vs.length); vs.forEach((v, i) => b.writeFloatLE(v, 4 * i)); return [...b]; };
+const f32le = (...vs) => {
+  const b = Buffer.alloc(4 * vs.length);
+  vs.forEach((v, i) => b.writeFloatLE(v, 4 * i));
+  return [...b];
+};
 const u16le = (v) => [v & 0xff, v >> 8];
 const ofType = (type) => received.filter((f) => f.type === type);
 
@@ -133,10 +166,24 @@ tick(10);
 const state = ofType(0x82).at(-1).payload;
 const sv = new DataView(state.buffer, state.byteOffset);
 const pos0 = [68, 72, 76].map((o) => sv.getFloat32(o, true));
-check(Math.hypot(pos0[0] - 0.1, pos0[1] - 0.45, pos0[2] - 0.05) < 1e-4, `STATE position of the emulated grip (${pos0})`);
+check(
+  Math.hypot(pos0[0] - 0.1, pos0[1] - 0.45, pos0[2] - 0.05) < 1e-4,
+  `STATE position of the emulated grip (${pos0})`,
+);
 check((sv.getUint16(92, true) & 1) === 1, 'STATE: armed');
-check(tensions().slice(0, 4).some((v) => v > 1), 'FORCE drives hand 0');
+check(
+  tensions()
+    .slice(0, 4)
+    .some((v) => v > 1),
+  'FORCE drives hand 0',
+);
 tick(120);
-check(ofType(0x86).some((f) => f.payload[0] === 2), 'no FORCE for 100 ms -> FAULT(watchdog)');
-check(tensions().every((v) => v === 0.5), 'tripped: all t_min');
+check(
+  ofType(0x86).some((f) => f.payload[0] === 2),
+  'no FORCE for 100 ms -> FAULT(watchdog)',
+);
+check(
+  tensions().every((v) => v === 0.5),
+  'tripped: all t_min',
+);
 console.log(`wasm module: ${checks} checks passed`);

@@ -14,7 +14,8 @@ const OUT = join(dirname(fileURLToPath(import.meta.url)), 'spidar-vectors.json')
 const hex = (bytes) => Buffer.from(bytes).toString('hex');
 const fromHex = (s) => [...Buffer.from(s, 'hex')];
 
-function crc16(bytes) { // CRC-16/CCITT-FALSE, bit by bit
+function crc16(bytes) {
+  // CRC-16/CCITT-FALSE, bit by bit
   let crc = 0xffff;
   for (const b of bytes) {
     crc ^= b << 8;
@@ -23,12 +24,19 @@ function crc16(bytes) { // CRC-16/CCITT-FALSE, bit by bit
   return crc;
 }
 
-function cobsEncode(data) { // blocks of up to 254 non-zero bytes, each led by its length + 1
+function cobsEncode(data) {
+  // blocks of up to 254 non-zero bytes, each led by its length + 1
   const out = [];
   let block = [];
-  const flush = () => { out.push(block.length + 1, ...block); block = []; };
+  const flush = () => {
+    out.push(block.length + 1, ...block);
+    block = [];
+  };
   for (let i = 0; i < data.length; i++) {
-    if (data[i] === 0) { flush(); continue; }
+    if (data[i] === 0) {
+      flush();
+      continue;
+    }
     block.push(data[i]);
     if (block.length === 254 && i + 1 < data.length) flush();
   }
@@ -43,17 +51,49 @@ function frameWire(type, seq, payload) {
 }
 
 class Writer {
-  constructor() { this.bytes = []; }
-  u8(v) { this.bytes.push(v & 0xff); return this; }
-  u16(v) { return this.u8(v).u8(v >> 8); }
-  u32(v) { return this.u16(v & 0xffff).u16(v >>> 16); }
-  i32(v) { return this.u32(v >>> 0); }
-  f32(v) { const b = Buffer.alloc(4); b.writeFloatLE(v); this.bytes.push(...b); return this; }
-  f32s(vs) { vs.flat(3).forEach((v) => this.f32(v)); return this; }
+  constructor() {
+    this.bytes = [];
+  }
+  u8(v) {
+    this.bytes.push(v & 0xff);
+    return this;
+  }
+  u16(v) {
+    return this.u8(v).u8(v >> 8);
+  }
+  u32(v) {
+    return this.u16(v & 0xffff).u16(v >>> 16);
+  }
+  i32(v) {
+    return this.u32(v >>> 0);
+  }
+  f32(v) {
+    const b = Buffer.alloc(4);
+    b.writeFloatLE(v);
+    this.bytes.push(...b);
+    return this;
+  }
+  f32s(vs) {
+    vs.flat(3).forEach((v) => this.f32(v));
+    return this;
+  }
 }
 
 // ---- messages, field layouts as in docs/spidar-protocol.md ----
-const T = { HELLO: 1, CONFIG: 2, ARM: 3, DISARM: 4, FORCE: 5, PING: 6, INFO: 0x81, STATE: 0x82, PONG: 0x83, ACK: 0x84, NAK: 0x85, FAULT: 0x86 };
+const T = {
+  HELLO: 1,
+  CONFIG: 2,
+  ARM: 3,
+  DISARM: 4,
+  FORCE: 5,
+  PING: 6,
+  INFO: 0x81,
+  STATE: 0x82,
+  PONG: 0x83,
+  ACK: 0x84,
+  NAK: 0x85,
+  FAULT: 0x86,
+};
 const pack = {
   HELLO: (m) => new Writer().u8(m.version),
   CONFIG: (m) => new Writer().f32(m.t_min).f32(m.t_max).u16(m.watchdog_ms).u16(m.stream_hz),
@@ -61,14 +101,32 @@ const pack = {
   DISARM: () => new Writer(),
   FORCE: (m) => new Writer().f32s(m.force),
   PING: (m) => new Writer().u32(m.token),
-  INFO: (m) => new Writer().u8(m.version).u8(m.hands).u8(m.wires_per_hand).u8(0).u32(m.device_id)
-    .u16(m.loop_hz).u16(m.max_payload).f32(m.metres_per_count).f32(m.grip_radius)
-    .f32(m.tension_floor).f32(m.tension_ceiling).f32s(m.anchors).f32s(m.home),
+  INFO: (m) =>
+    new Writer()
+      .u8(m.version)
+      .u8(m.hands)
+      .u8(m.wires_per_hand)
+      .u8(0)
+      .u32(m.device_id)
+      .u16(m.loop_hz)
+      .u16(m.max_payload)
+      .f32(m.metres_per_count)
+      .f32(m.grip_radius)
+      .f32(m.tension_floor)
+      .f32(m.tension_ceiling)
+      .f32s(m.anchors)
+      .f32s(m.home),
   STATE: (m) => {
     const w = new Writer().u32(m.time_us);
     m.enc.forEach((c) => w.i32(c));
-    return w.f32s(m.tension).f32s(m.pos).u16(m.flags).u8(m.pos_status[0]).u8(m.pos_status[1])
-      .u16(m.rx_errors).u8(m.last_force_seq);
+    return w
+      .f32s(m.tension)
+      .f32s(m.pos)
+      .u16(m.flags)
+      .u8(m.pos_status[0])
+      .u8(m.pos_status[1])
+      .u16(m.rx_errors)
+      .u8(m.last_force_seq);
   },
   PONG: (m) => new Writer().u32(m.token).u32(m.time_us),
   ACK: (m) => new Writer().u8(m.type).u8(m.seq),
@@ -78,10 +136,23 @@ const pack = {
 
 const geometry = {
   anchors: [
-    [[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]],
-    [[-1, -1, -1], [-1, 1, 1], [1, -1, 1], [1, 1, -1]],
+    [
+      [1, 1, 1],
+      [1, -1, -1],
+      [-1, 1, -1],
+      [-1, -1, 1],
+    ],
+    [
+      [-1, -1, -1],
+      [-1, 1, 1],
+      [1, -1, 1],
+      [1, 1, -1],
+    ],
   ],
-  home: [[0.25, 0.35, 0], [-0.25, 0.35, 0]],
+  home: [
+    [0.25, 0.35, 0],
+    [-0.25, 0.35, 0],
+  ],
   metres_per_count: 3.14159265e-5,
   grip_radius: 0.03,
   tension_floor: 0.1,
@@ -90,27 +161,61 @@ const geometry = {
 
 function message(name, msg, seq, fields) {
   const payload = pack[msg](fields).bytes;
-  return { name, message: msg, type: T[msg], seq, fields, payload_hex: hex(payload), wire_hex: hex(frameWire(T[msg], seq, payload)) };
+  return {
+    name,
+    message: msg,
+    type: T[msg],
+    seq,
+    fields,
+    payload_hex: hex(payload),
+    wire_hex: hex(frameWire(T[msg], seq, payload)),
+  };
 }
 
 const frames = [
   message('HELLO v1', 'HELLO', 0, { version: 1 }),
   message('CONFIG defaults', 'CONFIG', 1, { t_min: 0.5, t_max: 20, watchdog_ms: 100, stream_hz: 500 }),
   message('ARM', 'ARM', 2, {}),
-  message('FORCE both hands', 'FORCE', 3, { force: [[1.5, -2.25, 0], [0, 0.125, -4]] }),
-  message('FORCE zero (payload of zeros)', 'FORCE', 4, { force: [[0, 0, 0], [0, 0, 0]] }),
+  message('FORCE both hands', 'FORCE', 3, {
+    force: [
+      [1.5, -2.25, 0],
+      [0, 0.125, -4],
+    ],
+  }),
+  message('FORCE zero (payload of zeros)', 'FORCE', 4, {
+    force: [
+      [0, 0, 0],
+      [0, 0, 0],
+    ],
+  }),
   message('DISARM, seq wrapped', 'DISARM', 255, {}),
   message('PING', 'PING', 7, { token: 0xdeadbeef }),
   message('INFO default geometry', 'INFO', 0, {
-    version: 1, hands: 2, wires_per_hand: 4, device_id: 0x5350_4431, loop_hz: 1000, max_payload: 240,
-    metres_per_count: geometry.metres_per_count, grip_radius: geometry.grip_radius,
-    tension_floor: geometry.tension_floor, tension_ceiling: geometry.tension_ceiling,
-    anchors: geometry.anchors, home: geometry.home,
+    version: 1,
+    hands: 2,
+    wires_per_hand: 4,
+    device_id: 0x5350_4431,
+    loop_hz: 1000,
+    max_payload: 240,
+    metres_per_count: geometry.metres_per_count,
+    grip_radius: geometry.grip_radius,
+    tension_floor: geometry.tension_floor,
+    tension_ceiling: geometry.tension_ceiling,
+    anchors: geometry.anchors,
+    home: geometry.home,
   }),
   message('STATE armed, hand 1 clamped', 'STATE', 42, {
-    time_us: 123456789, enc: [0, 1, -1, 1000, -1000, 2147483647, -2147483648, 42],
-    tension: [0.5, 0.75, 1, 2.5, 20, 0.5, 0.5, 0.5], pos: [[0.25, 0.375, 0], [-0.25, 0.5, -0.125]],
-    flags: 0x0055, pos_status: [0, 4], rx_errors: 3, last_force_seq: 41,
+    time_us: 123456789,
+    enc: [0, 1, -1, 1000, -1000, 2147483647, -2147483648, 42],
+    tension: [0.5, 0.75, 1, 2.5, 20, 0.5, 0.5, 0.5],
+    pos: [
+      [0.25, 0.375, 0],
+      [-0.25, 0.5, -0.125],
+    ],
+    flags: 0x0055,
+    pos_status: [0, 4],
+    rx_errors: 3,
+    last_force_seq: 41,
   }),
   message('PONG', 'PONG', 9, { token: 0xdeadbeef, time_us: 4000000000 }),
   message('ACK CONFIG', 'ACK', 10, { type: T.CONFIG, seq: 1 }),
@@ -168,31 +273,89 @@ const force = fromHex(frames[3].wire_hex);
 const expectFrame = (f) => ({ type: f.type, seq: f.seq, payload_hex: f.payload_hex });
 const counters = (c) => ({ frames: 0, bad_cobs: 0, bad_crc: 0, too_short: 0, oversize: 0, ...c });
 const streams = [
-  { name: 'two frames in one chunk', chunks: [[...hello, ...ping]], frames: [frames[0], frames[6]], counters: counters({ frames: 2 }) },
+  {
+    name: 'two frames in one chunk',
+    chunks: [[...hello, ...ping]],
+    frames: [frames[0], frames[6]],
+    counters: counters({ frames: 2 }),
+  },
   { name: 'byte by byte', chunks: force.map((b) => [b]), frames: [frames[3]], counters: counters({ frames: 1 }) },
-  { name: 'leading and repeated delimiters are idle', chunks: [[0, 0, 0], hello, [0, 0]], frames: [frames[0]], counters: counters({ frames: 1 }) },
-  { name: 'split across the delimiter', chunks: [ping.slice(0, -1), ping.slice(-1)], frames: [frames[6]], counters: counters({ frames: 1 }) },
-  { name: 'garbage without delimiter merges into the next frame', chunks: [[0x42, 0x43], hello, ping], frames: [frames[6]], counters: counters({ frames: 1, bad_cobs: 1 }) },
-  { name: 'bad CRC then a good frame', chunks: [corruptCrcWire(), ping], frames: [frames[6]], counters: counters({ frames: 1, bad_crc: 1 }) },
-  { name: 'oversize run then resync', chunks: [Array(300).fill(0x07), [0], hello], frames: [frames[0]], counters: counters({ frames: 1, oversize: 1 }) },
-].map((s) => ({ name: s.name, chunks_hex: s.chunks.map(hex), frames: s.frames.map(expectFrame), counters: s.counters }));
+  {
+    name: 'leading and repeated delimiters are idle',
+    chunks: [[0, 0, 0], hello, [0, 0]],
+    frames: [frames[0]],
+    counters: counters({ frames: 1 }),
+  },
+  {
+    name: 'split across the delimiter',
+    chunks: [ping.slice(0, -1), ping.slice(-1)],
+    frames: [frames[6]],
+    counters: counters({ frames: 1 }),
+  },
+  {
+    name: 'garbage without delimiter merges into the next frame',
+    chunks: [[0x42, 0x43], hello, ping],
+    frames: [frames[6]],
+    counters: counters({ frames: 1, bad_cobs: 1 }),
+  },
+  {
+    name: 'bad CRC then a good frame',
+    chunks: [corruptCrcWire(), ping],
+    frames: [frames[6]],
+    counters: counters({ frames: 1, bad_crc: 1 }),
+  },
+  {
+    name: 'oversize run then resync',
+    chunks: [Array(300).fill(0x07), [0], hello],
+    frames: [frames[0]],
+    counters: counters({ frames: 1, oversize: 1 }),
+  },
+].map((s) => ({
+  name: s.name,
+  chunks_hex: s.chunks.map(hex),
+  frames: s.frames.map(expectFrame),
+  counters: s.counters,
+}));
 
 // ---- geometry: encoder counts to lengths ----
 const sub = (a, b) => a.map((v, i) => v - b[i]);
 const norm = (a) => Math.hypot(...a);
-const lengthsFromCounts = [[0, [0, 0, 0, 0]], [0, [1000, -2000, 0, 12345]], [1, [-50000, 25000, 7, -7]]].map(([hand, counts]) => ({
-  hand, counts,
-  lengths: geometry.anchors[hand].map((a, w) => norm(sub(geometry.home[hand], a)) + counts[w] * geometry.metres_per_count),
+const lengthsFromCounts = [
+  [0, [0, 0, 0, 0]],
+  [0, [1000, -2000, 0, 12345]],
+  [1, [-50000, 25000, 7, -7]],
+].map(([hand, counts]) => ({
+  hand,
+  counts,
+  lengths: geometry.anchors[hand].map(
+    (a, w) => norm(sub(geometry.home[hand], a)) + counts[w] * geometry.metres_per_count,
+  ),
   tolerance_m: 1e-6,
 }));
 
 // ---- position ----
 const lengthsAt = (anchors, p) => anchors.map((a) => norm(sub(p, a)));
-const positionCase = (name, hand, p, status, lengths = lengthsAt(geometry.anchors[hand], p), anchors = geometry.anchors[hand]) => ({
-  name, anchors, grip_radius: geometry.grip_radius, lengths, status,
+const positionCase = (
+  name,
+  hand,
+  p,
+  status,
+  lengths = lengthsAt(geometry.anchors[hand], p),
+  anchors = geometry.anchors[hand],
+) => ({
+  name,
+  anchors,
+  grip_radius: geometry.grip_radius,
+  lengths,
+  status,
   ...(status === 'ok' ? { position: p, tolerance_m: 1e-4 } : {}),
 });
-const coplanar = [[1, 1, 0], [1, -1, 0], [-1, 1, 0], [-1, -1, 0]];
+const coplanar = [
+  [1, 1, 0],
+  [1, -1, 0],
+  [-1, 1, 0],
+  [-1, -1, 0],
+];
 const position = [
   positionCase('right hand at home', 0, [0.25, 0.35, 0], 'ok'),
   positionCase('left hand at home', 1, [-0.25, 0.35, 0], 'ok'),
@@ -201,30 +364,51 @@ const position = [
   positionCase('near a corner', 1, [-0.8, -0.8, -0.8], 'ok'),
   positionCase('outside the frame (x = 1.3 m)', 0, [1.3, 0.2, 0], 'outside'),
   positionCase('inside the frame but within the grip radius of a face', 0, [0.99, 0, 0], 'outside'),
-  positionCase('one wire 2 cm long: inconsistent lengths', 0, null, 'residual',
-    lengthsAt(geometry.anchors[0], [0.2, 0.3, 0.1]).map((l, i) => (i === 2 ? l + 0.02 : l))),
+  positionCase(
+    'one wire 2 cm long: inconsistent lengths',
+    0,
+    null,
+    'residual',
+    lengthsAt(geometry.anchors[0], [0.2, 0.3, 0.1]).map((l, i) => (i === 2 ? l + 0.02 : l)),
+  ),
   positionCase('coplanar anchors', 0, null, 'singular', [1.5, 1.5, 1.5, 1.5], coplanar),
   positionCase('negative length', 0, null, 'bad_input', [1, -1, 1, 1]),
 ];
 
 // ---- tension ----
-function nullVector(phi) { // phi: 3x4 (rows); n_i = (-1)^i det(phi without column i)
-  const det3 = (m) => m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+function nullVector(phi) {
+  // phi: 3x4 (rows); n_i = (-1)^i det(phi without column i)
+  const det3 = (m) =>
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+    m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
   const n = [0, 1, 2, 3].map((i) => (i % 2 ? -1 : 1) * det3(phi.map((row) => row.filter((_, j) => j !== i))));
   const s = n.reduce((a, b) => a + b, 0) > 0 ? 1 : -1;
   return n.map((v) => v * s);
 }
 function inv3(m) {
-  const [a, b, c] = m[0], [d, e, f] = m[1], [g, h, i] = m[2];
-  const A = e * i - f * h, B = -(d * i - f * g), C = d * h - e * g;
+  const [a, b, c] = m[0],
+    [d, e, f] = m[1],
+    [g, h, i] = m[2];
+  const A = e * i - f * h,
+    B = -(d * i - f * g),
+    C = d * h - e * g;
   const det = a * A + b * B + c * C;
-  return [[A, -(b * i - c * h), b * f - c * e], [B, a * i - c * g, -(a * f - c * d)], [C, -(a * h - b * g), a * e - b * d]].map((r) => r.map((v) => v / det));
+  return [
+    [A, -(b * i - c * h), b * f - c * e],
+    [B, a * i - c * g, -(a * f - c * d)],
+    [C, -(a * h - b * g), a * e - b * d],
+  ].map((r) => r.map((v) => v / det));
 }
 // With eps, c -> 0 and a feasible force, the QP optimum is the least-norm t with Phi t = f
 // inside the box: the minimum-norm solution plus the smallest positive multiple of the
 // null vector that lifts every tension to t_min.
 function exactTensions(anchors, p, f, tMin, tMax) {
-  const u = anchors.map((a) => { const d = sub(a, p); const l = norm(d); return d.map((v) => v / l); });
+  const u = anchors.map((a) => {
+    const d = sub(a, p);
+    const l = norm(d);
+    return d.map((v) => v / l);
+  });
   const phi = [0, 1, 2].map((k) => u.map((ui) => ui[k]));
   const ppt = phi.map((r) => phi.map((s) => r.reduce((acc, v, j) => acc + v * s[j], 0)));
   const y = inv3(ppt).map((r) => r.reduce((acc, v, j) => acc + v * f[j], 0));
@@ -237,11 +421,21 @@ function exactTensions(anchors, p, f, tMin, tMax) {
 }
 const tensionCase = (name, p, f, expect) => {
   const anchors = geometry.anchors[0];
-  const tMin = 0.5, tMax = 20;
+  const tMin = 0.5,
+    tMax = 20;
   const exact = expect.exact ? exactTensions(anchors, p, f, tMin, tMax) : null;
   return {
-    name, anchors, position: p, force: f, t_prev: exact ?? [tMin, tMin, tMin, tMin], t_min: tMin, t_max: tMax,
-    tensions: exact, tolerance_n: exact ? 2e-3 : null, clamped: expect.clamped, fault: expect.fault ?? false,
+    name,
+    anchors,
+    position: p,
+    force: f,
+    t_prev: exact ?? [tMin, tMin, tMin, tMin],
+    t_min: tMin,
+    t_max: tMax,
+    tensions: exact,
+    tolerance_n: exact ? 2e-3 : null,
+    clamped: expect.clamped,
+    fault: expect.fault ?? false,
   };
 };
 const tension = [
@@ -251,7 +445,11 @@ const tension = [
   tensionCase('8 N toward the user at a punch position', [0.1, 0.6, 0.2], [0, -8, 0], { exact: true, clamped: false }),
   tensionCase('zero force off centre', [0.2, -0.1, 0.3], [0, 0, 0], { exact: true, clamped: false }),
   tensionCase('200 N: beyond t_max, clamped', [0, 0, 0], [200, 0, 0], { exact: false, clamped: true }),
-  tensionCase('grip on an anchor: fault, all t_min', [1, 1, 1], [1, 0, 0], { exact: false, clamped: true, fault: true }),
+  tensionCase('grip on an anchor: fault, all t_min', [1, 1, 1], [1, 0, 0], {
+    exact: false,
+    clamped: true,
+    fault: true,
+  }),
 ];
 
 const vectors = {

@@ -7,7 +7,20 @@ import type { HostStatus, SpidarHost } from './host';
 /** The emulator's test hooks (hands are 'left' / 'right', positions in the device frame, m). */
 export type SpidarEmulatorApi = Pick<
   SpidarEmulator,
-  'moveGrip' | 'grip' | 'home' | 'unplug' | 'replug' | 'injectGarbage' | 'setFirmwareVersion' | 'received' | 'forces' | 'tensions' | 'achievedForces' | 'flags' | 'advance' | 'deviceTimeMs'
+  | 'moveGrip'
+  | 'grip'
+  | 'home'
+  | 'unplug'
+  | 'replug'
+  | 'injectGarbage'
+  | 'setFirmwareVersion'
+  | 'received'
+  | 'forces'
+  | 'tensions'
+  | 'achievedForces'
+  | 'flags'
+  | 'advance'
+  | 'deviceTimeMs'
 >;
 
 export interface SpidarApi {

@@ -61,14 +61,24 @@ export function geometryFromInfo(info: MessageFields['INFO']): DeviceGeometry {
 }
 
 export function defaultCalibration(deviceId: number, geometry: DeviceGeometry): Calibration {
-  return { format: CALIBRATION_FORMAT, deviceId, geometry, deviceToWorld: DEVICE_TO_WORLD, scale: 1, homeDevice: geometry.home.map((h) => [...h] as Vec3), calibratedAt: null };
+  return {
+    format: CALIBRATION_FORMAT,
+    deviceId,
+    geometry,
+    deviceToWorld: DEVICE_TO_WORLD,
+    scale: 1,
+    homeDevice: geometry.home.map((h) => [...h] as Vec3),
+    calibratedAt: null,
+  };
 }
 
 /** Wire lengths of one hand from its encoder counts (§4.2): |home − anchor| + count × metres per count. */
-export function lengthsFromCounts(hand: { anchors: readonly Vec3[]; home: Vec3; metresPerCount: number }, counts: readonly number[]): number[] {
+export function lengthsFromCounts(
+  hand: { anchors: readonly Vec3[]; home: Vec3; metresPerCount: number },
+  counts: readonly number[],
+): number[] {
   return hand.anchors.map((a, i) => Math.hypot(...sub(hand.home, a)) + counts[i] * hand.metresPerCount);
 }
-
 
 /** The world position of a device-frame grip centre: the avatar's guard hand plus the rotated move from home. */
 export function gripToWorld(cal: Calibration, hand: number, pDevice: Vec3, guardWorld: Vec3): Vec3 {
@@ -92,10 +102,19 @@ export function forceToDevice(cal: Calibration, fWorld: Vec3): Vec3 {
 /** The guided step: the grips held still at home; samples[hand] are recent grip centres, device frame. */
 export function calibrateHome(cal: Calibration, samples: readonly (readonly Vec3[])[], now: Date): Calibration {
   const homeDevice = samples.map((list, hand) => {
-    if (list.length < CALIBRATION_SAMPLES) throw new CalibrationError(`only ${list.length} positions of the ${hand === 0 ? 'right' : 'left'} grip were readable; hold both grips inside the frame`);
-    const mean = scale(list.reduce((s, p) => add(s, p), [0, 0, 0] as Vec3), 1 / list.length);
+    if (list.length < CALIBRATION_SAMPLES)
+      throw new CalibrationError(
+        `only ${list.length} positions of the ${hand === 0 ? 'right' : 'left'} grip were readable; hold both grips inside the frame`,
+      );
+    const mean = scale(
+      list.reduce((s, p) => add(s, p), [0, 0, 0] as Vec3),
+      1 / list.length,
+    );
     const spread = Math.max(...list.map((p) => Math.hypot(...sub(p, mean))));
-    if (spread > CALIBRATION_MAX_SPREAD_M) throw new CalibrationError(`the ${hand === 0 ? 'right' : 'left'} grip moved ${(spread * 1000).toFixed(0)} mm while calibrating; hold both grips still at home and press Calibrate again`);
+    if (spread > CALIBRATION_MAX_SPREAD_M)
+      throw new CalibrationError(
+        `the ${hand === 0 ? 'right' : 'left'} grip moved ${(spread * 1000).toFixed(0)} mm while calibrating; hold both grips still at home and press Calibrate again`,
+      );
     return mean;
   });
   return { ...cal, homeDevice, calibratedAt: now.toISOString() };
@@ -107,35 +126,59 @@ const isNum = (v: unknown): v is number => typeof v === 'number' && Number.isFin
 const isVec3 = (v: unknown): v is Vec3 => Array.isArray(v) && v.length === 3 && v.every(isNum);
 
 function checkRotation(m: unknown): Mat3 {
-  if (!Array.isArray(m) || m.length !== 3 || !m.every(isVec3)) throw new CalibrationError('deviceToWorld must be 3 rows of 3 numbers');
+  if (!Array.isArray(m) || m.length !== 3 || !m.every(isVec3))
+    throw new CalibrationError('deviceToWorld must be 3 rows of 3 numbers');
   const r = m as Mat3;
   for (let i = 0; i < 3; i++)
     for (let j = 0; j < 3; j++)
-      if (Math.abs(dot(r[i], r[j]) - (i === j ? 1 : 0)) > ROTATION_TOLERANCE) throw new CalibrationError('deviceToWorld must be a rotation (orthonormal rows)');
-  const det = dot(r[0], [r[1][1] * r[2][2] - r[1][2] * r[2][1], r[1][2] * r[2][0] - r[1][0] * r[2][2], r[1][0] * r[2][1] - r[1][1] * r[2][0]]);
-  if (det < 0) throw new CalibrationError('deviceToWorld must be a rotation, not a mirror (both frames are right-handed)');
+      if (Math.abs(dot(r[i], r[j]) - (i === j ? 1 : 0)) > ROTATION_TOLERANCE)
+        throw new CalibrationError('deviceToWorld must be a rotation (orthonormal rows)');
+  const det = dot(r[0], [
+    r[1][1] * r[2][2] - r[1][2] * r[2][1],
+    r[1][2] * r[2][0] - r[1][0] * r[2][2],
+    r[1][0] * r[2][1] - r[1][1] * r[2][0],
+  ]);
+  if (det < 0)
+    throw new CalibrationError('deviceToWorld must be a rotation, not a mirror (both frames are right-handed)');
   return r.map((row) => [...row] as Vec3) as Mat3;
 }
 
 function checkGeometry(g: unknown): DeviceGeometry {
   const o = g as Partial<DeviceGeometry> | null;
   if (!o || typeof o !== 'object') throw new CalibrationError('geometry is missing');
-  if (!Array.isArray(o.anchors) || o.anchors.length !== HANDS || !o.anchors.every((h) => Array.isArray(h) && h.length === WIRES_PER_HAND && h.every(isVec3)))
+  if (
+    !Array.isArray(o.anchors) ||
+    o.anchors.length !== HANDS ||
+    !o.anchors.every((h) => Array.isArray(h) && h.length === WIRES_PER_HAND && h.every(isVec3))
+  )
     throw new CalibrationError(`geometry.anchors must be ${HANDS} hands × ${WIRES_PER_HAND} wires × xyz`);
-  if (!Array.isArray(o.home) || o.home.length !== HANDS || !o.home.every(isVec3)) throw new CalibrationError(`geometry.home must be ${HANDS} points`);
-  if (!isNum(o.metresPerCount) || o.metresPerCount <= 0) throw new CalibrationError('geometry.metresPerCount must be a positive number');
-  if (!isNum(o.gripRadiusM) || o.gripRadiusM < 0) throw new CalibrationError('geometry.gripRadiusM must be a number ≥ 0');
-  return { anchors: o.anchors.map((h) => h.map((a) => [...a] as Vec3)), home: o.home.map((h) => [...h] as Vec3), metresPerCount: o.metresPerCount, gripRadiusM: o.gripRadiusM };
+  if (!Array.isArray(o.home) || o.home.length !== HANDS || !o.home.every(isVec3))
+    throw new CalibrationError(`geometry.home must be ${HANDS} points`);
+  if (!isNum(o.metresPerCount) || o.metresPerCount <= 0)
+    throw new CalibrationError('geometry.metresPerCount must be a positive number');
+  if (!isNum(o.gripRadiusM) || o.gripRadiusM < 0)
+    throw new CalibrationError('geometry.gripRadiusM must be a number ≥ 0');
+  return {
+    anchors: o.anchors.map((h) => h.map((a) => [...a] as Vec3)),
+    home: o.home.map((h) => [...h] as Vec3),
+    metresPerCount: o.metresPerCount,
+    gripRadiusM: o.gripRadiusM,
+  };
 }
 
 /** A calibration from JSON (an exported file or localStorage), checked field by field. */
 export function parseCalibration(json: unknown): Calibration {
   const o = (typeof json === 'string' ? JSON.parse(json) : json) as Partial<Calibration> | null;
-  if (!o || typeof o !== 'object' || o.format !== CALIBRATION_FORMAT) throw new CalibrationError(`not a SPIDAR-H calibration (format must be "${CALIBRATION_FORMAT}")`);
-  if (!Number.isInteger(o.deviceId) || (o.deviceId as number) < 0) throw new CalibrationError('deviceId must be a whole number');
-  if (!isNum(o.scale) || o.scale < SCALE_RANGE[0] || o.scale > SCALE_RANGE[1]) throw new CalibrationError(`scale must be from ${SCALE_RANGE[0]} to ${SCALE_RANGE[1]}`);
-  if (!Array.isArray(o.homeDevice) || o.homeDevice.length !== HANDS || !o.homeDevice.every(isVec3)) throw new CalibrationError(`homeDevice must be ${HANDS} points`);
-  if (o.calibratedAt !== null && typeof o.calibratedAt !== 'string') throw new CalibrationError('calibratedAt must be a date or null');
+  if (!o || typeof o !== 'object' || o.format !== CALIBRATION_FORMAT)
+    throw new CalibrationError(`not a SPIDAR-H calibration (format must be "${CALIBRATION_FORMAT}")`);
+  if (!Number.isInteger(o.deviceId) || (o.deviceId as number) < 0)
+    throw new CalibrationError('deviceId must be a whole number');
+  if (!isNum(o.scale) || o.scale < SCALE_RANGE[0] || o.scale > SCALE_RANGE[1])
+    throw new CalibrationError(`scale must be from ${SCALE_RANGE[0]} to ${SCALE_RANGE[1]}`);
+  if (!Array.isArray(o.homeDevice) || o.homeDevice.length !== HANDS || !o.homeDevice.every(isVec3))
+    throw new CalibrationError(`homeDevice must be ${HANDS} points`);
+  if (o.calibratedAt !== null && typeof o.calibratedAt !== 'string')
+    throw new CalibrationError('calibratedAt must be a date or null');
   return {
     format: CALIBRATION_FORMAT,
     deviceId: o.deviceId as number,

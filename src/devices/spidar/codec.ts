@@ -10,24 +10,58 @@ type FieldSpec = readonly [name: string, type: Scalar | 'pad', shape?: readonly 
 
 const LAYOUTS: Record<MessageName, readonly FieldSpec[]> = {
   HELLO: [['version', 'u8']],
-  CONFIG: [['t_min', 'f32'], ['t_max', 'f32'], ['watchdog_ms', 'u16'], ['stream_hz', 'u16']],
+  CONFIG: [
+    ['t_min', 'f32'],
+    ['t_max', 'f32'],
+    ['watchdog_ms', 'u16'],
+    ['stream_hz', 'u16'],
+  ],
   ARM: [],
   DISARM: [],
   FORCE: [['force', 'f32', [2, 3]]],
   PING: [['token', 'u32']],
   INFO: [
-    ['version', 'u8'], ['hands', 'u8'], ['wires_per_hand', 'u8'], ['reserved', 'pad'], ['device_id', 'u32'], ['loop_hz', 'u16'],
-    ['max_payload', 'u16'], ['metres_per_count', 'f32'], ['grip_radius', 'f32'], ['tension_floor', 'f32'], ['tension_ceiling', 'f32'],
-    ['anchors', 'f32', [2, 4, 3]], ['home', 'f32', [2, 3]],
+    ['version', 'u8'],
+    ['hands', 'u8'],
+    ['wires_per_hand', 'u8'],
+    ['reserved', 'pad'],
+    ['device_id', 'u32'],
+    ['loop_hz', 'u16'],
+    ['max_payload', 'u16'],
+    ['metres_per_count', 'f32'],
+    ['grip_radius', 'f32'],
+    ['tension_floor', 'f32'],
+    ['tension_ceiling', 'f32'],
+    ['anchors', 'f32', [2, 4, 3]],
+    ['home', 'f32', [2, 3]],
   ],
   STATE: [
-    ['time_us', 'u32'], ['enc', 'i32', [8]], ['tension', 'f32', [8]], ['pos', 'f32', [2, 3]], ['flags', 'u16'], ['pos_status', 'u8', [2]],
-    ['rx_errors', 'u16'], ['last_force_seq', 'u8'],
+    ['time_us', 'u32'],
+    ['enc', 'i32', [8]],
+    ['tension', 'f32', [8]],
+    ['pos', 'f32', [2, 3]],
+    ['flags', 'u16'],
+    ['pos_status', 'u8', [2]],
+    ['rx_errors', 'u16'],
+    ['last_force_seq', 'u8'],
   ],
-  PONG: [['token', 'u32'], ['time_us', 'u32']],
-  ACK: [['type', 'u8'], ['seq', 'u8']],
-  NAK: [['type', 'u8'], ['seq', 'u8'], ['reason', 'u8']],
-  FAULT: [['code', 'u8'], ['detail', 'u16']],
+  PONG: [
+    ['token', 'u32'],
+    ['time_us', 'u32'],
+  ],
+  ACK: [
+    ['type', 'u8'],
+    ['seq', 'u8'],
+  ],
+  NAK: [
+    ['type', 'u8'],
+    ['seq', 'u8'],
+    ['reason', 'u8'],
+  ],
+  FAULT: [
+    ['code', 'u8'],
+    ['detail', 'u16'],
+  ],
 };
 
 export interface MessageFields {
@@ -109,7 +143,8 @@ export function encodePayload<K extends MessageName>(name: K, fields: MessageFie
   for (const [key, type, shape] of LAYOUTS[name]) {
     const raw = type === 'pad' ? 0 : (fields as Record<string, unknown>)[key];
     const values = shape ? (raw as unknown[]).flat(shape.length) : [raw];
-    if (values.length !== count(shape)) throw new Error(`${name}.${key} needs ${count(shape)} values, got ${values.length}`);
+    if (values.length !== count(shape))
+      throw new Error(`${name}.${key} needs ${count(shape)} values, got ${values.length}`);
     for (const v of values as number[]) {
       write(view, at, type, v);
       at += SIZE[type];
@@ -137,7 +172,12 @@ export function decodePayload<K extends MessageName>(name: K, payload: Uint8Arra
 }
 
 /** A frame on the wire for a message (the core frames it). */
-export function encodeMessage<K extends MessageName>(core: SpidarCore, name: K, seq: number, fields: MessageFields[K]): Uint8Array {
+export function encodeMessage<K extends MessageName>(
+  core: SpidarCore,
+  name: K,
+  seq: number,
+  fields: MessageFields[K],
+): Uint8Array {
   return core.encode(MSG[name], seq, encodePayload(name, fields));
 }
 

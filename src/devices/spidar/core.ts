@@ -39,10 +39,27 @@ interface Exports {
   spidar_dev_step(nowUs: number, rxLen: number): number;
 }
 const EXPORT_NAMES: (keyof Exports)[] = [
-  'memory', 'spidar_abi_version', 'spidar_protocol_version', 'spidar_dev_rx_buffer', 'spidar_dev_tx_buffer', 'spidar_dev_enc_buffer',
-  'spidar_dev_tension_buffer', 'spidar_host_in_buffer', 'spidar_host_frames_buffer', 'spidar_host_payload_buffer', 'spidar_host_out_buffer',
-  'spidar_f32_buffer', 'spidar_host_reset', 'spidar_host_encode', 'spidar_host_feed', 'spidar_host_counters', 'spidar_position_solve',
-  'spidar_tension_solve', 'spidar_dev_init', 'spidar_dev_counts_from_position', 'spidar_dev_step',
+  'memory',
+  'spidar_abi_version',
+  'spidar_protocol_version',
+  'spidar_dev_rx_buffer',
+  'spidar_dev_tx_buffer',
+  'spidar_dev_enc_buffer',
+  'spidar_dev_tension_buffer',
+  'spidar_host_in_buffer',
+  'spidar_host_frames_buffer',
+  'spidar_host_payload_buffer',
+  'spidar_host_out_buffer',
+  'spidar_f32_buffer',
+  'spidar_host_reset',
+  'spidar_host_encode',
+  'spidar_host_feed',
+  'spidar_host_counters',
+  'spidar_position_solve',
+  'spidar_tension_solve',
+  'spidar_dev_init',
+  'spidar_dev_counts_from_position',
+  'spidar_dev_step',
 ];
 
 /** A decoded frame: type, the sender's seq, and its payload (a copy). */
@@ -80,7 +97,8 @@ export class CoreError extends Error {}
 /** Compile the module's bytes, refusing anything that is not the standalone core of §5. */
 export async function compileSpidarCore(bytes: BufferSource): Promise<WebAssembly.Module> {
   const module = await WebAssembly.compile(bytes);
-  if (WebAssembly.Module.imports(module).length) throw new CoreError('spidar_core.wasm has imports: not the standalone SPIDAR-H core');
+  if (WebAssembly.Module.imports(module).length)
+    throw new CoreError('spidar_core.wasm has imports: not the standalone SPIDAR-H core');
   const names = new Set(WebAssembly.Module.exports(module).map((e) => e.name));
   const missing = EXPORT_NAMES.filter((n) => !names.has(n));
   if (missing.length) throw new CoreError(`spidar_core.wasm lacks ${missing.join(', ')}`);
@@ -98,15 +116,29 @@ export class SpidarCore {
   private readonly x: Exports;
   private readonly mem: Uint8Array;
   private readonly f32: Float32Array;
-  private readonly ptr: { devRx: number; devTx: number; hostIn: number; hostFrames: number; hostPayload: number; hostOut: number; counters: number };
+  private readonly ptr: {
+    devRx: number;
+    devTx: number;
+    hostIn: number;
+    hostFrames: number;
+    hostPayload: number;
+    hostOut: number;
+    counters: number;
+  };
   private readonly devEnc: Int32Array;
   private readonly devTension: Float32Array;
 
   private constructor(instance: WebAssembly.Instance) {
     this.x = instance.exports as unknown as Exports;
     const x = this.x;
-    if (x.spidar_abi_version() !== CORE_ABI_VERSION) throw new CoreError(`spidar_core.wasm has ABI ${x.spidar_abi_version()}; this page needs ABI ${CORE_ABI_VERSION}`);
-    if (x.memory.buffer.byteLength !== CORE_MEMORY_BYTES) throw new CoreError(`spidar_core.wasm memory is ${x.memory.buffer.byteLength} bytes, not the fixed ${CORE_MEMORY_BYTES}`);
+    if (x.spidar_abi_version() !== CORE_ABI_VERSION)
+      throw new CoreError(
+        `spidar_core.wasm has ABI ${x.spidar_abi_version()}; this page needs ABI ${CORE_ABI_VERSION}`,
+      );
+    if (x.memory.buffer.byteLength !== CORE_MEMORY_BYTES)
+      throw new CoreError(
+        `spidar_core.wasm memory is ${x.memory.buffer.byteLength} bytes, not the fixed ${CORE_MEMORY_BYTES}`,
+      );
     // The memory never grows, so these views stay valid for the instance's life.
     this.mem = new Uint8Array(x.memory.buffer);
     this.f32 = new Float32Array(x.memory.buffer, x.spidar_f32_buffer(), 64);
@@ -141,7 +173,8 @@ export class SpidarCore {
 
   /** One frame on the wire (COBS body and 0x00 delimiter). */
   encode(type: number, seq: number, payload: Uint8Array): Uint8Array {
-    if (payload.length > MAX_PAYLOAD_BYTES) throw new CoreError(`payload of ${payload.length} bytes exceeds ${MAX_PAYLOAD_BYTES}`);
+    if (payload.length > MAX_PAYLOAD_BYTES)
+      throw new CoreError(`payload of ${payload.length} bytes exceeds ${MAX_PAYLOAD_BYTES}`);
     this.mem.set(payload, this.ptr.hostPayload);
     const n = this.x.spidar_host_encode(type, seq & 0xff, payload.length);
     return this.mem.slice(this.ptr.hostOut, this.ptr.hostOut + n);
@@ -158,7 +191,11 @@ export class SpidarCore {
       for (let i = 0, off = 0; i < count; i++) {
         const len = view.getUint16(off + 2, true);
         const start = this.ptr.hostFrames + off + 4;
-        frames.push({ type: view.getUint8(off), seq: view.getUint8(off + 1), payload: this.mem.slice(start, start + len) });
+        frames.push({
+          type: view.getUint8(off),
+          seq: view.getUint8(off + 1),
+          payload: this.mem.slice(start, start + len),
+        });
         off += 4 + len;
       }
     }
@@ -183,7 +220,14 @@ export class SpidarCore {
   }
 
   /** Wire tensions for a desired force on one grip (§4.4). */
-  solveTension(anchors: readonly Vec3[], pos: Vec3, forceN: Vec3, previousN: readonly number[], tMinN: number, tMaxN: number): TensionResult {
+  solveTension(
+    anchors: readonly Vec3[],
+    pos: Vec3,
+    forceN: Vec3,
+    previousN: readonly number[],
+    tMinN: number,
+    tMaxN: number,
+  ): TensionResult {
     const f = this.f32;
     f.set(anchors.flat(), 0);
     f.set(pos, 12);
@@ -218,7 +262,8 @@ export class SpidarCore {
 
   /** One 1 ms device tick on ≤ 4096 received bytes; the bytes the device sends (a copy). */
   stepDevice(nowUs: number, rx: Uint8Array): Uint8Array {
-    if (rx.length > CORE_IO_BYTES) throw new CoreError(`a device tick takes at most ${CORE_IO_BYTES} bytes, got ${rx.length}`);
+    if (rx.length > CORE_IO_BYTES)
+      throw new CoreError(`a device tick takes at most ${CORE_IO_BYTES} bytes, got ${rx.length}`);
     this.mem.set(rx, this.ptr.devRx);
     const n = this.x.spidar_dev_step(nowUs >>> 0, rx.length);
     return this.mem.slice(this.ptr.devTx, this.ptr.devTx + n);

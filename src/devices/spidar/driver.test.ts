@@ -10,7 +10,16 @@ import { SpidarHost, type SpidarHostSettings } from './host';
 import { nodeSpidarModule } from './node-core';
 import { REPLY_ATTEMPTS, REPLY_TIMEOUT_MS } from './session';
 
-const SETTINGS: SpidarHostSettings = { baudRate: 921600, usbFilters: '0483:5740', maxForceN: 4, forceRateHz: 500, tMinN: 0.5, tMaxN: 20, watchdogMs: 100, stateHz: 500 };
+const SETTINGS: SpidarHostSettings = {
+  baudRate: 921600,
+  usbFilters: '0483:5740',
+  maxForceN: 4,
+  forceRateHz: 500,
+  tMinN: 0.5,
+  tMaxN: 20,
+  watchdogMs: 100,
+  stateHz: 500,
+};
 const GUARD: Record<Side, Vec3> = { right: [0.45, 0.2, 1.3], left: [0.45, -0.2, 1.3] };
 
 let module: WebAssembly.Module;
@@ -20,7 +29,16 @@ beforeAll(async () => {
 
 function memoryStorage(): Storage {
   const m = new Map<string, string>();
-  return { getItem: (k) => m.get(k) ?? null, setItem: (k, v) => void m.set(k, v), removeItem: (k) => void m.delete(k), clear: () => m.clear(), key: (i) => [...m.keys()][i] ?? null, get length() { return m.size; } };
+  return {
+    getItem: (k) => m.get(k) ?? null,
+    setItem: (k, v) => void m.set(k, v),
+    removeItem: (k) => void m.delete(k),
+    clear: () => m.clear(),
+    key: (i) => [...m.keys()][i] ?? null,
+    get length() {
+      return m.size;
+    },
+  };
 }
 
 async function rig(settings: Partial<SpidarHostSettings> = {}, firmwareVersion?: number) {
@@ -63,7 +81,13 @@ describe('connect', () => {
     const { emu, host, run } = await rig();
     await host.requestConnect();
     await run(10);
-    expect(host.status()).toMatchObject({ link: 'armed', live: true, protocolVersion: 1, deviceId: 0x31445053, armed: true });
+    expect(host.status()).toMatchObject({
+      link: 'armed',
+      live: true,
+      protocolVersion: 1,
+      deviceId: 0x31445053,
+      armed: true,
+    });
     const frames = control(emu);
     expect(frames.map((f) => f.name)).toEqual(['HELLO', 'CONFIG', 'ARM']);
     expect(frames[0].fields).toEqual({ version: 1 });
@@ -137,7 +161,10 @@ describe('grips and forces', () => {
     await host.requestConnect();
     await run(10);
     const before = emu.forces().length;
-    await run(100, [{ avatarRole: 'right_hand', forceOnAvatarN: [30, 0, 0] }, { avatarRole: 'chest', forceOnAvatarN: [0, 0, 5] }]);
+    await run(100, [
+      { avatarRole: 'right_hand', forceOnAvatarN: [30, 0, 0] },
+      { avatarRole: 'chest', forceOnAvatarN: [0, 0, 5] },
+    ]);
     const frames = emu.forces().slice(before);
     expect(frames.length).toBeGreaterThanOrEqual(25);
     const cal = host.calibration()!;
@@ -156,8 +183,13 @@ describe('grips and forces', () => {
     const { emu, host, run } = await rig();
     await host.requestConnect();
     await run(10);
-    await run(20, [{ avatarRole: 'right_hand', forceOnAvatarN: [Number.NaN, 1, 1] }, { avatarRole: 'left_hand', forceOnAvatarN: [1e300, -1e300, 1e300] }, { avatarRole: 'waist', forceOnAvatarN: [Infinity, 0, 0] }]);
-    for (const f of emu.forces()) for (const v of [f.right, f.left]) expect(v.every(Number.isFinite) && norm(v) <= 4 + 1e-5).toBe(true);
+    await run(20, [
+      { avatarRole: 'right_hand', forceOnAvatarN: [Number.NaN, 1, 1] },
+      { avatarRole: 'left_hand', forceOnAvatarN: [1e300, -1e300, 1e300] },
+      { avatarRole: 'waist', forceOnAvatarN: [Infinity, 0, 0] },
+    ]);
+    for (const f of emu.forces())
+      for (const v of [f.right, f.left]) expect(v.every(Number.isFinite) && norm(v) <= 4 + 1e-5).toBe(true);
     expect(host.status().forcesRefused).toBe(0);
     expect(emu.flags()?.armed).toBe(true);
   });

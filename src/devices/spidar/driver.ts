@@ -5,7 +5,19 @@ import type { Side } from '../../body/roles';
 import { norm, scale, sub, type Vec3 } from '../../math/vec';
 import type { HandTarget } from '../../input/source';
 import { RateMeter } from '../../math/rate-meter';
-import { CALIBRATION_SAMPLES, CalibrationError, calibrateHome, defaultCalibration, forceToDevice, geometryFromInfo, gripToWorld, lengthsFromCounts, velocityToWorld, type Calibration, type CalibrationStore } from './calibration';
+import {
+  CALIBRATION_SAMPLES,
+  CalibrationError,
+  calibrateHome,
+  defaultCalibration,
+  forceToDevice,
+  geometryFromInfo,
+  gripToWorld,
+  lengthsFromCounts,
+  velocityToWorld,
+  type Calibration,
+  type CalibrationStore,
+} from './calibration';
 import type { MessageFields } from './codec';
 import type { CodecCounters, SpidarCore } from './core';
 import { hapticForces, type ContactForce } from './haptic-force';
@@ -111,11 +123,15 @@ export class SpidarDriver {
   private visible = true;
   private stepMs = 0;
   private nextForceMs = 0;
-  private haptic: Record<Side, { forceN: Vec3; clamped: boolean }> = { left: { forceN: ZERO, clamped: false }, right: { forceN: ZERO, clamped: false } };
+  private haptic: Record<Side, { forceN: Vec3; clamped: boolean }> = {
+    left: { forceN: ZERO, clamped: false },
+    right: { forceN: ZERO, clamped: false },
+  };
   private contactOnsetWallMs: number | undefined;
   private hadForce = false;
   private settings: DriverSettings;
-  private collecting: { samples: Vec3[][]; untilMs: number; resolve(c: Calibration): void; reject(e: Error): void } | undefined;
+  private collecting:
+    { samples: Vec3[][]; untilMs: number; resolve(c: Calibration): void; reject(e: Error): void } | undefined;
 
   constructor(
     private readonly core: SpidarCore,
@@ -130,17 +146,27 @@ export class SpidarDriver {
 
   /** Open the port and start the session (HELLO); throws a sentence if the port cannot be opened. */
   async connect(): Promise<void> {
-    this.serial = await SerialLink.open(this.port, { baudRate: this.settings.baudRate, bufferSize: SERIAL_BUFFER_BYTES }, {
-      data: (bytes) => this.session?.receive(bytes),
-      lost: (why) => this.lost(why),
-    });
+    this.serial = await SerialLink.open(
+      this.port,
+      { baudRate: this.settings.baudRate, bufferSize: SERIAL_BUFFER_BYTES },
+      {
+        data: (bytes) => this.session?.receive(bytes),
+        lost: (why) => this.lost(why),
+      },
+    );
     const serial = this.serial;
-    this.session = new SpidarSession(this.core, (bytes, droppable) => serial.write(bytes, droppable), this.clock, this.settings, {
-      info: (info) => this.onInfo(info),
-      state: (s) => this.onState(s),
-      message: (text, level) => this.events.message(text, level),
-      changed: (s) => this.onSessionState(s),
-    });
+    this.session = new SpidarSession(
+      this.core,
+      (bytes, droppable) => serial.write(bytes, droppable),
+      this.clock,
+      this.settings,
+      {
+        info: (info) => this.onInfo(info),
+        state: (s) => this.onState(s),
+        message: (text, level) => this.events.message(text, level),
+        changed: (s) => this.onSessionState(s),
+      },
+    );
     this.session.setArmed(this.visible);
     this.link = this.session.state;
     this.events.changed();
@@ -186,7 +212,11 @@ export class SpidarDriver {
     const stored = this.store.load(info.device_id);
     if (stored.warning) this.events.message(stored.warning, 'error');
     this.calibration = stored.calibration ?? defaultCalibration(info.device_id, geometryFromInfo(info));
-    if (!stored.calibration) this.events.message('SPIDAR-H connected. Hold both grips at your guard position (home) and press Calibrate.', 'info');
+    if (!stored.calibration)
+      this.events.message(
+        'SPIDAR-H connected. Hold both grips at your guard position (home) and press Calibrate.',
+        'info',
+      );
   }
 
   private onState(s: MessageFields['STATE']): void {
@@ -196,14 +226,19 @@ export class SpidarDriver {
     const wall = performance.now();
     this.stateRate.add(now, 1);
     for (let hand = 0; hand < HANDS; hand++) {
-      const g = { anchors: cal.geometry.anchors[hand], home: cal.geometry.home[hand], metresPerCount: cal.geometry.metresPerCount };
+      const g = {
+        anchors: cal.geometry.anchors[hand],
+        home: cal.geometry.home[hand],
+        metresPerCount: cal.geometry.metresPerCount,
+      };
       const counts = s.enc.slice(hand * WIRES_PER_HAND, (hand + 1) * WIRES_PER_HAND);
       const r = this.core.solvePosition(g.anchors, lengthsFromCounts(g, counts), cal.geometry.gripRadiusM);
       const h = this.hands[hand];
       h.status = positionStatusName(r.status);
       if (r.status !== 0) continue;
       const dtUs = h.timeUs === undefined ? 0 : (s.time_us - h.timeUs) >>> 0;
-      h.velDevice = h.posDevice && dtUs > 0 && dtUs <= VELOCITY_MAX_GAP_US ? scale(sub(r.pos, h.posDevice), 1e6 / dtUs) : ZERO;
+      h.velDevice =
+        h.posDevice && dtUs > 0 && dtUs <= VELOCITY_MAX_GAP_US ? scale(sub(r.pos, h.posDevice), 1e6 / dtUs) : ZERO;
       // The latency probes time a change of position: repeats of the same position keep their stamps.
       if (!h.posDevice || norm(sub(r.pos, h.posDevice)) > SAME_POSITION_M) {
         h.receivedWallMs = wall;
@@ -247,7 +282,10 @@ export class SpidarDriver {
     if (any && !this.hadForce) this.contactOnsetWallMs = performance.now();
     this.hadForce = any;
     const cal = this.calibration;
-    const force: [Vec3, Vec3] = [forceToDevice(cal, this.haptic.right.forceN), forceToDevice(cal, this.haptic.left.forceN)];
+    const force: [Vec3, Vec3] = [
+      forceToDevice(cal, this.haptic.right.forceN),
+      forceToDevice(cal, this.haptic.left.forceN),
+    ];
     if (session.sendForce(force, this.settings.maxForceN)) this.forceRate.add(this.clock(), 1);
   }
 
@@ -260,7 +298,13 @@ export class SpidarDriver {
   updateSettings(next: DriverSettings): void {
     const prev = this.settings;
     this.settings = { ...next };
-    if (prev.tMinN !== next.tMinN || prev.tMaxN !== next.tMaxN || prev.watchdogMs !== next.watchdogMs || prev.stateHz !== next.stateHz) this.session?.reconfigure(next);
+    if (
+      prev.tMinN !== next.tMinN ||
+      prev.tMaxN !== next.tMaxN ||
+      prev.watchdogMs !== next.watchdogMs ||
+      prev.stateHz !== next.stateHz
+    )
+      this.session?.reconfigure(next);
   }
 
   /** The guided step: collect the next samples with the grips held at home; resolves with the saved calibration. */
@@ -279,7 +323,11 @@ export class SpidarDriver {
     if (!done && now < c.untilMs) return;
     this.collecting = undefined;
     try {
-      const cal = calibrateHome(this.calibration, c.samples.map((s) => s.slice(-CALIBRATION_SAMPLES)), new Date());
+      const cal = calibrateHome(
+        this.calibration,
+        c.samples.map((s) => s.slice(-CALIBRATION_SAMPLES)),
+        new Date(),
+      );
       this.setCalibration(cal);
       c.resolve(cal);
     } catch (e) {
@@ -303,7 +351,18 @@ export class SpidarDriver {
       SIDE_OF_HAND.map((side, i) => {
         const h = this.hands[i];
         const clampedDevice = st ? (st.flags & (i === 0 ? FLAG.CLAMPED_H0 : FLAG.CLAMPED_H1)) !== 0 : false;
-        return [side, { status: h.status, posDevice: h.posDevice, receivedWallMs: h.receivedWallMs, firstUseWallMs: h.firstUseWallMs, forceWorldN: this.haptic[side].forceN, clampedHost: this.haptic[side].clamped, clampedDevice }];
+        return [
+          side,
+          {
+            status: h.status,
+            posDevice: h.posDevice,
+            receivedWallMs: h.receivedWallMs,
+            firstUseWallMs: h.firstUseWallMs,
+            forceWorldN: this.haptic[side].forceN,
+            clampedHost: this.haptic[side].clamped,
+            clampedDevice,
+          },
+        ];
       }),
     ) as DriverStatus['hands'];
     return {

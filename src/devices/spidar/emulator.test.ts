@@ -21,10 +21,18 @@ const emulator = () => SpidarEmulator.create(module, { clock: 'manual', seed: 5 
 describe('emulated navigator.serial', () => {
   it('requestPort needs a user gesture and a port passing the filters; getPorts lists granted ports', async () => {
     const emu = await emulator();
-    Object.defineProperty(globalThis, 'navigator', { value: { userActivation: { isActive: false } }, configurable: true });
+    Object.defineProperty(globalThis, 'navigator', {
+      value: { userActivation: { isActive: false } },
+      configurable: true,
+    });
     await expect(emu.serial.requestPort()).rejects.toMatchObject({ name: 'SecurityError' });
-    Object.defineProperty(globalThis, 'navigator', { value: { userActivation: { isActive: true } }, configurable: true });
-    await expect(emu.serial.requestPort({ filters: [{ usbVendorId: 0x1234 }] })).rejects.toMatchObject({ name: 'NotFoundError' });
+    Object.defineProperty(globalThis, 'navigator', {
+      value: { userActivation: { isActive: true } },
+      configurable: true,
+    });
+    await expect(emu.serial.requestPort({ filters: [{ usbVendorId: 0x1234 }] })).rejects.toMatchObject({
+      name: 'NotFoundError',
+    });
     expect(await emu.serial.getPorts()).toEqual([]);
     const port = await emu.serial.requestPort({ filters: [{ usbVendorId: 0x0483, usbProductId: 0x5740 }] });
     expect(await emu.serial.getPorts()).toEqual([port]);

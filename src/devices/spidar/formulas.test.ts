@@ -20,15 +20,29 @@ import { parseUsbFilters, portMatches } from './web-serial';
 
 const GEOMETRY: DeviceGeometry = {
   anchors: [
-    [[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]],
-    [[-1, -1, -1], [-1, 1, 1], [1, -1, 1], [1, 1, -1]],
+    [
+      [1, 1, 1],
+      [1, -1, -1],
+      [-1, 1, -1],
+      [-1, -1, 1],
+    ],
+    [
+      [-1, -1, -1],
+      [-1, 1, 1],
+      [1, -1, 1],
+      [1, 1, -1],
+    ],
   ],
-  home: [[0.25, 0.35, 0], [-0.25, 0.35, 0]],
+  home: [
+    [0.25, 0.35, 0],
+    [-0.25, 0.35, 0],
+  ],
   metresPerCount: 3.14159265e-5,
   gripRadiusM: 0.03,
 };
 const GUARD: Vec3 = [0.5, 0.2, 1.3];
-const close = (a: number[], b: number[], eps = 1e-12) => a.forEach((v, i) => expect(Math.abs(v - b[i])).toBeLessThanOrEqual(eps));
+const close = (a: number[], b: number[], eps = 1e-12) =>
+  a.forEach((v, i) => expect(Math.abs(v - b[i])).toBeLessThanOrEqual(eps));
 
 function memoryStorage() {
   const m = new Map<string, string>();
@@ -63,7 +77,8 @@ describe('calibration: device frame → world', () => {
 
 describe('calibration: the guided home step', () => {
   const cal = defaultCalibration(7, GEOMETRY);
-  const still = (p: Vec3, jitter: number) => Array.from({ length: CALIBRATION_SAMPLES }, (_, i) => add(p, [jitter * Math.sin(i), 0, 0]));
+  const still = (p: Vec3, jitter: number) =>
+    Array.from({ length: CALIBRATION_SAMPLES }, (_, i) => add(p, [jitter * Math.sin(i), 0, 0]));
   it('takes the mean of steady samples as the new home', () => {
     const right: Vec3 = [0.2, 0.3, 0.05];
     const left: Vec3 = [-0.3, 0.25, 0.02];
@@ -74,23 +89,62 @@ describe('calibration: the guided home step', () => {
     close(gripToWorld(next, 1, left, GUARD), GUARD, 1e-12);
   });
   it('refuses grips that move, or too few readable samples', () => {
-    expect(() => calibrateHome(cal, [still([0, 0.3, 0], 0.05), still([0, 0.3, 0], 0)], new Date())).toThrow(/right grip moved .* hold both grips still/);
-    expect(() => calibrateHome(cal, [still([0, 0.3, 0], 0), still([0, 0.3, 0], 0).slice(3)], new Date())).toThrow(CalibrationError);
+    expect(() => calibrateHome(cal, [still([0, 0.3, 0], 0.05), still([0, 0.3, 0], 0)], new Date())).toThrow(
+      /right grip moved .* hold both grips still/,
+    );
+    expect(() => calibrateHome(cal, [still([0, 0.3, 0], 0), still([0, 0.3, 0], 0).slice(3)], new Date())).toThrow(
+      CalibrationError,
+    );
   });
 });
 
 describe('calibration: JSON and localStorage', () => {
-  const cal = { ...defaultCalibration(7, GEOMETRY), homeDevice: [[0.2, 0.3, 0.1], [-0.2, 0.3, 0.1]] as Vec3[], calibratedAt: '2026-01-01T00:00:00.000Z' };
+  const cal = {
+    ...defaultCalibration(7, GEOMETRY),
+    homeDevice: [
+      [0.2, 0.3, 0.1],
+      [-0.2, 0.3, 0.1],
+    ] as Vec3[],
+    calibratedAt: '2026-01-01T00:00:00.000Z',
+  };
   it('round-trips through its exported JSON', () => {
     expect(parseCalibration(calibrationJson(cal))).toEqual(cal);
   });
   it('says what is wrong with a bad file', () => {
     expect(() => parseCalibration('{"format":"other"}')).toThrow(/not a SPIDAR-H calibration/);
     expect(() => parseCalibration({ ...cal, scale: 0 })).toThrow(/scale/);
-    expect(() => parseCalibration({ ...cal, deviceToWorld: [[1, 0, 0], [0, 1, 0], [0, 0, -1]] })).toThrow(/mirror/);
-    expect(() => parseCalibration({ ...cal, deviceToWorld: [[1, 0, 0], [1, 0, 0], [0, 0, 1]] })).toThrow(/rotation/);
-    expect(() => parseCalibration({ ...cal, geometry: { ...GEOMETRY, anchors: [GEOMETRY.anchors[0]] } })).toThrow(/anchors/);
-    expect(() => parseCalibration({ ...cal, homeDevice: [[0, 0, Number.NaN], [0, 0, 0]] })).toThrow(/homeDevice/);
+    expect(() =>
+      parseCalibration({
+        ...cal,
+        deviceToWorld: [
+          [1, 0, 0],
+          [0, 1, 0],
+          [0, 0, -1],
+        ],
+      }),
+    ).toThrow(/mirror/);
+    expect(() =>
+      parseCalibration({
+        ...cal,
+        deviceToWorld: [
+          [1, 0, 0],
+          [1, 0, 0],
+          [0, 0, 1],
+        ],
+      }),
+    ).toThrow(/rotation/);
+    expect(() => parseCalibration({ ...cal, geometry: { ...GEOMETRY, anchors: [GEOMETRY.anchors[0]] } })).toThrow(
+      /anchors/,
+    );
+    expect(() =>
+      parseCalibration({
+        ...cal,
+        homeDevice: [
+          [0, 0, Number.NaN],
+          [0, 0, 0],
+        ],
+      }),
+    ).toThrow(/homeDevice/);
   });
   it('keeps one calibration per device id and reports a stored one that no longer validates', () => {
     const storage = memoryStorage();

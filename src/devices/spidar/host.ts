@@ -102,14 +102,19 @@ export class SpidarHost {
   /** The Connect button (a user gesture: Web Serial shows its chooser). */
   async requestConnect(): Promise<void> {
     const serial = this.o.serial;
-    if (!serial) return this.o.notify('This browser has no Web Serial (use Chrome or Edge, over https or localhost); the mouse stays in charge.', 'error');
+    if (!serial)
+      return this.o.notify(
+        'This browser has no Web Serial (use Chrome or Edge, over https or localhost); the mouse stays in charge.',
+        'error',
+      );
     this.userDisconnected = false;
     let port: SerialPortLike;
     try {
       port = await serial.requestPort({ filters: this.filters() });
     } catch (e) {
       const name = (e as DOMException).name;
-      if (name === 'NotFoundError') return this.o.notify('No SPIDAR-H was chosen (check the USB filters in Settings).', 'info');
+      if (name === 'NotFoundError')
+        return this.o.notify('No SPIDAR-H was chosen (check the USB filters in Settings).', 'info');
       return this.o.notify(`The serial port could not be requested: ${(e as Error).message}`, 'error');
     }
     if (this.engaged) await this.driver?.close();
@@ -193,7 +198,8 @@ export class SpidarHost {
     const cal = parseCalibration(json);
     const current = this.driver?.calibration;
     if (!current || !this.driver) throw new Error('connect the SPIDAR-H before importing its calibration');
-    if (cal.deviceId !== current.deviceId) throw new Error(`this calibration is for device ${cal.deviceId}, the connected SPIDAR-H is ${current.deviceId}`);
+    if (cal.deviceId !== current.deviceId)
+      throw new Error(`this calibration is for device ${cal.deviceId}, the connected SPIDAR-H is ${current.deviceId}`);
     this.driver.setCalibration(cal);
     return cal;
   }

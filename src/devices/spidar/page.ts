@@ -12,7 +12,12 @@ export interface SpidarControls {
 }
 
 /** Wire the controls; returns the function that brings the buttons up to date with the link. */
-export function wireSpidarControls(host: SpidarHost, ui: SpidarControls, doc: Document, notify: (text: string, level: 'info' | 'error') => void): () => void {
+export function wireSpidarControls(
+  host: SpidarHost,
+  ui: SpidarControls,
+  doc: Document,
+  notify: (text: string, level: 'info' | 'error') => void,
+): () => void {
   ui.connect.addEventListener('click', () => void (host.engaged ? host.disconnect() : host.requestConnect()));
   ui.calibrate.addEventListener('click', () => void host.calibrate().catch(() => undefined));
   ui.exportButton.addEventListener('click', () => {

@@ -85,7 +85,10 @@ export class SerialLink {
     else {
       if (this.newest) this.dropped++;
       this.newest = bytes;
-      this.writer.ready.then(() => this.flushNewest(), () => undefined);
+      this.writer.ready.then(
+        () => this.flushNewest(),
+        () => undefined,
+      );
     }
   }
 
@@ -96,7 +99,13 @@ export class SerialLink {
   }
 
   private put(bytes: Uint8Array): void {
-    this.writer.write(bytes).catch((e: unknown) => this.reportLost(isNetworkError(e) ? 'the SPIDAR-H was unplugged or lost' : `writing failed: ${(e as Error).message}`));
+    this.writer
+      .write(bytes)
+      .catch((e: unknown) =>
+        this.reportLost(
+          isNetworkError(e) ? 'the SPIDAR-H was unplugged or lost' : `writing failed: ${(e as Error).message}`,
+        ),
+      );
   }
 
   /** Flush what was written (e.g. the last DISARM), then release the streams and close the port. */

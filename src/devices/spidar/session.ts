@@ -6,7 +6,20 @@
 import { norm, type Vec3 } from '../../math/vec';
 import { decodeFrame, encodeMessage, type MessageFields } from './codec';
 import type { CodecCounters, SpidarCore } from './core';
-import { FAULT_CODE, FLAG, FORCE_COMPONENT_LIMIT_N, HANDS, MSG, NAK_REASON, PROTOCOL_VERSION, STREAM_RANGE_HZ, WATCHDOG_RANGE_MS, WIRES_PER_HAND, positionStatusName, type MessageName } from './protocol';
+import {
+  FAULT_CODE,
+  FLAG,
+  FORCE_COMPONENT_LIMIT_N,
+  HANDS,
+  MSG,
+  NAK_REASON,
+  PROTOCOL_VERSION,
+  STREAM_RANGE_HZ,
+  WATCHDOG_RANGE_MS,
+  WIRES_PER_HAND,
+  positionStatusName,
+  type MessageName,
+} from './protocol';
 
 export interface SessionConfig {
   tMinN: number;
@@ -164,10 +177,16 @@ export class SpidarSession {
   private onInfo(info: MessageFields['INFO']): void {
     if (this.pending?.name !== 'HELLO') return;
     if (info.version !== PROTOCOL_VERSION)
-      return this.fail(`The SPIDAR-H speaks protocol version ${info.version}; this page speaks version ${PROTOCOL_VERSION}. Update the device's firmware or the page so that both speak the same version.`);
-    if (info.hands !== HANDS || info.wires_per_hand !== WIRES_PER_HAND) return this.fail(`The device reports ${info.hands} hands × ${info.wires_per_hand} wires; a SPIDAR-H has ${HANDS} × ${WIRES_PER_HAND}.`);
+      return this.fail(
+        `The SPIDAR-H speaks protocol version ${info.version}; this page speaks version ${PROTOCOL_VERSION}. Update the device's firmware or the page so that both speak the same version.`,
+      );
+    if (info.hands !== HANDS || info.wires_per_hand !== WIRES_PER_HAND)
+      return this.fail(
+        `The device reports ${info.hands} hands × ${info.wires_per_hand} wires; a SPIDAR-H has ${HANDS} × ${WIRES_PER_HAND}.`,
+      );
     const geometry = [info.metres_per_count, info.grip_radius, ...info.anchors.flat(2), ...info.home.flat()];
-    if (!geometry.every(Number.isFinite) || !(info.metres_per_count > 0)) return this.fail('The device reports a geometry with invalid numbers in INFO.');
+    if (!geometry.every(Number.isFinite) || !(info.metres_per_count > 0))
+      return this.fail('The device reports a geometry with invalid numbers in INFO.');
     const range = this.configProblem(info);
     if (range) return this.fail(range);
     this.info = info;
@@ -183,7 +202,12 @@ export class SpidarSession {
     if (!info) return undefined;
     if (c.tMinN < info.tension_floor || c.tMaxN > info.tension_ceiling || c.tMinN > c.tMaxN)
       return `The SPIDAR-H allows wire tensions from ${info.tension_floor.toFixed(2)} to ${info.tension_ceiling.toFixed(1)} N; the settings ask for t_min ${c.tMinN} N and t_max ${c.tMaxN} N. Change them in Settings.`;
-    if (c.watchdogMs < WATCHDOG_RANGE_MS[0] || c.watchdogMs > WATCHDOG_RANGE_MS[1] || c.stateHz < STREAM_RANGE_HZ[0] || c.stateHz > STREAM_RANGE_HZ[1])
+    if (
+      c.watchdogMs < WATCHDOG_RANGE_MS[0] ||
+      c.watchdogMs > WATCHDOG_RANGE_MS[1] ||
+      c.stateHz < STREAM_RANGE_HZ[0] ||
+      c.stateHz > STREAM_RANGE_HZ[1]
+    )
       return `watchdog ${c.watchdogMs} ms or STATE rate ${c.stateHz} Hz is outside the protocol's ranges.`;
     return undefined;
   }
@@ -204,7 +228,10 @@ export class SpidarSession {
     const p = this.pending;
     // (A HELLO of another version is answered INFO first, so onInfo has already failed with the versions.)
     if (p && n.seq === p.seq && n.type === MSG[p.name]) return this.fail(`The SPIDAR-H refused ${p.name}: ${reason}.`);
-    this.events.message(`The SPIDAR-H refused a frame (type 0x${n.type.toString(16)}, seq ${n.seq}): ${reason}.`, 'error');
+    this.events.message(
+      `The SPIDAR-H refused a frame (type 0x${n.type.toString(16)}, seq ${n.seq}): ${reason}.`,
+      'error',
+    );
   }
 
   private onPong(p: MessageFields['PONG']): void {
@@ -218,10 +245,20 @@ export class SpidarSession {
     this.counts.faults++;
     if (f.code === FAULT_CODE.WATCHDOG) {
       this.counts.watchdogTrips++;
-      this.events.message(`SPIDAR-H watchdog: no FORCE for ${f.detail} ms, forces off (wires at t_min)${this.wantArmed ? '; re-arming' : ''}.`, 'error');
-    } else if (f.code === FAULT_CODE.BAD_FORCE) this.events.message(`The SPIDAR-H rejected FORCE seq ${f.detail}; wires at t_min until the next valid one.`, 'error');
+      this.events.message(
+        `SPIDAR-H watchdog: no FORCE for ${f.detail} ms, forces off (wires at t_min)${this.wantArmed ? '; re-arming' : ''}.`,
+        'error',
+      );
+    } else if (f.code === FAULT_CODE.BAD_FORCE)
+      this.events.message(
+        `The SPIDAR-H rejected FORCE seq ${f.detail}; wires at t_min until the next valid one.`,
+        'error',
+      );
     else if (f.code === FAULT_CODE.POSITION)
-      this.events.message(`SPIDAR-H ${f.detail >> 8 === 0 ? 'right' : 'left'} grip: position ${positionStatusName(f.detail & 0xff)}; that hand's wires at t_min.`, 'error');
+      this.events.message(
+        `SPIDAR-H ${f.detail >> 8 === 0 ? 'right' : 'left'} grip: position ${positionStatusName(f.detail & 0xff)}; that hand's wires at t_min.`,
+        'error',
+      );
   }
 
   private onState(s: MessageFields['STATE']): void {
@@ -234,7 +271,12 @@ export class SpidarSession {
       if (Number.isFinite(sent)) this.forceAcceptMs = now - sent;
       this.forceSentMs[s.last_force_seq] = NaN;
     }
-    if (this.state === 'armed' && (s.flags & FLAG.ARMED) === 0 && this.wantArmed && now - this.lastRearmMs >= REARM_INTERVAL_MS) {
+    if (
+      this.state === 'armed' &&
+      (s.flags & FLAG.ARMED) === 0 &&
+      this.wantArmed &&
+      now - this.lastRearmMs >= REARM_INTERVAL_MS
+    ) {
       this.lastRearmMs = now;
       this.arm();
     }
@@ -268,7 +310,11 @@ export class SpidarSession {
             ? `No answer to HELLO after ${REPLY_ATTEMPTS} tries: is this a SPIDAR-H (protocol v${PROTOCOL_VERSION}), and is the baud rate right?`
             : `The SPIDAR-H did not answer ${p.name} after ${REPLY_ATTEMPTS} tries.`,
         );
-      this.request(p.name, p.name === 'HELLO' ? { version: PROTOCOL_VERSION } : p.name === 'CONFIG' ? this.configFields() : {}, p.attempts + 1);
+      this.request(
+        p.name,
+        p.name === 'HELLO' ? { version: PROTOCOL_VERSION } : p.name === 'CONFIG' ? this.configFields() : {},
+        p.attempts + 1,
+      );
     }
     if (this.open && now - this.lastPingMs >= PING_INTERVAL_MS) {
       this.lastPingMs = now;
@@ -284,7 +330,10 @@ export class SpidarSession {
    */
   sendForce(force: readonly [Vec3, Vec3], maxN: number): boolean {
     if (this.state !== 'armed') return false;
-    const safe = force.every((f) => f.every((c) => Number.isFinite(c) && Math.abs(c) <= FORCE_COMPONENT_LIMIT_N) && norm(f) <= maxN * (1 + 1e-6));
+    const safe = force.every(
+      (f) =>
+        f.every((c) => Number.isFinite(c) && Math.abs(c) <= FORCE_COMPONENT_LIMIT_N) && norm(f) <= maxN * (1 + 1e-6),
+    );
     if (!safe) {
       this.counts.forcesRefused++;
       return false;
@@ -323,4 +372,3 @@ export class SpidarSession {
     this.pending = undefined;
   }
 }
-

@@ -24,7 +24,13 @@ const hex = (b: Uint8Array) => Buffer.from(b).toString('hex');
 
 /** Vector decimals are packed as float32; compare them after the same rounding (integers exactly). */
 const fround = (v: unknown): unknown =>
-  Array.isArray(v) ? v.map(fround) : typeof v === 'number' && !Number.isInteger(v) ? Math.fround(v) : v && typeof v === 'object' ? Object.fromEntries(Object.entries(v).map(([k, x]) => [k, fround(x)])) : v;
+  Array.isArray(v)
+    ? v.map(fround)
+    : typeof v === 'number' && !Number.isInteger(v)
+      ? Math.fround(v)
+      : v && typeof v === 'object'
+        ? Object.fromEntries(Object.entries(v).map(([k, x]) => [k, fround(x)]))
+        : v;
 
 let core: SpidarCore;
 beforeAll(async () => {
@@ -45,8 +51,17 @@ describe('payload layouts', () => {
   });
   it('refuse a payload of the wrong length', () => {
     expect(decodePayload('STATE', new Uint8Array(98))).toBeUndefined();
-    expect(decodeFrame({ type: MSG.PONG, seq: 3, payload: new Uint8Array(7) })).toEqual({ kind: 'bad_length', name: 'PONG', seq: 3, length: 7 });
-    expect(decodeFrame({ type: 0x7f, seq: 1, payload: new Uint8Array(0) })).toEqual({ kind: 'unknown_type', type: 0x7f, seq: 1 });
+    expect(decodeFrame({ type: MSG.PONG, seq: 3, payload: new Uint8Array(7) })).toEqual({
+      kind: 'bad_length',
+      name: 'PONG',
+      seq: 3,
+      length: 7,
+    });
+    expect(decodeFrame({ type: 0x7f, seq: 1, payload: new Uint8Array(0) })).toEqual({
+      kind: 'unknown_type',
+      type: 0x7f,
+      seq: 1,
+    });
   });
 });
 
@@ -61,7 +76,8 @@ describe('WASM host codec', () => {
     core.resetHost();
     const all = Uint8Array.from(frames.flatMap((f) => [...fromHex(f.wire_hex)]));
     const got: Frame[] = [];
-    for (let at = 0, size = 1; at < all.length; at += size, size = ((size * 7) % 23) + 1) got.push(...core.feed(all.subarray(at, at + size)));
+    for (let at = 0, size = 1; at < all.length; at += size, size = ((size * 7) % 23) + 1)
+      got.push(...core.feed(all.subarray(at, at + size)));
     expect(got.map((g) => [g.type, g.seq, hex(g.payload)])).toEqual(frames.map((f) => [f.type, f.seq, f.payload_hex]));
     for (const [i, g] of got.entries()) {
       const d = decodeFrame(g);
@@ -73,19 +89,38 @@ describe('WASM host codec', () => {
     for (const b of vectors.bad_frames as { name: string; wire_hex: string; error: string }[]) {
       core.resetHost();
       const out = core.feed(Uint8Array.from([...fromHex(b.wire_hex), ...fromHex(good.wire_hex)]));
-      expect(out.map((o) => o.type), b.name).toEqual([good.type]);
+      expect(
+        out.map((o) => o.type),
+        b.name,
+      ).toEqual([good.type]);
       const c = core.hostCounters();
-      const byName: Record<string, number> = { bad_cobs: c.badCobs, bad_crc: c.badCrc, too_short: c.tooShort, oversize: c.oversize };
+      const byName: Record<string, number> = {
+        bad_cobs: c.badCobs,
+        bad_crc: c.badCrc,
+        too_short: c.tooShort,
+        oversize: c.oversize,
+      };
       expect(byName[b.error], b.name).toBe(1);
     }
   });
   it('reproduces every stream vector: frames and counters', () => {
-    for (const s of vectors.stream as { name: string; chunks_hex: string[]; frames: { type: number; seq: number; payload_hex: string }[]; counters: Record<string, number> }[]) {
+    for (const s of vectors.stream as {
+      name: string;
+      chunks_hex: string[];
+      frames: { type: number; seq: number; payload_hex: string }[];
+      counters: Record<string, number>;
+    }[]) {
       core.resetHost();
       const got = s.chunks_hex.flatMap((c) => core.feed(fromHex(c)));
-      expect(got.map((g) => ({ type: g.type, seq: g.seq, payload_hex: hex(g.payload) })), s.name).toEqual(s.frames);
+      expect(
+        got.map((g) => ({ type: g.type, seq: g.seq, payload_hex: hex(g.payload) })),
+        s.name,
+      ).toEqual(s.frames);
       const c = core.hostCounters();
-      expect({ frames: c.frames, bad_cobs: c.badCobs, bad_crc: c.badCrc, too_short: c.tooShort, oversize: c.oversize }, s.name).toEqual(s.counters);
+      expect(
+        { frames: c.frames, bad_cobs: c.badCobs, bad_crc: c.badCrc, too_short: c.tooShort, oversize: c.oversize },
+        s.name,
+      ).toEqual(s.counters);
     }
   });
   it('finds no frame in 100 kB of noise', () => {
@@ -99,24 +134,54 @@ describe('WASM host codec', () => {
 describe('WASM solvers and the TypeScript length model', () => {
   it('lengths from counts match the vectors', () => {
     const g = vectors.geometry;
-    for (const c of vectors.lengths_from_counts as { hand: number; counts: number[]; lengths: number[]; tolerance_m: number }[]) {
-      const got = lengthsFromCounts({ anchors: g.anchors[c.hand], home: g.home[c.hand], metresPerCount: g.metres_per_count }, c.counts);
+    for (const c of vectors.lengths_from_counts as {
+      hand: number;
+      counts: number[];
+      lengths: number[];
+      tolerance_m: number;
+    }[]) {
+      const got = lengthsFromCounts(
+        { anchors: g.anchors[c.hand], home: g.home[c.hand], metresPerCount: g.metres_per_count },
+        c.counts,
+      );
       got.forEach((l, i) => expect(Math.abs(l - c.lengths[i])).toBeLessThanOrEqual(c.tolerance_m));
     }
   });
   it('position vectors: status and position', () => {
-    for (const c of vectors.position as { name: string; anchors: [number, number, number][]; lengths: number[]; grip_radius: number; status: string; position?: number[]; tolerance_m?: number }[]) {
+    for (const c of vectors.position as {
+      name: string;
+      anchors: [number, number, number][];
+      lengths: number[];
+      grip_radius: number;
+      status: string;
+      position?: number[];
+      tolerance_m?: number;
+    }[]) {
       const r = core.solvePosition(c.anchors, c.lengths, c.grip_radius);
       expect(POSITION_STATUS[r.status], c.name).toBe(c.status);
-      if (c.position) expect(Math.hypot(...c.position.map((v, k) => v - r.pos[k])), c.name).toBeLessThanOrEqual(c.tolerance_m!);
+      if (c.position)
+        expect(Math.hypot(...c.position.map((v, k) => v - r.pos[k])), c.name).toBeLessThanOrEqual(c.tolerance_m!);
     }
   });
   it('tension vectors: flags, bounds and values', () => {
-    for (const c of vectors.tension as { name: string; anchors: [number, number, number][]; position: [number, number, number]; force: [number, number, number]; t_prev: number[]; t_min: number; t_max: number; tensions: number[] | null; tolerance_n: number; clamped: boolean; fault: boolean }[]) {
+    for (const c of vectors.tension as {
+      name: string;
+      anchors: [number, number, number][];
+      position: [number, number, number];
+      force: [number, number, number];
+      t_prev: number[];
+      t_min: number;
+      t_max: number;
+      tensions: number[] | null;
+      tolerance_n: number;
+      clamped: boolean;
+      fault: boolean;
+    }[]) {
       const r = core.solveTension(c.anchors, c.position, c.force, c.t_prev, c.t_min, c.t_max);
       expect([r.clamped, r.fault], c.name).toEqual([c.clamped, c.fault]);
       for (const t of r.tensionsN) expect(t >= Math.fround(c.t_min) && t <= Math.fround(c.t_max), c.name).toBe(true);
-      if (c.tensions) r.tensionsN.forEach((t, i) => expect(Math.abs(t - c.tensions![i]), c.name).toBeLessThanOrEqual(c.tolerance_n));
+      if (c.tensions)
+        r.tensionsN.forEach((t, i) => expect(Math.abs(t - c.tensions![i]), c.name).toBeLessThanOrEqual(c.tolerance_n));
     }
   });
 });

@@ -43,16 +43,25 @@ export function browserSerial(): SerialLike | undefined {
 /** Does a port pass the filters (none = any port)? */
 export function portMatches(info: SerialPortInfo, filters: readonly SerialPortFilter[]): boolean {
   if (!filters.length) return true;
-  return filters.some((f) => (f.usbVendorId === undefined || f.usbVendorId === info.usbVendorId) && (f.usbProductId === undefined || f.usbProductId === info.usbProductId));
+  return filters.some(
+    (f) =>
+      (f.usbVendorId === undefined || f.usbVendorId === info.usbVendorId) &&
+      (f.usbProductId === undefined || f.usbProductId === info.usbProductId),
+  );
 }
 
 /** USB filters from text such as "0483:5740, 2e8a" (hex vendor[:product], comma separated); throws on a bad entry. */
 export function parseUsbFilters(text: string): SerialPortFilter[] {
-  const entries = text.split(',').map((s) => s.trim()).filter(Boolean);
+  const entries = text
+    .split(',')
+    .map((s) => s.trim())
+    .filter(Boolean);
   return entries.map((e) => {
     const m = /^(?:0x)?([0-9a-f]{1,4})(?::(?:0x)?([0-9a-f]{1,4}))?$/i.exec(e);
     if (!m) throw new Error(`"${e}" is not a USB filter (hex vendor id, optionally :product id, e.g. 0483:5740)`);
-    return m[2] === undefined ? { usbVendorId: parseInt(m[1], 16) } : { usbVendorId: parseInt(m[1], 16), usbProductId: parseInt(m[2], 16) };
+    return m[2] === undefined
+      ? { usbVendorId: parseInt(m[1], 16) }
+      : { usbVendorId: parseInt(m[1], 16), usbProductId: parseInt(m[2], 16) };
   });
 }
 

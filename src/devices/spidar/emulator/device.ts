@@ -86,10 +86,18 @@ export class EmulatedSpidar {
     const frames = this.sniffer.feed(bytes);
     for (const f of frames) {
       const d = decodeFrame(f);
-      this.log({ deviceUs: this.nowUs + DEVICE_TICK_US, wallMs, name: d.kind === 'message' ? d.name : 'unknown', seq: f.seq, fields: d.kind === 'message' ? d.fields : undefined });
+      this.log({
+        deviceUs: this.nowUs + DEVICE_TICK_US,
+        wallMs,
+        name: d.kind === 'message' ? d.name : 'unknown',
+        seq: f.seq,
+        fields: d.kind === 'message' ? d.fields : undefined,
+      });
     }
     if (this.firmwareVersion === this.core.protocolVersion) this.queue(bytes);
-    else for (const f of frames) this.queue(this.sniffer.encode(f.type, f.seq, f.type === MSG.HELLO ? this.helloForCore(f.payload) : f.payload));
+    else
+      for (const f of frames)
+        this.queue(this.sniffer.encode(f.type, f.seq, f.type === MSG.HELLO ? this.helloForCore(f.payload) : f.payload));
   }
 
   /**
@@ -144,7 +152,8 @@ export class EmulatedSpidar {
   /** What the mismatched firmware sends: the core's frames, INFO carrying the firmware's version. */
   private reframe(frames: { type: number; seq: number; payload: Uint8Array }[]): Uint8Array {
     const parts = frames.map((f) => {
-      const payload = f.type === MSG.INFO ? Uint8Array.from(f.payload, (b, i) => (i === 0 ? this.firmwareVersion : b)) : f.payload;
+      const payload =
+        f.type === MSG.INFO ? Uint8Array.from(f.payload, (b, i) => (i === 0 ? this.firmwareVersion : b)) : f.payload;
       return this.monitor.encode(f.type, f.seq, payload);
     });
     return Uint8Array.from(parts.flatMap((p) => [...p]));
@@ -174,10 +183,13 @@ export class EmulatedSpidar {
   achievedForces(): Vec3[] {
     const t = this.tensions();
     return this.grips.map((p, hand): Vec3 =>
-      this.info.anchors[hand].reduce<Vec3>((f, a, w) => {
-        const d = sub(a, p);
-        return add(f, scale(d, t[hand * WIRES_PER_HAND + w] / Math.hypot(...d)));
-      }, [0, 0, 0]),
+      this.info.anchors[hand].reduce<Vec3>(
+        (f, a, w) => {
+          const d = sub(a, p);
+          return add(f, scale(d, t[hand * WIRES_PER_HAND + w] / Math.hypot(...d)));
+        },
+        [0, 0, 0],
+      ),
     );
   }
 }
@@ -185,7 +197,14 @@ export class EmulatedSpidar {
 function flagsOf(s: MessageFields['STATE'] | undefined): DeviceFlags | undefined {
   if (!s) return undefined;
   const on = (bit: number) => (s.flags & bit) !== 0;
-  return { armed: on(FLAG.ARMED), watchdogTripped: on(FLAG.WATCHDOG_TRIPPED), sessionOpen: on(FLAG.SESSION_OPEN), configValid: on(FLAG.CONFIG_VALID), clamped: [on(FLAG.CLAMPED_H0), on(FLAG.CLAMPED_H1)], rxErrors: s.rx_errors };
+  return {
+    armed: on(FLAG.ARMED),
+    watchdogTripped: on(FLAG.WATCHDOG_TRIPPED),
+    sessionOpen: on(FLAG.SESSION_OPEN),
+    configValid: on(FLAG.CONFIG_VALID),
+    clamped: [on(FLAG.CLAMPED_H0), on(FLAG.CLAMPED_H1)],
+    rxErrors: s.rx_errors,
+  };
 }
 
 /** The geometry the core was built with, read the way a host would (HELLO → INFO); then a fresh power-up. */

@@ -65,7 +65,14 @@ export class SpidarEmulator {
 
   static async create(module: WebAssembly.Module, o: EmulatorOptions): Promise<SpidarEmulator> {
     const device = await EmulatedSpidar.create(module, o.deviceId ?? EMULATED_DEVICE_ID, o.seed);
-    const port = new EmulatedSerialPort(device, { usbVendorId: o.usbVendorId ?? EMULATED_USB.usbVendorId, usbProductId: o.usbProductId ?? EMULATED_USB.usbProductId }, seededRandom(o.seed ^ 0x5eed));
+    const port = new EmulatedSerialPort(
+      device,
+      {
+        usbVendorId: o.usbVendorId ?? EMULATED_USB.usbVendorId,
+        usbProductId: o.usbProductId ?? EMULATED_USB.usbProductId,
+      },
+      seededRandom(o.seed ^ 0x5eed),
+    );
     return new SpidarEmulator(device, port, o.clock);
   }
 

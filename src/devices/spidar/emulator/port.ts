@@ -46,10 +46,14 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
   }
 
   async open(options: SerialOptions): Promise<void> {
-    if (!options || !Number.isInteger(options.baudRate) || options.baudRate <= 0) throw new TypeError("Failed to execute 'open' on 'SerialPort': Requested baud rate must be greater than zero.");
-    if (options.dataBits !== undefined && options.dataBits !== 7 && options.dataBits !== 8) throw new TypeError('Requested number of data bits must be 7 or 8.');
-    if (options.stopBits !== undefined && options.stopBits !== 1 && options.stopBits !== 2) throw new TypeError('Requested number of stop bits must be 1 or 2.');
-    if (options.bufferSize !== undefined && !(options.bufferSize > 0)) throw new TypeError('Requested buffer size must be greater than zero.');
+    if (!options || !Number.isInteger(options.baudRate) || options.baudRate <= 0)
+      throw new TypeError("Failed to execute 'open' on 'SerialPort': Requested baud rate must be greater than zero.");
+    if (options.dataBits !== undefined && options.dataBits !== 7 && options.dataBits !== 8)
+      throw new TypeError('Requested number of data bits must be 7 or 8.');
+    if (options.stopBits !== undefined && options.stopBits !== 1 && options.stopBits !== 2)
+      throw new TypeError('Requested number of stop bits must be 1 or 2.');
+    if (options.bufferSize !== undefined && !(options.bufferSize > 0))
+      throw new TypeError('Requested buffer size must be greater than zero.');
     if (this.opened) throw new DOMException('The port is already open.', 'InvalidStateError');
     if (!this.plugged) throw new DOMException('Failed to open serial port.', 'NetworkError');
     this.opened = true;
@@ -71,14 +75,17 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
   }
 
   private makeReadable(): void {
-    this.readableStream = new ReadableStream<Uint8Array>({
-      start: (c) => {
-        this.controller = c;
+    this.readableStream = new ReadableStream<Uint8Array>(
+      {
+        start: (c) => {
+          this.controller = c;
+        },
+        cancel: () => {
+          this.controller = undefined;
+        },
       },
-      cancel: () => {
-        this.controller = undefined;
-      },
-    }, new ByteLengthQueuingStrategy({ highWaterMark: this.bufferBytes }));
+      new ByteLengthQueuingStrategy({ highWaterMark: this.bufferBytes }),
+    );
   }
 
   /** Device bytes, cut at random points into chunks of 1 … bufferSize bytes. */
@@ -90,7 +97,7 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
       this.makeReadable();
       return;
     }
-    for (let at = 0; at < bytes.length; ) {
+    for (let at = 0; at < bytes.length;) {
       const n = 1 + Math.floor(this.random() * this.bufferBytes);
       c.enqueue(bytes.slice(at, at + n));
       at += n;
@@ -98,7 +105,8 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
   }
 
   async close(): Promise<void> {
-    if (this.readableStream?.locked || this.writableStream?.locked) throw new TypeError("Failed to execute 'close' on 'SerialPort': Cannot cancel a locked stream");
+    if (this.readableStream?.locked || this.writableStream?.locked)
+      throw new TypeError("Failed to execute 'close' on 'SerialPort': Cannot cancel a locked stream");
     if (!this.opened && this.plugged) throw new DOMException('The port is already closed.', 'InvalidStateError');
     await this.readableStream?.cancel().catch(() => undefined);
     await this.writableStream?.close().catch(() => undefined);
@@ -137,6 +145,7 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
 function toBytes(chunk: unknown): Uint8Array {
   if (chunk instanceof Uint8Array) return chunk.slice();
   if (chunk instanceof ArrayBuffer) return new Uint8Array(chunk.slice(0));
-  if (ArrayBuffer.isView(chunk)) return new Uint8Array(chunk.buffer.slice(chunk.byteOffset, chunk.byteOffset + chunk.byteLength));
+  if (ArrayBuffer.isView(chunk))
+    return new Uint8Array(chunk.buffer.slice(chunk.byteOffset, chunk.byteOffset + chunk.byteLength));
   throw new TypeError('The provided value is not of type (ArrayBuffer or ArrayBufferView)');
 }

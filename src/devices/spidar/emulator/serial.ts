@@ -17,8 +17,10 @@ export class EmulatedSerial extends EventTarget implements SerialLike {
 
   async requestPort(options?: { filters?: SerialPortFilter[] }): Promise<EmulatedSerialPort> {
     const activation = (globalThis.navigator as Navigator | undefined)?.userActivation;
-    if (activation && !activation.isActive) throw new DOMException('Must be handling a user gesture to show a permission request.', 'SecurityError');
-    if (!this.port.plugged || !portMatches(this.port.getInfo(), options?.filters ?? [])) throw new DOMException('No port selected by the user.', 'NotFoundError');
+    if (activation && !activation.isActive)
+      throw new DOMException('Must be handling a user gesture to show a permission request.', 'SecurityError');
+    if (!this.port.plugged || !portMatches(this.port.getInfo(), options?.filters ?? []))
+      throw new DOMException('No port selected by the user.', 'NotFoundError');
     this.granted = true;
     return this.port;
   }
