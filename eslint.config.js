@@ -27,6 +27,9 @@ export default tseslint.config(
       '@typescript-eslint/restrict-template-expressions': ['error', { allowNumber: true, allowBoolean: true }],
       // Non-null assertions mark facts the types cannot carry (a key set just above, a test's known result).
       '@typescript-eslint/no-non-null-assertion': 'off',
+      // Without noUncheckedIndexedAccess (tsconfig) this rule calls every indexed read non-nullish, and it cannot see
+      // fields that async callbacks change (a worker's `latest` request): too many false reports to keep.
+      '@typescript-eslint/no-unnecessary-condition': 'off',
       // Concise arrow callbacks that return a void call (`() => resolve()`) read better than braces.
       '@typescript-eslint/no-confusing-void-expression': 'off',
       '@typescript-eslint/no-unused-vars': ['error', { argsIgnorePattern: '^_', varsIgnorePattern: '^_' }],

@@ -3,7 +3,6 @@
 // decision latency, and the share of punches that land with and without reactive motion.
 import { SimAlpha } from '../src/app/sim-alpha';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
-import type { Side } from '../src/body/roles';
 import { durationForPeakSpeed } from '../src/control/min-jerk';
 import { dist, type Vec3 } from '../src/math/vec';
 import type { Mujoco } from '../src/physics/load-mujoco';
@@ -193,7 +192,7 @@ export function runEpisode(
   w.mind = new Mind({ ...params, predictionEnabled: reactive, spontaneousAttacks: false }, predictor, random, true);
   w.run(SETTLE_STEPS);
   const target = attackPoint(w, a, () => (random() * 2 - 1) * 0.02);
-  const from = w.bodyPos('avatar', `${a.hand}_hand` as `${Side}_hand`);
+  const from = w.bodyPos('avatar', `${a.hand}_hand`);
   w.punch({ hand: a.hand, target, duration: durationForPeakSpeed(dist(from, target), peakSpeedMps) });
   const t0 = performance.now();
   const steps = 600;

@@ -46,8 +46,19 @@ async function inChromium(): Promise<BrowserBench> {
   }
 }
 
+/** The fields of bench/native_step.py's JSON line that this file reads. */
+interface NativeStepResult {
+  mujoco: string;
+  meanUs: number;
+  medianUs: number;
+  p99Us: number;
+}
+
 function mujocoVersion(): string {
-  return JSON.parse(readFileSync(join(ROOT, 'node_modules/@mujoco/mujoco/package.json'), 'utf8')).version;
+  const pkg = JSON.parse(readFileSync(join(ROOT, 'node_modules/@mujoco/mujoco/package.json'), 'utf8')) as {
+    version: string;
+  };
+  return pkg.version;
 }
 
 /** Native MuJoCo from PyPI in a local virtual environment, installed on first use. */
@@ -62,7 +73,7 @@ function native(): StepFigures[] {
     writeFileSync(file, generateSceneMjcf(opts));
     const out = JSON.parse(
       execFileSync(py, [join(ROOT, 'bench/native_step.py'), file, String(STEPS)], { encoding: 'utf8' }),
-    );
+    ) as NativeStepResult;
     return {
       case: `mj_step only, ${scene} body`,
       runtime: `native ${out.mujoco}`,

@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import type { Calibration } from '../src/devices/spidar/calibration';
 import { distance, openApp } from './helpers';
 
 // The emulated SPIDAR-H (the C core in WASM behind a fake navigator.serial) under the manual clock: its
@@ -110,7 +111,7 @@ test('moving the emulated grips moves the avatar’s hands to the calibrated pos
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#spidar-export')]);
   const file = JSON.parse(
     await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8')),
-  );
+  ) as Calibration;
   expect(file.format).toBe('rvh.spidar-calibration.v1');
   expect(distance(file.homeDevice[0], grips.right)).toBeLessThan(1e-4);
   expect(file.calibratedAt).toBe(after.calibratedAt);

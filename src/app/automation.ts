@@ -48,7 +48,8 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
   const settingsProxy = new Proxy({} as Settings, {
     get: (_t, key) => host.getSettings()[key as keyof Settings],
     set: (_t, key, value) => {
-      host.applySettings({ [key]: value } as Partial<Settings>);
+      const patch: Record<string, unknown> = { [String(key)]: value as unknown };
+      host.applySettings(patch);
       return true;
     },
     ownKeys: () => Reflect.ownKeys(host.getSettings()),

@@ -123,19 +123,15 @@ class App {
       const p = this.mouse.handTarget(side)?.pos;
       return p && host.worldToGrip(side, p);
     });
-    const byId = <T extends HTMLElement>(id: string) => document.getElementById(id) as T;
-    this.refreshSpidar = wireSpidarControls(
-      host,
-      {
-        connect: byId('spidar-connect'),
-        calibration: byId('spidar-calibration'),
-        calibrate: byId('spidar-calibrate'),
-        exportButton: byId('spidar-export'),
-        importInput: byId('spidar-import'),
-      },
-      document,
-      notify,
-    );
+    const el = (id: string) => document.getElementById(id);
+    const controls = {
+      connect: el('spidar-connect') as HTMLButtonElement,
+      calibration: el('spidar-calibration') as HTMLElement,
+      calibrate: el('spidar-calibrate') as HTMLButtonElement,
+      exportButton: el('spidar-export') as HTMLButtonElement,
+      importInput: el('spidar-import') as HTMLInputElement,
+    };
+    this.refreshSpidar = wireSpidarControls(host, controls, document, notify);
     this.refreshSpidar();
     return host;
   }
@@ -199,7 +195,7 @@ class App {
     const next = patchSettings(this.settings, patch);
     const changed = (keys: ReadonlySet<string>) =>
       Object.keys(patch).some((k) => keys.has(k) && next[k as keyof Settings] !== this.settings[k as keyof Settings]);
-    const rebuild = changed(SCENE_KEYS as ReadonlySet<string>);
+    const rebuild = changed(SCENE_KEYS);
     const previous = this.settings;
     this.settings = next;
     try {

@@ -5,7 +5,7 @@ import type { Mujoco } from '../physics/load-mujoco';
 import { COMMITTED_SCENES } from './committed-scenes';
 import { layout, defaultDistanceM } from './layout';
 import { DEFAULT_SCENE, generateSceneMjcf, hinges, mirrorAxis, type SceneOptions } from './mjcf';
-import { BODY_PARAMS, type JointName, type LinkName } from './params';
+import { BODY_PARAMS, type LinkName } from './params';
 import { HUMANS, humanRoles, linkOfRole } from './roles';
 
 let mj: Mujoco;
@@ -98,7 +98,7 @@ describe('generated MJCF', () => {
       const n = name(joint, j);
       const info = hinges(n.startsWith('vh/') ? 'vh' : 'avatar', false).find((h) => h.name === n);
       if (!info) continue;
-      const dof = BODY_PARAMS.joints[info.joint as JointName].dofs.find((d) => d.name === info.dof)!;
+      const dof = BODY_PARAMS.joints[info.joint].dofs.find((d) => d.name === info.dof)!;
       expect(range[2 * j]).toBeCloseTo((dof.rangeDeg[0] * Math.PI) / 180, 9);
       expect(range[2 * j + 1]).toBeCloseTo((dof.rangeDeg[1] * Math.PI) / 180, 9);
       checked++;

@@ -28,7 +28,7 @@ describe('weighted least-squares extrapolation (appendix B)', () => {
       [s((i) => xs[i]), s((i) => xs[i] ** 2)],
     ];
     const Y = [s((i) => ys[i]), s((i) => xs[i] * ys[i])];
-    expect(fitPolynomial(xs, ys, w, 1)).toEqual(solveLinear(X, Y).map((v) => expect.closeTo(v, 12)));
+    expect(fitPolynomial(xs, ys, w, 1)).toEqual(solveLinear(X, Y).map((v): unknown => expect.closeTo(v, 12)));
   });
   it('extrapolates a straight punch exactly at degree 1 and stays close on noisy data', () => {
     const v = [-4, 0.5, 0.8];

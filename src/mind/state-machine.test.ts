@@ -34,9 +34,7 @@ function events(text: string): ActionEvent[] {
   if (pref) return [{ kind: 'decision', pattern: 1, preferredGuard: pref[1] as 'left' | 'right' }];
   if (text === '② / ③ / ④ / ⑤')
     return ([2, 3, 4, 5] as Pattern[]).flatMap((pattern) =>
-      (['left', 'right'] as const).map(
-        (preferredGuard) => ({ kind: 'decision', pattern, preferredGuard }) as ActionEvent,
-      ),
+      (['left', 'right'] as const).map((preferredGuard) => ({ kind: 'decision', pattern, preferredGuard })),
     );
   const done = /^(body|left|right) reach done$/.exec(text);
   if (done) return [{ kind: 'done', part: done[1] as 'body' | 'left' | 'right' }];

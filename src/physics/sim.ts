@@ -98,17 +98,17 @@ export class Sim implements BodyView {
   private acquireViews(): void {
     const d = this.data;
     this.views = {
-      xipos: d.xipos,
-      xpos: d.xpos,
-      xquat: d.xquat,
-      cvel: d.cvel,
-      subtreeCom: d.subtree_com,
-      xfrc: d.xfrc_applied,
-      ctrl: d.ctrl,
-      qpos: d.qpos,
-      qvel: d.qvel,
-      geomXpos: d.geom_xpos,
-      geomXmat: d.geom_xmat,
+      xipos: d.xipos as Float64Array,
+      xpos: d.xpos as Float64Array,
+      xquat: d.xquat as Float64Array,
+      cvel: d.cvel as Float64Array,
+      subtreeCom: d.subtree_com as Float64Array,
+      xfrc: d.xfrc_applied as Float64Array,
+      ctrl: d.ctrl as Float64Array,
+      qpos: d.qpos as Float64Array,
+      qvel: d.qvel as Float64Array,
+      geomXpos: d.geom_xpos as Float64Array,
+      geomXmat: d.geom_xmat as Float64Array,
     };
   }
 

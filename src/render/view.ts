@@ -45,7 +45,7 @@ export class View {
   ) {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
-    this.renderer.shadowMap.type = THREE.PCFSoftShadowMap;
+    this.renderer.shadowMap.type = THREE.PCFShadowMap;
     this.scene.background = new THREE.Color(0x20242b);
     this.scene.add(new THREE.HemisphereLight(0xdfe8ff, 0x40382f, 1.1));
     this.sun = new THREE.DirectionalLight(0xffffff, 2.2);

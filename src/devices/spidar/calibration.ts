@@ -107,7 +107,7 @@ export function calibrateHome(cal: Calibration, samples: readonly (readonly Vec3
         `only ${list.length} positions of the ${hand === 0 ? 'right' : 'left'} grip were readable; hold both grips inside the frame`,
       );
     const mean = scale(
-      list.reduce((s, p) => add(s, p), [0, 0, 0] as Vec3),
+      list.reduce<Vec3>((s, p) => add(s, p), [0, 0, 0]),
       1 / list.length,
     );
     const spread = Math.max(...list.map((p) => Math.hypot(...sub(p, mean))));
@@ -200,8 +200,8 @@ export class CalibrationStore {
 
   private all(): Record<string, unknown> {
     try {
-      const parsed = JSON.parse(this.storage?.getItem(STORAGE_KEY) ?? '{}');
-      return parsed && typeof parsed === 'object' ? parsed : {};
+      const parsed: unknown = JSON.parse(this.storage?.getItem(STORAGE_KEY) ?? '{}');
+      return parsed && typeof parsed === 'object' ? (parsed as Record<string, unknown>) : {};
     } catch {
       return {};
     }

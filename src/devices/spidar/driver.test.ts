@@ -3,7 +3,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Side } from '../../body/roles';
 import { add, norm, sub, type Vec3 } from '../../math/vec';
-import { forceToDevice } from './calibration';
+import { forceToDevice, type Calibration } from './calibration';
 import { SpidarEmulator } from './emulator/emulator';
 import type { ContactForce } from './haptic-force';
 import { SpidarHost, type SpidarHostSettings } from './host';
@@ -51,7 +51,7 @@ async function rig(settings: Partial<SpidarHostSettings> = {}, firmwareVersion?:
   const s = { ...SETTINGS, ...settings };
   const host = new SpidarHost({
     serial: emu.serial,
-    module: async () => module,
+    module: () => Promise.resolve(module),
     clock: () => now,
     settings: () => s,
     storage,
@@ -317,7 +317,7 @@ describe('guided calibration', () => {
     expect(norm(sub(host.source.handTarget('right', 0)!.pos, GUARD.right))).toBeLessThan(1e-4);
     expect(norm(sub(host.source.handTarget('left', 0)!.pos, GUARD.left))).toBeLessThan(1e-4);
     expect(storage.getItem('rvh.spidar.calibrations.v1')).toContain('"calibratedAt"');
-    expect(JSON.parse(host.exportCalibration()!).homeDevice[1][0]).toBeCloseTo(left[0], 4);
+    expect((JSON.parse(host.exportCalibration()!) as Calibration).homeDevice[1][0]).toBeCloseTo(left[0], 4);
   });
 
   it('fails if the grips move, and keeps the previous calibration', async () => {
@@ -325,7 +325,7 @@ describe('guided calibration', () => {
     await host.requestConnect();
     await run(10);
     const done = host.calibrate();
-    const failed = done.catch((e: Error) => e.message);
+    const failed = done.catch((e: unknown) => (e instanceof Error ? e.message : String(e)));
     for (let i = 0; i < 150; i++) {
       emu.moveGrip('right', add(emu.home('right'), [0.001 * i, 0, 0]));
       await run(1);

@@ -31,7 +31,7 @@ export function wireSpidarControls(
     // The download has taken its copy once the click is handled.
     setTimeout(() => URL.revokeObjectURL(a.href), 0);
   });
-  ui.importInput.addEventListener('change', async () => {
+  const importFile = async () => {
     const file = ui.importInput.files?.[0];
     ui.importInput.value = '';
     if (!file) return;
@@ -41,7 +41,8 @@ export function wireSpidarControls(
     } catch (e) {
       notify(`The calibration in ${file.name} was not used: ${(e as Error).message}`, 'error');
     }
-  });
+  };
+  ui.importInput.addEventListener('change', () => void importFile());
   const visible = () => host.setVisible(doc.visibilityState !== 'hidden');
   doc.addEventListener('visibilitychange', visible);
   doc.defaultView?.addEventListener('pagehide', () => host.setVisible(false));

@@ -133,7 +133,7 @@ export class SpidarSession {
   }
 
   private request(name: Pending['name'], fields: MessageFields[Pending['name']], attempts = 1): void {
-    const seq = this.send(name, fields as MessageFields['HELLO']);
+    const seq = this.send(name, fields);
     this.pending = { name, seq, sentMs: this.clock(), attempts };
   }
 

@@ -4,6 +4,7 @@ import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { decodeFrame, decodePayload, encodeMessage, encodePayload, layoutBytes, type MessageFields } from './codec';
 import { SpidarCore, type Frame } from './core';
+import type { Vec3 } from '../../math/vec';
 import { lengthsFromCounts } from './calibration';
 import { nodeSpidarModule } from './node-core';
 import { MSG, PAYLOAD_BYTES, POSITION_STATUS, type MessageName } from './protocol';
@@ -17,8 +18,45 @@ interface VectorFrame {
   payload_hex: string;
   wire_hex: string;
 }
-const vectors = JSON.parse(readFileSync(new URL('../../../wasm/vectors/spidar-vectors.json', import.meta.url), 'utf8'));
-const frames: VectorFrame[] = vectors.frames;
+/** The parts of wasm/vectors/spidar-vectors.json that these tests read. */
+interface Vectors {
+  frames: VectorFrame[];
+  bad_frames: { name: string; wire_hex: string; error: string }[];
+  stream: {
+    name: string;
+    chunks_hex: string[];
+    frames: { type: number; seq: number; payload_hex: string }[];
+    counters: Record<string, number>;
+  }[];
+  geometry: { anchors: Vec3[][]; home: Vec3[]; metres_per_count: number };
+  lengths_from_counts: { hand: number; counts: number[]; lengths: number[]; tolerance_m: number }[];
+  position: {
+    name: string;
+    anchors: [number, number, number][];
+    lengths: number[];
+    grip_radius: number;
+    status: string;
+    position?: number[];
+    tolerance_m?: number;
+  }[];
+  tension: {
+    name: string;
+    anchors: [number, number, number][];
+    position: [number, number, number];
+    force: [number, number, number];
+    t_prev: number[];
+    t_min: number;
+    t_max: number;
+    tensions: number[] | null;
+    tolerance_n: number;
+    clamped: boolean;
+    fault: boolean;
+  }[];
+}
+const vectors = JSON.parse(
+  readFileSync(new URL('../../../wasm/vectors/spidar-vectors.json', import.meta.url), 'utf8'),
+) as Vectors;
+const frames = vectors.frames;
 const fromHex = (s: string) => Uint8Array.from(Buffer.from(s, 'hex'));
 const hex = (b: Uint8Array) => Buffer.from(b).toString('hex');
 
@@ -86,7 +124,7 @@ describe('WASM host codec', () => {
   });
   it('counts each bad frame under its cause and recovers at the next delimiter', () => {
     const good = frames.find((f) => f.message === 'PING')!;
-    for (const b of vectors.bad_frames as { name: string; wire_hex: string; error: string }[]) {
+    for (const b of vectors.bad_frames) {
       core.resetHost();
       const out = core.feed(Uint8Array.from([...fromHex(b.wire_hex), ...fromHex(good.wire_hex)]));
       expect(
@@ -104,12 +142,7 @@ describe('WASM host codec', () => {
     }
   });
   it('reproduces every stream vector: frames and counters', () => {
-    for (const s of vectors.stream as {
-      name: string;
-      chunks_hex: string[];
-      frames: { type: number; seq: number; payload_hex: string }[];
-      counters: Record<string, number>;
-    }[]) {
+    for (const s of vectors.stream) {
       core.resetHost();
       const got = s.chunks_hex.flatMap((c) => core.feed(fromHex(c)));
       expect(
@@ -134,12 +167,7 @@ describe('WASM host codec', () => {
 describe('WASM solvers and the TypeScript length model', () => {
   it('lengths from counts match the vectors', () => {
     const g = vectors.geometry;
-    for (const c of vectors.lengths_from_counts as {
-      hand: number;
-      counts: number[];
-      lengths: number[];
-      tolerance_m: number;
-    }[]) {
+    for (const c of vectors.lengths_from_counts) {
       const got = lengthsFromCounts(
         { anchors: g.anchors[c.hand], home: g.home[c.hand], metresPerCount: g.metres_per_count },
         c.counts,
@@ -148,15 +176,7 @@ describe('WASM solvers and the TypeScript length model', () => {
     }
   });
   it('position vectors: status and position', () => {
-    for (const c of vectors.position as {
-      name: string;
-      anchors: [number, number, number][];
-      lengths: number[];
-      grip_radius: number;
-      status: string;
-      position?: number[];
-      tolerance_m?: number;
-    }[]) {
+    for (const c of vectors.position) {
       const r = core.solvePosition(c.anchors, c.lengths, c.grip_radius);
       expect(POSITION_STATUS[r.status], c.name).toBe(c.status);
       if (c.position)
@@ -164,19 +184,7 @@ describe('WASM solvers and the TypeScript length model', () => {
     }
   });
   it('tension vectors: flags, bounds and values', () => {
-    for (const c of vectors.tension as {
-      name: string;
-      anchors: [number, number, number][];
-      position: [number, number, number];
-      force: [number, number, number];
-      t_prev: number[];
-      t_min: number;
-      t_max: number;
-      tensions: number[] | null;
-      tolerance_n: number;
-      clamped: boolean;
-      fault: boolean;
-    }[]) {
+    for (const c of vectors.tension) {
       const r = core.solveTension(c.anchors, c.position, c.force, c.t_prev, c.t_min, c.t_max);
       expect([r.clamped, r.fault], c.name).toEqual([c.clamped, c.fault]);
       for (const t of r.tensionsN) expect(t >= Math.fround(c.t_min) && t <= Math.fround(c.t_max), c.name).toBe(true);

@@ -45,7 +45,16 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
     return { ...this.info };
   }
 
-  async open(options: SerialOptions): Promise<void> {
+  open(options: SerialOptions): Promise<void> {
+    // As in Web Serial every failure is a rejection: the executor runs at once, as an async body would, and a throw
+    // in it rejects the promise.
+    return new Promise((resolve) => {
+      this.openNow(options);
+      resolve();
+    });
+  }
+
+  private openNow(options: SerialOptions): void {
     if (!options || !Number.isInteger(options.baudRate) || options.baudRate <= 0)
       throw new TypeError("Failed to execute 'open' on 'SerialPort': Requested baud rate must be greater than zero.");
     if (options.dataBits !== undefined && options.dataBits !== 7 && options.dataBits !== 8)

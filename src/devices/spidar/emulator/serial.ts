@@ -15,7 +15,13 @@ export class EmulatedSerial extends EventTarget implements SerialLike {
     };
   }
 
-  async requestPort(options?: { filters?: SerialPortFilter[] }): Promise<EmulatedSerialPort> {
+  requestPort(options?: { filters?: SerialPortFilter[] }): Promise<EmulatedSerialPort> {
+    // As in Web Serial a refusal is a rejection: the executor runs at once, as an async body would, and a throw in
+    // it rejects the promise.
+    return new Promise((resolve) => resolve(this.requestPortNow(options)));
+  }
+
+  private requestPortNow(options?: { filters?: SerialPortFilter[] }): EmulatedSerialPort {
     const activation = (globalThis.navigator as Navigator | undefined)?.userActivation;
     if (activation && !activation.isActive)
       throw new DOMException('Must be handling a user gesture to show a permission request.', 'SecurityError');
@@ -25,7 +31,7 @@ export class EmulatedSerial extends EventTarget implements SerialLike {
     return this.port;
   }
 
-  async getPorts(): Promise<EmulatedSerialPort[]> {
-    return this.granted && this.port.plugged ? [this.port] : [];
+  getPorts(): Promise<EmulatedSerialPort[]> {
+    return Promise.resolve(this.granted && this.port.plugged ? [this.port] : []);
   }
 }
