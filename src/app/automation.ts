@@ -1,11 +1,13 @@
 // window.rvh: the automation API used by the e2e tests and the evaluation tools (docs/automation.md).
-import type { Side } from '../body/roles';
 import type { Vec3 } from '../math/vec';
 import type { TouchedPair } from '../physics/contact-log';
 import type { SpidarApi } from '../devices/spidar/api';
 import type { Settings } from '../settings/settings';
-import type { SimAlphaSnapshot } from './sim-alpha';
+import type { PunchRequest, SimAlphaSnapshot } from './sim-alpha';
 import type { MindEvent } from '../mind/events';
+
+/** rvh.punch: a straight punch, or a shaped one (hook, uppercut, feint, retarget); peak speed from the setting. */
+export type RvhPunch = Omit<PunchRequest, 'peakSpeedMps'> & { peakSpeedMps?: number };
 
 export interface RvhApi {
   /** Resolves when the engine and the model are loaded and the first frame is drawn; rejects on failure. */
@@ -18,7 +20,7 @@ export interface RvhApi {
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
   reset(): void;
-  punch(p: { hand: Side; target: Vec3; duration?: number }): { arriveS: number };
+  punch(p: RvhPunch): { arriveS: number };
   /** Read any key; write a key (validated; the model regenerates for scene keys). Assign an object to patch several. */
   settings: Settings;
   /** CSS pixel position of a MuJoCo world point in the current view. */
@@ -36,7 +38,7 @@ export interface AutomationHost {
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
   reset(): void;
-  punch(p: { hand: Side; target: Vec3; duration?: number }): { arriveS: number };
+  punch(p: RvhPunch): { arriveS: number };
   getSettings(): Settings;
   applySettings(patch: Partial<Settings>): void;
   screenPoint(p: Vec3): { x: number; y: number };

@@ -1,10 +1,10 @@
-// Builds what the settings describe: the scene options, Sim α, the Sim β worker predictor (rebuilt only
+// Builds what the settings describe: the scene options, Sim α, the pool of Sim β workers (rebuilt only
 // when its model would differ) and the VH's mind (predict=off in the URL turns reactions off whatever the
 // settings say).
 import type { SceneOptions } from '../body/mjcf';
 import { seededRandom } from '../math/random';
 import { Mind } from '../mind/mind';
-import { WorkerPredictor } from '../mind/worker-predictor';
+import { poolSize, WorkerPool } from '../mind/worker-pool';
 import type { Mujoco } from '../physics/load-mujoco';
 import type { ViewOptions } from '../render/view';
 import { controlGainsOf, mindParamsOf, type Settings } from '../settings/settings';
@@ -38,26 +38,26 @@ export function buildSimAlpha(mj: Mujoco, s: Settings): SimAlpha {
 /** The Sim β worker, kept while the model and gains it would load stay the same. */
 export class PredictorCache {
   private key = '';
-  predictor: WorkerPredictor | undefined;
+  predictor: WorkerPool | undefined;
 
   constructor(
     private readonly wasmUrl: string,
     private readonly onCrash: (message: string) => void,
   ) {}
 
-  for(s: Settings): WorkerPredictor {
+  for(s: Settings): WorkerPool {
     const scene = { ...sceneOptionsOf(s), timestepS: s.simBetaTimestepS };
     const gains = controlGainsOf(s);
     const key = JSON.stringify({ scene, gains });
     if (this.predictor && key === this.key) return this.predictor;
     this.predictor?.dispose();
-    this.predictor = new WorkerPredictor(scene, gains, this.wasmUrl, this.onCrash);
+    this.predictor = new WorkerPool(scene, gains, this.wasmUrl, this.onCrash, poolSize(navigator.hardwareConcurrency));
     this.key = key;
     return this.predictor;
   }
 }
 
-export function buildMind(s: Settings, url: UrlOptions, predictor: WorkerPredictor): Mind {
+export function buildMind(s: Settings, url: UrlOptions, predictor: WorkerPool): Mind {
   const params = { ...mindParamsOf(s), predictionEnabled: s.predictionEnabled && url.predict };
-  return new Mind(params, predictor, seededRandom(url.seed), url.manualClock);
+  return new Mind(params, predictor, seededRandom(url.seed), url.manualClock, url.seed);
 }

@@ -13,7 +13,7 @@ import { browserSerial } from '../devices/spidar/web-serial';
 import { MouseSource, type MouseGeometry } from '../input/mouse-source';
 import { RateMeter } from '../math/rate-meter';
 import { toVec3, type Vec3 } from '../math/vec';
-import type { WorkerPredictor } from '../mind/worker-predictor';
+import type { WorkerPool } from '../mind/worker-pool';
 import { fetchWithProgress, loadMujocoFromBytes, type Mujoco } from '../physics/load-mujoco';
 import { ModelError } from '../physics/sim';
 import { toThree } from '../render/frames';
@@ -78,7 +78,7 @@ class App {
     });
   }
 
-  get predictor(): WorkerPredictor {
+  get predictor(): WorkerPool {
     return this.predictors.for(this.settings);
   }
 
@@ -227,7 +227,7 @@ class App {
     this.view.update(this.alpha.sim);
     const mind = this.alpha.mind?.snapshot();
     this.view.setOverlay(
-      this.settings.overlay && mind ? mind.handPath : [],
+      this.settings.overlay && mind ? (mind.fan.length ? mind.fan : [mind.handPath]) : [],
       this.settings.overlay ? mind?.decision?.pos : undefined,
     );
     this.view.render();
@@ -328,12 +328,7 @@ installAutomation(
     state: () => need().alpha.snapshot(),
     reset: () => need().alpha.reset(),
     punch: (p) => {
-      const punch = need().alpha.punch({
-        hand: p.hand,
-        target: p.target,
-        duration: p.duration,
-        peakSpeedMps: need().settings.punchPeakSpeedMps,
-      });
+      const punch = need().alpha.punch({ ...p, peakSpeedMps: p.peakSpeedMps ?? need().settings.punchPeakSpeedMps });
       return { arriveS: punch.startS + punch.durationS };
     },
     getSettings: () => ({ ...need().settings }),

@@ -4,12 +4,19 @@ import type { SceneOptions } from '../body/mjcf';
 import { HUMANS, SIDES, hand, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
 import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
 import { durationForPeakSpeed } from '../control/min-jerk';
-import { PUNCH_RETURN_S, punchEndS, type Punch } from '../input/punch';
+import {
+  PUNCH_RETURN_S,
+  punchEndS,
+  shapedPunch,
+  type Punch,
+  type PunchRetarget,
+  type PunchShape,
+} from '../input/punch';
 import { IDLE_SOURCE, type InputSource } from '../input/source';
 import { RollingStats } from '../math/rolling-stats';
 import { dist, type Vec3 } from '../math/vec';
 import { stepCommands } from '../mind/commands';
-import type { HandPlan } from '../mind/hand-plan';
+import { handPlanTarget, type HandPlan } from '../mind/hand-plan';
 import type { Mind, MindSnapshot } from '../mind/mind';
 import type { MindWorld } from '../mind/world-view';
 import { ContactLog, type TouchedPair } from '../physics/contact-log';
@@ -38,6 +45,14 @@ export interface PunchRequest {
   duration?: number;
   /** Peak hand speed when no duration is given, m/s (the click-punch setting). */
   peakSpeedMps?: number;
+  /** A curved path (src/input/punch.ts); straight by default. */
+  shape?: PunchShape;
+  /** How far a hook or uppercut bends, as a share of the distance. */
+  bendShare?: number;
+  /** A feint: the hand stops at this share of its path and goes back. */
+  feintShare?: number;
+  /** The punch switches to another target at a share of its path. */
+  retarget?: PunchRetarget;
 }
 
 export class SimAlpha implements MindWorld {
@@ -122,6 +137,11 @@ export class SimAlpha implements MindWorld {
     return contacts;
   }
 
+  /** The user's hand: the target the avatar's hand follows (MindWorld.userHand). */
+  userHand(side: Side): { pos: Vec3; vel: Vec3 } {
+    return handPlanTarget(this.handPlans(this.world.time)[side], this.world.time);
+  }
+
   /** Advance n steps; the body pairs of the two humans that touched meanwhile. */
   run(n: number): TouchedPair[] {
     const log = new ContactLog();
@@ -140,27 +160,36 @@ export class SimAlpha implements MindWorld {
     return log.touched();
   }
 
-  /** Throw a minimum-jerk punch with the avatar's hand at a world point (replacing one already running). */
+  /**
+   * Throw a punch with the avatar's hand at a world point from where the hand is (replacing one already
+   * running): a straight minimum-jerk punch, or a shaped one (hook, uppercut, feint, retarget; src/input/punch.ts).
+   */
   punch(req: PunchRequest): Punch {
     const from = this.bodyPos('avatar', hand(req.hand));
-    if (req.duration === undefined && req.peakSpeedMps === undefined)
+    if (req.duration === undefined && req.peakSpeedMps === undefined) {
       throw new Error('a punch needs a duration or a peak speed');
-    const durationS = req.duration ?? durationForPeakSpeed(dist(from, req.target), req.peakSpeedMps ?? NaN);
-    if (!(durationS > 0) || !req.target.every(Number.isFinite)) {
-      throw new Error('a punch needs a finite target and a positive duration');
     }
+    if (!req.target.every(Number.isFinite)) throw new Error('a punch needs a finite target');
     const home = this.guardHands.avatar[req.hand];
-    const p: Punch = {
-      hand: req.hand,
-      from,
-      target: [...req.target],
-      home,
-      startS: this.world.time,
-      durationS,
-      returnS: PUNCH_RETURN_S,
-    };
-    this.punches = [...this.punches.filter((q) => q.hand !== req.hand), p];
+    const startS = this.world.time;
+    const shaped = req.shape !== undefined || req.feintShare !== undefined || req.retarget !== undefined;
+    let p: Punch;
+    if (shaped) {
+      const spec = { ...req, from, target: [...req.target] as Vec3, home, startS, peakSpeedMps: req.peakSpeedMps ?? 1 };
+      p = shapedPunch(spec);
+      if (req.duration !== undefined) p = { ...p, durationS: req.duration };
+    } else {
+      const durationS = req.duration ?? durationForPeakSpeed(dist(from, req.target), req.peakSpeedMps ?? NaN);
+      p = { hand: req.hand, from, target: [...req.target], home, startS, durationS, returnS: PUNCH_RETURN_S };
+    }
+    if (!(p.durationS > 0)) throw new Error('a punch needs a positive duration');
+    this.throwPunch(p);
     return p;
+  }
+
+  /** Run a punch already built (e.g. from the bench's punch library), replacing one of the same hand. */
+  throwPunch(p: Punch): void {
+    this.punches = [...this.punches.filter((q) => q.hand !== p.hand), p];
   }
 
   /** Every body's pose and velocity, the contacts of the last step and the mind's state (rvh.state()). */

@@ -28,7 +28,13 @@ export const HEAD_REACH: TaskGains = { kp: 4000, kd: 180, kr: 0, kw: 0, maxForce
 export const CHEST_REACH: TaskGains = { kp: 15000, kd: 700, kr: 0, kw: 0, maxForceN: 2000 };
 
 /** Hand tracking / reaching (paper 3.1, 3.7). */
-export const HAND_TRACK: TaskGains = { kp: 4000, kd: 120, kr: 0, kw: 0, maxForceN: 350 };
+export const HAND_TRACK: TaskGains = { kp: 4000, kd: 120, kr: 0, kw: 0, maxForceN: 250 };
+
+/**
+ * A braced guard (ours): the guarding forearm and hand hold their target twice as stiffly as a reach, with the
+ * strength of an arm braced against the body (docs/body-strength.md), so a fist that meets the guard is stopped.
+ */
+export const GUARD_BRACE: TaskGains = { kp: 8000, kd: 200, kr: 0, kw: 0, maxForceN: 500 };
 
 /** The task-space gains of one human's controller, for the reference human. */
 export interface ControlGains {
@@ -36,6 +42,7 @@ export interface ControlGains {
   hand: TaskGains;
   head: TaskGains;
   chest: TaskGains;
+  guard: TaskGains;
 }
 
 const g = { group: 'gains', rebuilds: 'model' } as const;
@@ -195,6 +202,7 @@ export function controlGains(g: GainSettings): ControlGains {
     hand: { ...HAND_TRACK, kp: g.handKp, kd: g.handKd, maxForceN: g.handMaxForceN },
     head: { ...HEAD_REACH, kp: g.headKp, kd: g.headKd },
     chest: { ...CHEST_REACH, kp: g.chestKp, kd: g.chestKd },
+    guard: GUARD_BRACE,
   };
 }
 

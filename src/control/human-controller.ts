@@ -13,6 +13,8 @@ export interface BodyTarget {
   role: Role;
   pos: Vec3;
   vel: Vec3;
+  /** A guard that braces: the stiffer, stronger guard gains instead of the hand's. */
+  brace?: boolean;
 }
 
 /** What a human is told to do this step. Plain data, so it can be sent to Sim β. */
@@ -33,6 +35,7 @@ export interface HumanRig {
   handGains: TaskGains;
   headGains: TaskGains;
   chestGains: TaskGains;
+  guardGains: TaskGains;
   bodies: Map<Role, number>;
   /** Posture actuators with their guard angles and the group a task target relaxes. */
   posture: { actuator: number; guardRad: number; group: PostureGroup }[];
@@ -86,6 +89,7 @@ export function buildRig(
     handGains: scaleGains(gains.hand),
     headGains: scaleGains(gains.head),
     chestGains: scaleGains(gains.chest),
+    guardGains: scaleGains(gains.guard),
     bodies,
     posture: hinges(human, opts.upperBody).map((h) => ({
       actuator: view.actuatorId(h.name),
@@ -115,7 +119,13 @@ export function controlHuman(view: BodyView, rig: HumanRig, cmd: HumanCommand): 
     const body = rig.bodies.get(t.role);
     if (body === undefined) continue;
     const group = groupOfTarget(t.role);
-    const gains = t.role === 'head' ? rig.headGains : t.role === 'chest' ? rig.chestGains : rig.handGains;
+    const gains = t.brace
+      ? rig.guardGains
+      : t.role === 'head'
+        ? rig.headGains
+        : t.role === 'chest'
+          ? rig.chestGains
+          : rig.handGains;
     view.pos(body, x);
     view.vel(body, v);
     view.addWrench(body, pdForce(x, v, t.pos, t.vel, gains.kp, gains.kd, gains.maxForceN), ZERO);

@@ -10,9 +10,11 @@ export interface Reach {
   to: Vec3;
   t0: number;
   tf: number;
+  /** A guard's reach: the body braces on its way and at the end (BodyTarget.brace). */
+  brace?: boolean;
 }
 
 /** The PD targets of the reaches at time t (each holds its end point after tf). */
 export function reachTargets(reaches: readonly Reach[], t: number): BodyTarget[] {
-  return reaches.map((r) => ({ role: r.role, ...minimumJerk(r.from, r.to, r.t0, r.tf, t) }));
+  return reaches.map((r) => ({ role: r.role, ...minimumJerk(r.from, r.to, r.t0, r.tf, t), brace: r.brace }));
 }

@@ -42,3 +42,37 @@ export function shouldStopPredicting(contacts: readonly PredictedContact[], t: n
   }
   return t >= firstMedium + mediumWindowS;
 }
+
+/** How much each importance counts when the patterns of an ensemble's rollouts are weighed by probability. */
+export const IMPORTANCE_WEIGHT: Record<Importance, number> = { high: 1, medium: 0.3, low: 0.1 };
+
+export interface EnsembleDecision {
+  decision: PredictedContact | undefined;
+  /** Share of the rollouts whose decision contact has the chosen pattern. */
+  probability: number;
+  /** Share of the rollouts per pattern (of their decision contacts). */
+  patternShare: Partial<Record<Pattern, number>>;
+}
+
+/**
+ * The decision of an ensemble (ours; the paper has one rollout): each rollout's decision contact votes for
+ * its pattern; the pattern with the largest importance weight × probability wins (so a ① in a third of the
+ * rollouts outweighs a ③ in the rest), and its contact is the earliest among the rollouts that predicted it,
+ * so a dodge is paced for the soonest plausible hit. With one rollout it is that rollout's decision contact.
+ */
+export function ensembleDecision(decisions: readonly (PredictedContact | undefined)[]): EnsembleDecision {
+  const n = decisions.length;
+  const byPattern = new Map<Pattern, PredictedContact[]>();
+  for (const d of decisions) if (d) byPattern.set(d.pattern, [...(byPattern.get(d.pattern) ?? []), d]);
+  const patternShare: Partial<Record<Pattern, number>> = {};
+  let best: { score: number; contacts: PredictedContact[] } | undefined;
+  for (const [pattern, contacts] of byPattern) {
+    patternShare[pattern] = contacts.length / n;
+    const score = IMPORTANCE_WEIGHT[contacts[0].importance] * (contacts.length / n);
+    const tie = best && score === best.score && contacts[0].pattern < best.contacts[0].pattern;
+    if (!best || score > best.score || tie) best = { score, contacts };
+  }
+  if (!best) return { decision: undefined, probability: 0, patternShare };
+  const decision = best.contacts.reduce((a, b) => (b.predictedTimeS < a.predictedTimeS ? b : a));
+  return { decision, probability: best.contacts.length / n, patternShare };
+}

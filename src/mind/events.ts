@@ -3,6 +3,9 @@ import type { Role, Side } from '../body/roles';
 import type { Pattern } from './classify';
 import type { ActionState } from './state-machine';
 
+/** The reaction repertoire: dodges of the head (slip sideways, lean back), of the chest (lean), and guards. */
+export type ReactionKind = 'slip' | 'lean back' | 'lean' | 'block';
+
 /** A part of the VH the state machines drive. */
 export type Part = 'body' | Side;
 
@@ -22,6 +25,10 @@ export type MindEvent =
       to: ActionState;
     }
   | { t: number; kind: 'attack'; arm: Side; region: 'head' | 'chest'; strikeS: number }
+  /** A target motion started for a ① (Table 1, and ours): what it is, the VH body the punch aims at, the arm. */
+  | { t: number; kind: 'reaction'; id: number; reaction: ReactionKind; region: Role; arm?: Side }
+  /** The reaction was changed: the threat ended (a feint), or the punch changed its target. */
+  | { t: number; kind: 'revised'; why: 'threat over' | 'new target'; to: ActionState }
   | { t: number; kind: 'done'; part: Part; reason: 'finished' | 'contact'; to: ActionState }
   | { t: number; kind: 'error'; message: string };
 

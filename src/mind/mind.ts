@@ -11,6 +11,7 @@ import { BoundedLog, MAX_LOGGED_EVENTS, type MindEvent } from './events';
 import type { MindParams } from './params';
 import type { Predictor } from './predictor';
 import { Reactions } from './reactions';
+import type { ReachFitOptions } from './reach-model';
 import { PredictionScheduler } from './scheduler';
 import type { ActionState } from './state-machine';
 import type { MindWorld } from './world-view';
@@ -22,19 +23,33 @@ export interface MindSnapshot {
   contactsSoFar: number;
   lastLookAheadS: number;
   betaSpeed: number;
-  decision?: { pattern: Pattern; glyph: string; vh: Role; avatar: Role; predictedTimeS: number; pos: Vec3 };
+  decision?: {
+    pattern: Pattern;
+    glyph: string;
+    vh: Role;
+    avatar: Role;
+    predictedTimeS: number;
+    pos: Vec3;
+    /** Share of the ensemble's rollouts that predicted this pattern (1 for a single rollout). */
+    probability: number;
+  };
   handPath: Vec3[];
+  /** The ensemble's planned hand paths (one per rollout). */
+  fan: Vec3[][];
 }
 
-type LastPrediction = Pick<MindSnapshot, 'lastLookAheadS' | 'handPath' | 'decision'>;
+/** Whether the VH is answering a threat: dodging or guarding. */
+const reacting = (s: ActionState) => s.body === 'dodge' || s.left === 'guard' || s.right === 'guard';
+
+type LastPrediction = Pick<MindSnapshot, 'lastLookAheadS' | 'handPath' | 'fan' | 'decision'>;
 
 export class Mind {
   private readonly log = new BoundedLog<MindEvent>(MAX_LOGGED_EVENTS);
   private readonly scheduler: PredictionScheduler;
   private readonly reactions: Reactions;
   private readonly attacks: SpontaneousAttacks;
-  private last: LastPrediction = { lastLookAheadS: 0, handPath: [] };
-  /** Wall time from the attack onset to the chosen reaction of the last decision, ms. */
+  private last: LastPrediction = { lastLookAheadS: 0, handPath: [], fan: [] };
+  /** Wall time from the attack onset to the first reaction (a dodge or a guard) to it, ms. */
   lastDecisionLatencyMs = 0;
 
   constructor(
@@ -43,9 +58,12 @@ export class Mind {
     random: () => number,
     /** Manual clock: results are used exactly manualClockLatencyS after the request (deterministic). */
     manualClock: boolean,
+    /** Seeds the ensemble's draws. */
+    ensembleSeed = 1,
+    reachOptions: Partial<ReachFitOptions> = {},
   ) {
     const log = (e: MindEvent) => this.log.push(e);
-    this.scheduler = new PredictionScheduler(params, predictor, manualClock, log);
+    this.scheduler = new PredictionScheduler(params, predictor, manualClock, log, ensembleSeed, reachOptions);
     this.reactions = new Reactions(params, log);
     this.attacks = new SpontaneousAttacks(params, random, log);
   }
@@ -59,7 +77,7 @@ export class Mind {
     this.scheduler.reset();
     this.attacks.reset();
     this.log.clear();
-    this.last = { lastLookAheadS: 0, handPath: [] };
+    this.last = { lastLookAheadS: 0, handPath: [], fan: [] };
   }
 
   events(): MindEvent[] {
@@ -89,10 +107,11 @@ export class Mind {
     if (this.params.predictionEnabled) {
       const r = this.scheduler.takeDue(w);
       if (r) {
-        this.last = { ...this.last, lastLookAheadS: r.lookAheadS, handPath: r.handPath };
+        this.last = { ...this.last, lastLookAheadS: r.lookAheadS, handPath: r.handPath, fan: r.fan };
         const d = r.decision;
         if (d) {
           this.last.decision = {
+            probability: r.probability,
             pattern: d.pattern,
             glyph: PATTERN_GLYPH[d.pattern],
             vh: d.vhRole,
@@ -100,11 +119,14 @@ export class Mind {
             predictedTimeS: d.predictedTimeS,
             pos: d.pos,
           };
+          const calm = !reacting(this.reactions.state);
           this.reactions.decide(w, d, r.id);
-          this.lastDecisionLatencyMs = performance.now() - this.scheduler.onsetWallMs;
+          if (calm && reacting(this.reactions.state)) {
+            this.lastDecisionLatencyMs = performance.now() - this.scheduler.onsetWallMs;
+          }
         }
       }
-      this.scheduler.maybeTrigger(w, this.reactions.all());
+      if (this.scheduler.maybePredict(w, this.reactions.all()) === 'over') this.reactions.threatOver(w);
       if (this.params.spontaneousAttacks) this.attacks.update(w, this.reactions, this.scheduler.predicting);
     }
     return this.reactions.all();

@@ -2,6 +2,7 @@
 // from, and the paper's constraints between them (validateMindParams). docs/settings.md is generated from here.
 import {
   bool,
+  choice,
   defaultsOf,
   formatIssue,
   int,
@@ -57,6 +58,91 @@ export const MIND_SPECS = [
     step: 0.05,
     label: { en: 'Trigger time to contact', ja: 'トリガー接触予想時間' },
     source: 'original',
+  }),
+  choice({
+    ...trigger,
+    key: 'triggerMode',
+    default: 'approach',
+    unit: '',
+    choices: ['approach', 'speed'],
+    label: { en: 'Trigger', ja: '予測開始の条件' },
+    source:
+      'ours: approach = the predicted path comes within the threat radius (sees slow punches, ignores a hand ' +
+      'moving away or passing by); speed = the paper’s 3.3 rule (speed, angle, time to contact)',
+  }),
+  num({
+    ...trigger,
+    key: 'threatRadiusM',
+    default: 0.25,
+    unit: 'm',
+    range: [0.05, 1],
+    step: 0.01,
+    label: { en: 'Threat radius', ja: '脅威とみなす距離' },
+    source: 'ours: a head (half-depth ≈ 0.1 m) plus a fist (≈ 0.05 m) plus a margin, from the head’s or chest’s centre',
+  }),
+  num({
+    ...trigger,
+    key: 'threatHorizonS',
+    default: 0.5,
+    unit: 's',
+    range: [0.05, 2],
+    step: 0.05,
+    label: { en: 'Threat horizon', ja: '脅威の先読み時間' },
+    source: 'ours: as the speed trigger’s time to contact (original 0.5 s)',
+  }),
+  num({
+    ...trigger,
+    key: 'approachMinSpeedMps',
+    default: 0.3,
+    unit: 'm/s',
+    range: [0, 5],
+    step: 0.05,
+    label: { en: 'Least approach speed', ja: '接近とみなす最低速度' },
+    source: 'ours: below a third of the slowest punch of the bench (1 m/s), above a hand held still',
+  }),
+  num({
+    ...trigger,
+    key: 'repredictIntervalS',
+    default: 0.01,
+    unit: 's',
+    range: [0.001, 0.2],
+    step: 0.005,
+    label: { en: 'Re-prediction interval', ja: '再予測の間隔' },
+    source:
+      'ours: while a threat lasts a new prediction starts this often (Sim α time), once the last has answered; ' +
+      'the 2005 system paused 0.03 s after each',
+  }),
+  num({
+    ...trigger,
+    key: 'reactionDelayS',
+    default: 0,
+    unit: 's',
+    range: [0, 0.5],
+    step: 0.01,
+    label: { en: 'Reaction delay', ja: '反応の遅れ' },
+    source: 'ours: a human-like latency added to every decision; 0.15–0.25 s makes the VH beatable',
+  }),
+  choice({
+    ...fit,
+    key: 'extrapolation',
+    default: 'reach',
+    unit: '',
+    choices: ['reach', 'polynomial'],
+    label: { en: 'Hand extrapolation', ja: '手の軌道予測' },
+    source:
+      'ours: reach = a minimum-jerk reach with a bend (Flash & Hogan 1985) fitted since movement onset; ' +
+      'polynomial = appendix B’s weighted least squares',
+  }),
+  int({
+    ...simBeta,
+    key: 'ensembleSize',
+    default: 1,
+    unit: 'rollouts',
+    range: [1, 16],
+    step: 1,
+    label: { en: 'Ensemble size K', ja: 'アンサンブル数 K' },
+    source:
+      'ours: K Sim β rollouts with hand paths drawn from the fit’s uncertainty; K = 1 is the paper’s single rollout',
   }),
   int({
     ...fit,
@@ -333,6 +419,17 @@ export const MIND_SPECS = [
 export type MindParams = ValuesOf<typeof MIND_SPECS>;
 
 export const DEFAULT_MIND_PARAMS: MindParams = defaultsOf(MIND_SPECS);
+
+/**
+ * The paper's model (3.3, appendix B): the speed trigger, the degree-1 fit, one rollout, and the 2005 system's
+ * 30 ms pause after each prediction (a request every 40 ms with the manual clock's 10 ms latency).
+ */
+export const PAPER_MODE: Partial<MindParams> = {
+  triggerMode: 'speed',
+  extrapolation: 'polynomial',
+  ensembleSize: 1,
+  repredictIntervalS: 0.04,
+};
 
 /** The paper's constraints that tie parameters together. */
 export const MIND_CHECKS: readonly CrossCheck<MindParams>[] = [

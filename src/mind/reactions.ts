@@ -3,9 +3,9 @@
 // each a minimum-jerk reach. A part returns to wait when its reach ends, or a contact stops it.
 import { SIDES, type Role, type Side } from '../body/roles';
 import type { Reach } from '../control/reach';
-import { add, dist, scale, sub, type Vec3 } from '../math/vec';
+import { add, dist, dot, norm, scale, sub, type Vec3 } from '../math/vec';
 import type { PredictedContact } from './decision';
-import type { LogEvent, Part } from './events';
+import type { LogEvent, Part, ReactionKind } from './events';
 import type { MindParams } from './params';
 import { transition, WAITING, type ActionEvent, type ActionState } from './state-machine';
 import { dodgeDuration, dodgeTarget, guardDuration, guardTarget } from './targets';
@@ -13,12 +13,33 @@ import type { MindWorld } from './world-view';
 
 const PARTS = ['body', 'left', 'right'] as const;
 
+/** A new ① whose contact moved this far from the one being answered is a new target (a retargeted punch), m. */
+export const REVISE_DISTANCE_M = 0.1;
+
+/**
+ * Which dodge a body move is: for the head, a slip when it moves more sideways than back (along the punch),
+ * else a lean back; the chest leans.
+ */
+export function dodgeKind(primary: Role, move: Vec3, punchDir: Vec3): ReactionKind {
+  if (primary !== 'head') return 'lean';
+  const len = norm(punchDir);
+  const back = len > 0 ? dot(move, punchDir) / len : 0;
+  const side = norm(sub(move, scale(punchDir, len > 0 ? back / len : 0)));
+  return side > back ? 'slip' : 'lean back';
+}
+
 const stateOf = (s: ActionState, part: Part) => (part === 'body' ? s.body : s[part]);
+
+/** The arm a VH hand or forearm belongs to. */
+const armOf = (role: Role): Side | undefined =>
+  role.endsWith('_hand') || role.endsWith('_forearm') ? (role.startsWith('left') ? 'left' : 'right') : undefined;
 
 export class Reactions {
   state: ActionState = WAITING;
   private reaches: Record<Part, Reach[]> = { body: [], left: [], right: [] };
   private partEnd: Record<Part, number> = { body: Infinity, left: Infinity, right: Infinity };
+  /** The ① being answered: the VH body and the contact point. */
+  private answering: { vhRole: Role; pos: Vec3 } | undefined;
 
   constructor(
     private readonly params: MindParams,
@@ -26,6 +47,7 @@ export class Reactions {
   ) {}
 
   reset(): void {
+    this.answering = undefined;
     this.state = WAITING;
     this.reaches = { body: [], left: [], right: [] };
     this.partEnd = { body: Infinity, left: Infinity, right: Infinity };
@@ -77,10 +99,35 @@ export class Reactions {
     }
   }
 
+  /** The threat being answered is over (a feint stopped short): the dodge and guards end. */
+  threatOver(w: MindWorld): void {
+    this.answering = undefined;
+    if (this.state.body === 'wait' && this.state.left !== 'guard' && this.state.right !== 'guard') return;
+    this.fire({ kind: 'over' });
+    this.log({ t: w.time, kind: 'revised', why: 'threat over', to: { ...this.state } });
+  }
+
   /** A prediction's decision contact: the state machines step, and a ① starts (or hurries) the dodge and guard. */
   decide(w: MindWorld, d: PredictedContact, id: number): void {
-    const from = this.fire({ kind: 'decision', pattern: d.pattern, preferredGuard: this.betterGuardArm(w, d) });
-    if (d.pattern === 1) this.react(w, d, from);
+    const prior = this.answering;
+    const retarget =
+      d.pattern === 1 && prior && (prior.vhRole !== d.vhRole || dist(prior.pos, d.pos) > REVISE_DISTANCE_M);
+    const blockArm = armOf(d.vhRole);
+    const from = this.fire({
+      kind: 'decision',
+      pattern: d.pattern,
+      preferredGuard: this.betterGuardArm(w, d),
+      blockArm,
+    });
+    if (d.pattern === 3 && blockArm && from[blockArm] === 'wait' && this.state[blockArm] === 'guard') {
+      this.braceInPlace(w, d, blockArm, id);
+    }
+    if (d.pattern === 1) {
+      this.answering = { vhRole: d.vhRole, pos: d.pos };
+      // A new target is answered afresh, from where the body now is; the same one only hurries.
+      this.react(w, d, retarget ? WAITING : from, id);
+      if (retarget) this.log({ t: w.time, kind: 'revised', why: 'new target', to: { ...this.state } });
+    }
     this.log({
       t: w.time,
       kind: 'decision',
@@ -93,6 +140,18 @@ export class Reactions {
       from,
       to: { ...this.state },
     });
+  }
+
+  /** A ③ on a waiting arm: it braces where it is until the predicted contact has passed. */
+  private braceInPlace(w: MindWorld, d: PredictedContact, arm: Side, id: number): void {
+    const t0 = w.time;
+    const tf = Math.max(t0 + this.params.guardMinDurationS, d.predictedTimeS);
+    const hold = (role: Role): Reach => {
+      const at = w.bodyPos('vh', role);
+      return { role, from: at, to: at, t0, tf, brace: true };
+    };
+    this.log({ t: t0, kind: 'reaction', id, reaction: 'block', region: d.vhRole, arm });
+    this.start(arm, [hold(`${arm}_forearm`), hold(`${arm}_hand`)], tf + this.params.reachHoldS);
   }
 
   private guardPoint(w: MindWorld, d: PredictedContact, arm: Side): Vec3 {
@@ -109,7 +168,7 @@ export class Reactions {
    * keeps its target (a fresh dodge from where the body now is would add up) and only hurries if the new
    * prediction puts the contact earlier.
    */
-  private react(w: MindWorld, d: PredictedContact, from: ActionState): void {
+  private react(w: MindWorld, d: PredictedContact, from: ActionState, id: number): void {
     const t0 = w.time;
     const t1 = d.predictedTimeS;
     const p = this.params;
@@ -127,6 +186,8 @@ export class Reactions {
       const b = w.bodyPos('vh', primary);
       const { r } = dodgeTarget(a, b, d.pos, p.dodgeS, p.dodgeU, p.dodgeMinDistanceM, a, p.dodgeBackShare);
       const fb = w.bodyPos('vh', follower);
+      const reaction = dodgeKind(primary, sub(r, b), sub(d.pos, a));
+      this.log({ t: t0, kind: 'reaction', id, reaction, region: d.vhRole });
       this.start(
         'body',
         [
@@ -146,11 +207,12 @@ export class Reactions {
       const fa = w.bodyPos('vh', `${arm}_forearm`);
       const hd = w.bodyPos('vh', `${arm}_hand`);
       const q = this.guardPoint(w, d, arm);
+      this.log({ t: t0, kind: 'reaction', id, reaction: 'block', region: d.vhRole, arm });
       this.start(
         arm,
         [
-          { role: `${arm}_forearm`, from: fa, to: q, t0, tf: guardTf },
-          { role: `${arm}_hand`, from: hd, to: add(q, sub(hd, fa)), t0, tf: guardTf },
+          { role: `${arm}_forearm`, from: fa, to: q, t0, tf: guardTf, brace: true },
+          { role: `${arm}_hand`, from: hd, to: add(q, sub(hd, fa)), t0, tf: guardTf, brace: true },
         ],
         guardTf + p.reachHoldS,
       );

@@ -1,19 +1,24 @@
-// Scheduling of predictions (paper Fig. 2, 3.3): the user's hand histories, the attack trigger, one pending
-// request to Sim β at a time, and when its result may be used: as soon as it arrives (real time) or exactly
-// manualClockLatencyS after the request (manual clock, so runs are deterministic).
+// Scheduling of predictions (paper Fig. 2, 3.3): the user's hands, the trigger, one pending request to Sim β at
+// a time, renewed with the newest fit every repredictIntervalS while the threat lasts, and when a result may be
+// used: as soon as it arrives (real time) or exactly manualClockLatencyS after the request (manual clock, so runs
+// are deterministic), in both cases no sooner than reactionDelayS after the request.
 import { SIDES, hand, type Side } from '../body/roles';
 import type { Reach } from '../control/reach';
-import { fitHand, HandHistory } from './extrapolate';
+import { seededRandom } from '../math/random';
+import { add, dist, dot, norm, scale, sub, type Vec3 } from '../math/vec';
 import type { LogEvent } from './events';
+import { handPlanTarget, type HandPlan } from './hand-plan';
+import { HandTracker, REACH_END_AHEAD_M } from './hand-tracker';
 import type { MindParams } from './params';
 import type { Predictor, PredictorStats } from './predictor';
+import type { ReachFitOptions } from './reach-model';
 import type { PredictionRequest, PredictionResult } from './sim-beta';
-import { attackTrigger } from './trigger';
+import { approachTrigger, attackTrigger, type TriggerResult } from './trigger';
 import type { MindWorld } from './world-view';
 
 interface Pending {
   id: number;
-  /** Manual clock: the result is used at this Sim α time. */
+  /** The result is used at this Sim α time at the earliest. */
   dueS: number;
   result?: PredictionResult;
   failed?: boolean;
@@ -22,14 +27,37 @@ interface Pending {
   found: number;
 }
 
-/** After a prediction is used, the trigger waits this long before it may start the next, s. */
-const REPREDICT_INTERVAL_S = 0.03;
+/** What the scheduler found this step: nothing new, or the threat being answered is over. */
+export type ThreatNews = 'none' | 'over';
+
+/** In front of the middle of the VH's head and chest (it faces +x): where punches at it end. */
+function vhFront(w: MindWorld): Vec3 {
+  const mid = scale(add(w.bodyPos('vh', 'head'), w.bodyPos('vh', 'chest')), 0.5);
+  return [mid[0] + REACH_END_AHEAD_M, mid[1], mid[2]];
+}
+
+/** How fast a hand at pos moving at vel closes in on c, m/s. */
+function closingSpeed(pos: Vec3, vel: Vec3, c: Vec3): number {
+  const to = sub(c, pos);
+  const d = norm(to);
+  return d > 0 ? dot(to, vel) / d : 0;
+}
+
+/** A hand that touched the VH this recently still threatens it, s. */
+const THREAT_TOUCH_GRACE_S = 0.1;
+
+/** Where the path of a threatening hand is searched for the threat radius, s. */
+const THREAT_SAMPLE_S = 0.01;
 
 export class PredictionScheduler {
-  private readonly histories: Record<Side, HandHistory>;
+  private readonly hands: Record<Side, HandTracker>;
   private pending: Pending | undefined;
   private nextId = 1;
-  private lastPredictionEndS = -Infinity;
+  private lastRequestS = -Infinity;
+  /** The hand the current threat comes from (approach trigger only): its plans are renewed, or the threat ends. */
+  private threatHand: Side | undefined;
+  /** When each hand last touched the VH: a fist that a guard has just stopped still threatens, s. */
+  private readonly lastTouchS: Record<Side, number> = { left: -Infinity, right: -Infinity };
   /** Wall time of the attack onset that started the running prediction, ms. */
   onsetWallMs = 0;
   /** Simulated seconds per wall second of the last prediction. */
@@ -40,15 +68,19 @@ export class PredictionScheduler {
     private readonly predictor: Predictor,
     private readonly manualClock: boolean,
     private readonly log: LogEvent,
+    /** Seeds the ensemble's draws (per request), so a run is the same whatever the machine's speed. */
+    private readonly ensembleSeed: number,
+    reachOptions: Partial<ReachFitOptions> = {},
   ) {
-    const history = () => new HandHistory(params.fitSamples, params.fitSampleIntervalS);
-    this.histories = { left: history(), right: history() };
+    this.hands = { left: new HandTracker(params, reachOptions), right: new HandTracker(params, reachOptions) };
   }
 
   reset(): void {
-    for (const s of SIDES) this.histories[s].clear();
+    for (const s of SIDES) this.hands[s].clear();
     this.pending = undefined;
-    this.lastPredictionEndS = -Infinity;
+    this.lastRequestS = -Infinity;
+    this.threatHand = undefined;
+    this.lastTouchS.left = this.lastTouchS.right = -Infinity;
   }
 
   get predicting(): boolean {
@@ -65,9 +97,12 @@ export class PredictionScheduler {
     return new Promise<void>((resolve) => (p.arrived = resolve));
   }
 
-  /** Sample the user's hands (every step; the histories keep one sample per fit interval). */
+  /** Sample the user's hands (every step; each history keeps one sample per its interval). */
   observe(w: MindWorld): void {
-    for (const side of SIDES) this.histories[side].offer(w.time, w.bodyPos('avatar', hand(side)));
+    for (const side of SIDES) {
+      this.hands[side].offer(w.time, w.userHand(side).pos);
+      if (w.contacts.some((c) => c.avatarRole === hand(side))) this.lastTouchS[side] = w.time;
+    }
   }
 
   /** The finished prediction, once it is due (paper: t0 = the real time when the prediction ends); a failed one is dropped. */
@@ -75,44 +110,92 @@ export class PredictionScheduler {
     const p = this.pending;
     if (!p || (!p.result && !p.failed) || w.time + 1e-12 < p.dueS) return undefined;
     this.pending = undefined;
-    this.lastPredictionEndS = w.time;
     return p.result;
   }
 
-  /** Start a prediction when a hand is attacking and none is running; `vhReaches` are what the VH will go on doing. */
-  maybeTrigger(w: MindWorld, vhReaches: Reach[]): void {
-    if (this.pending || w.time - this.lastPredictionEndS < REPREDICT_INTERVAL_S) return;
-    const targets = [w.vhCentreOfMass(), w.bodyPos('vh', 'chest'), w.bodyPos('vh', 'head')];
-    for (const side of SIDES) {
-      if (!this.histories[side].full) continue;
-      const trig = attackTrigger(
-        w.bodyPos('avatar', hand(side)),
-        w.bodyVel('avatar', hand(side)),
-        targets,
-        this.params,
-      );
-      if (!trig.attacking) continue;
-      this.onsetWallMs = performance.now();
-      this.request(w, side, vhReaches, trig.speedMps, trig.timeToContactS);
-      return;
+  /**
+   * Start a prediction when a hand threatens the VH and none is pending, at most every repredictIntervalS.
+   * `vhReaches` are what the VH will go on doing. Returns 'over' when the hand the VH answers no longer threatens
+   * it (a feint that stopped short), so the reaction can end.
+   */
+  maybePredict(w: MindWorld, vhReaches: Reach[]): ThreatNews {
+    if (this.pending || w.time + 1e-12 < this.lastRequestS + this.params.repredictIntervalS) return 'none';
+    const order: Side[] = this.threatHand === 'right' ? ['right', 'left'] : [...SIDES];
+    for (const side of order) {
+      const found = this.assess(w, side);
+      if (!found) continue;
+      this.onsetWallMs = this.threatHand === side ? this.onsetWallMs : performance.now();
+      this.threatHand = this.params.triggerMode === 'approach' ? side : undefined;
+      this.request(w, side, found.plan, vhReaches, found.trigger);
+      return 'none';
     }
+    if (this.threatHand && !this.stillThreatens(w, this.threatHand)) {
+      this.threatHand = undefined;
+      return 'over';
+    }
+    return 'none';
   }
 
-  private request(w: MindWorld, side: Side, vhReaches: Reach[], speedMps: number, ttc: number): void {
+  /** The trigger for one hand, with the plan to send; undefined when it does not fire. */
+  private assess(w: MindWorld, side: Side): { trigger: TriggerResult; plan: HandPlan } | undefined {
+    const tracker = this.hands[side];
+    if (!tracker.ready) return undefined;
+    const { pos, vel } = w.userHand(side);
+    const p = this.params;
+    if (p.triggerMode === 'speed') {
+      const trig = attackTrigger(pos, vel, [w.vhCentreOfMass(), w.bodyPos('vh', 'chest'), w.bodyPos('vh', 'head')], p);
+      const plan = trig.attacking ? tracker.plan(w.time, vhFront(w)) : undefined;
+      return plan ? { trigger: trig, plan } : undefined;
+    }
+    const targets = [w.bodyPos('vh', 'head'), w.bodyPos('vh', 'chest')];
+    // A cheap gate before the fit: the hand must close in on the head or the chest.
+    if (!targets.some((c) => closingSpeed(pos, vel, c) >= p.approachMinSpeedMps)) return undefined;
+    const plan = tracker.plan(w.time, vhFront(w));
+    if (!plan) return undefined;
+    const trig = approachTrigger((t) => handPlanTarget(plan, t).pos, w.time, pos, vel, targets, p);
+    return trig.attacking ? { trigger: trig, plan } : undefined;
+  }
+
+  /**
+   * Whether the hand (closing in or not) is predicted to come within the threat radius within the horizon, or
+   * touched the VH within THREAT_TOUCH_GRACE_S: a fist slowed by a guard looks like a feint, but is not one.
+   */
+  private stillThreatens(w: MindWorld, side: Side): boolean {
+    if (w.time - this.lastTouchS[side] < THREAT_TOUCH_GRACE_S) return true;
+    const plan = this.hands[side].plan(w.time, vhFront(w));
+    if (!plan) return false;
+    const targets: Vec3[] = [w.bodyPos('vh', 'head'), w.bodyPos('vh', 'chest')];
+    for (let dt = 0; dt <= this.params.threatHorizonS + 1e-9; dt += THREAT_SAMPLE_S) {
+      const at = handPlanTarget(plan, w.time + dt).pos;
+      if (targets.some((c) => dist(at, c) <= this.params.threatRadiusM)) return true;
+    }
+    return false;
+  }
+
+  private request(w: MindWorld, side: Side, plan: HandPlan, vhReaches: Reach[], trig: TriggerResult): void {
     const id = this.nextId++;
     const t = w.time;
+    const p = this.params;
+    const random = seededRandom((this.ensembleSeed ^ Math.imul(id, 0x9e3779b1)) >>> 0);
+    const members = this.hands[side].members(plan, p.ensembleSize - 1, random).map((m) => ({ [side]: m }));
     const req: PredictionRequest = {
       id,
       state: w.getState(),
       realTimeS: t,
       vhReaches,
-      handPlans: { [side]: { kind: 'fit', fit: fitHand(this.histories[side].newestFirst(), this.params.fitDegree) } },
-      horizonS: this.params.horizonS,
-      mediumWindowS: this.params.mediumWindowS,
+      handPlans: { [side]: plan },
+      members: members.length ? members : undefined,
+      horizonS: p.horizonS,
+      mediumWindowS: p.mediumWindowS,
     };
-    const pending: Pending = { id, dueS: t + (this.manualClock ? this.params.manualClockLatencyS : 0), found: 0 };
+    const pending: Pending = {
+      id,
+      dueS: t + (this.manualClock ? p.manualClockLatencyS : 0) + p.reactionDelayS,
+      found: 0,
+    };
     this.pending = pending;
-    this.log({ t, kind: 'prediction', id, hand: side, speedMps, timeToContactS: ttc });
+    this.lastRequestS = t;
+    this.log({ t, kind: 'prediction', id, hand: side, speedMps: trig.speedMps, timeToContactS: trig.timeToContactS });
     this.predictor.request(req, {
       onResult: (r: PredictionResult, stats: PredictorStats) => {
         if (this.pending !== pending) return;

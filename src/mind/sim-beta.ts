@@ -10,7 +10,7 @@ import { DivergenceError } from '../physics/sim';
 import type { BodyRefName, World } from '../world/world';
 import { classifyContact } from './classify';
 import { stepCommands } from './commands';
-import { decisionContact, shouldStopPredicting, type PredictedContact } from './decision';
+import { decisionContact, ensembleDecision, shouldStopPredicting, type PredictedContact } from './decision';
 import { handPlanTarget, type HandPlan } from './hand-plan';
 
 export interface PredictionRequest {
@@ -21,6 +21,8 @@ export interface PredictionRequest {
   realTimeS: number;
   vhReaches: Reach[];
   handPlans: Partial<Record<Side, HandPlan>>;
+  /** An ensemble's further members: other plausible plans of the hands, each a rollout of its own (K − 1). */
+  members?: Partial<Record<Side, HandPlan>>[];
   horizonS: number;
   mediumWindowS: number;
   /** Bodies whose positions to return every step (accuracy checks); usually none. */
@@ -41,6 +43,12 @@ export interface PredictionResult {
   handPath: Vec3[];
   /** Recorded positions: per step, the requested bodies' positions flattened. */
   trajectory?: number[][];
+  /** Each ensemble member's decision contact, in member order (one entry for a single rollout). */
+  memberDecisions: (PredictedContact | undefined)[];
+  /** Each member's planned hand path: the fan the overlay draws. */
+  fan: Vec3[][];
+  /** Share of the members whose decision contact has the pattern of `decision`. */
+  probability: number;
 }
 
 const HAND_PATH_INTERVAL_S = 0.01;
@@ -115,18 +123,59 @@ export function* rollout(world: World, req: PredictionRequest): Generator<Predic
     lookAheadS: world.time - req.realTimeS,
     steps,
     stoppedBy,
-    handPath: plannedHandPath(req, decision?.predictedTimeS ?? world.time),
+    handPath: plannedHandPath(req.handPlans, req.realTimeS, decision?.predictedTimeS ?? world.time),
     trajectory,
+    memberDecisions: [decision],
+    fan: [],
+    probability: decision ? 1 : 0,
   };
 }
 
-/** Run a rollout to its end in this thread, passing each contact on as it is found. */
+/** The request of one ensemble member: its own hand plans, nothing recorded but for the first. */
+const memberRequest = (req: PredictionRequest, k: number): PredictionRequest =>
+  k === 0
+    ? { ...req, members: undefined }
+    : { ...req, handPlans: req.members![k - 1], members: undefined, record: undefined };
+
+/**
+ * A prediction under uncertainty: one rollout per member (the request's plans, then each of `members`), run in
+ * turn from the same state, yielding each chunk's contacts; the result weighs the members' decision contacts
+ * by probability (ensembleDecision). With no members it is the single rollout of the paper.
+ */
+export function* ensembleRollout(
+  world: World,
+  req: PredictionRequest,
+): Generator<PredictedContact[], PredictionResult, void> {
+  const results: PredictionResult[] = [];
+  for (let k = 0; k <= (req.members?.length ?? 0); k++) results.push(yield* rollout(world, memberRequest(req, k)));
+  return combineResults(results);
+}
+
+/** One result from those of several members (or of several workers' shares of an ensemble), in member order. */
+export function combineResults(parts: readonly PredictionResult[]): PredictionResult {
+  const first = parts[0];
+  const memberDecisions = parts.flatMap((p) => p.memberDecisions);
+  const fan = parts.flatMap((p) => (p.fan.length ? p.fan : [p.handPath]));
+  const { decision, probability } = ensembleDecision(memberDecisions);
+  return {
+    ...first,
+    contacts: parts.flatMap((p) => p.contacts),
+    decision,
+    lookAheadS: Math.max(...parts.map((p) => p.lookAheadS)),
+    steps: parts.reduce((acc, p) => acc + p.steps, 0),
+    memberDecisions,
+    fan,
+    probability,
+  };
+}
+
+/** Run a prediction (every member of its ensemble) to its end in this thread, passing each contact on as found. */
 export function runRollout(
   world: World,
   req: PredictionRequest,
   onContact?: (c: PredictedContact) => void,
 ): PredictionResult {
-  const run = rollout(world, req);
+  const run = ensembleRollout(world, req);
   for (;;) {
     const next = run.next();
     if (next.done) return next.value;
@@ -134,11 +183,11 @@ export function runRollout(
   }
 }
 
-/** The planned user-hand path up to `untilS` (the decision contact, or the end of the look-ahead), for the overlay. */
-function plannedHandPath(req: PredictionRequest, untilS: number): Vec3[] {
-  const plan = Object.values(req.handPlans).find((p) => p.kind === 'fit') ?? Object.values(req.handPlans)[0];
+/** The planned user-hand path from `fromS` up to `untilS` (the decision contact, or the end of the look-ahead). */
+function plannedHandPath(plans: PredictionRequest['handPlans'], fromS: number, untilS: number): Vec3[] {
+  const all = Object.values(plans);
+  const plan = all.find((p) => p.kind === 'fit' || p.kind === 'reach') ?? all[0];
   const path: Vec3[] = [];
-  if (plan)
-    for (let t = req.realTimeS; t <= untilS + 1e-9; t += HAND_PATH_INTERVAL_S) path.push(handPlanTarget(plan, t).pos);
+  if (plan) for (let t = fromS; t <= untilS + 1e-9; t += HAND_PATH_INTERVAL_S) path.push(handPlanTarget(plan, t).pos);
   return path;
 }

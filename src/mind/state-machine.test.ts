@@ -40,13 +40,24 @@ function events(text: string): ActionEvent[] {
   if (done) return [{ kind: 'done', part: done[1] as 'body' | 'left' | 'right' }];
   const attack = /^(left|right) attack starts$/.exec(text);
   if (attack) return [{ kind: 'attack', arm: attack[1] as 'left' | 'right' }];
+  if (text === 'threat over') return [{ kind: 'over' }];
+  const block = /^③ on the (left|right) arm$/.exec(text);
+  if (block) {
+    const blockArm = block[1] as 'left' | 'right';
+    return (['left', 'right'] as const).map((preferredGuard) => ({
+      kind: 'decision',
+      pattern: 3,
+      preferredGuard,
+      blockArm,
+    }));
+  }
   throw new Error(`unknown event in docs/state-machine.md: ${text}`);
 }
 
 describe('state machines (docs/state-machine.md)', () => {
   const table = rows();
   it('has every reachable state under every event', () => {
-    expect(table).toHaveLength(128);
+    expect(table).toHaveLength(176);
     const states = new Set(table.map((r) => JSON.stringify(r.from)));
     expect(states.size).toBe(16);
     for (const r of table) expect(r.from.left === 'attack' && r.from.right === 'attack').toBe(false);

@@ -14,12 +14,17 @@ export interface ActionState {
 }
 
 export type ActionEvent =
-  /** The decision contact of a prediction; preferredGuard = the arm better placed to intercept. */
-  | { kind: 'decision'; pattern: Pattern; preferredGuard: Side }
+  /**
+   * The decision contact of a prediction; preferredGuard = the arm better placed to intercept; blockArm (ours,
+   * for a ③) = the VH arm the user's hand meets.
+   */
+  | { kind: 'decision'; pattern: Pattern; preferredGuard: Side; blockArm?: Side }
   /** A part's reach finished or was abandoned. */
   | { kind: 'done'; part: 'body' | Side }
   /** A spontaneous attack with this arm. */
-  | { kind: 'attack'; arm: Side };
+  | { kind: 'attack'; arm: Side }
+  /** The threat being answered is over (ours: a feint stopped short): dodge and guards end. */
+  | { kind: 'over' };
 
 export const WAITING: ActionState = { body: 'wait', left: 'wait', right: 'wait' };
 
@@ -28,6 +33,8 @@ const other = (s: Side): Side => (s === 'left' ? 'right' : 'left');
 export function transition(s: ActionState, e: ActionEvent): ActionState {
   switch (e.kind) {
     case 'decision': {
+      // ③ on a waiting arm (ours): the fist will meet that arm, so it guards (and braces) where it is.
+      if (e.pattern === 3 && e.blockArm && s[e.blockArm] === 'wait') return { ...s, [e.blockArm]: 'guard' };
       // ② ③ keep going (the VH's attack or guard works); ④ ⑤ are low: nothing changes.
       if (e.pattern !== 1) return s;
       // ① the user's attack would hit: dodge, give up an attack, guard with the free (or better placed) arm.
@@ -42,5 +49,9 @@ export function transition(s: ActionState, e: ActionEvent): ActionState {
     case 'attack':
       if (s.body !== 'wait' || s[e.arm] !== 'wait' || s[other(e.arm)] === 'attack') return s;
       return { ...s, [e.arm]: 'attack' };
+    case 'over': {
+      const calm = (a: ArmState): ArmState => (a === 'guard' ? 'wait' : a);
+      return { body: 'wait', left: calm(s.left), right: calm(s.right) };
+    }
   }
 }

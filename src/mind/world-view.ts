@@ -1,9 +1,15 @@
 // What the mind reads of Sim α.
-import type { Role } from '../body/roles';
+import type { Role, Side } from '../body/roles';
 import type { Vec3 } from '../math/vec';
 import type { HumanContact } from '../physics/sim';
 
 export interface MindWorld {
+  /**
+   * Where the user's hand is and how it moves: the measured hand (mouse, SPIDAR-H, a scripted punch) that the
+   * avatar's hand follows. The paper extrapolates this (3.3, appendix B), not the avatar's body, which a guard
+   * may have stopped while the user's hand goes on.
+   */
+  userHand(side: Side): { pos: Vec3; vel: Vec3 };
   readonly time: number;
   readonly timestep: number;
   bodyPos(human: 'vh' | 'avatar', role: Role): Vec3;

@@ -30,7 +30,7 @@ export class View {
   private readonly raycaster = new THREE.Raycaster();
   private readonly sun: THREE.DirectionalLight;
   private readonly m4 = new THREE.Matrix4();
-  private readonly handPath = new THREE.Line(
+  private readonly handPath = new THREE.LineSegments(
     new THREE.BufferGeometry(),
     new THREE.LineBasicMaterial({ color: 0xffd040 }),
   );
@@ -130,12 +130,16 @@ export class View {
     this.camera.updateMatrixWorld();
   }
 
-  /** The prediction overlay: the extrapolated user-hand path and the predicted contact point (MuJoCo world). */
-  setOverlay(path: readonly ArrayLike<number>[], contact: ArrayLike<number> | undefined): void {
-    const flat = new Float32Array(path.length * 3);
-    path.forEach((p, i) => flat.set([p[0], p[1], p[2]], 3 * i));
+  /**
+   * The prediction overlay: the extrapolated user-hand paths (one per ensemble member: the fan) and the predicted
+   * contact point (MuJoCo world).
+   */
+  setOverlay(paths: readonly (readonly ArrayLike<number>[])[], contact: ArrayLike<number> | undefined): void {
+    const segments = paths.flatMap((path) => path.slice(1).flatMap((p, i) => [path[i], p]));
+    const flat = new Float32Array(segments.length * 3);
+    segments.forEach((p, i) => flat.set([p[0], p[1], p[2]], 3 * i));
     this.handPath.geometry.setAttribute('position', new THREE.BufferAttribute(flat, 3));
-    this.handPath.visible = path.length > 1;
+    this.handPath.visible = segments.length > 0;
     this.contactMark.visible = contact !== undefined;
     if (contact) this.contactMark.position.set(contact[0], contact[1], contact[2]);
   }

@@ -22,6 +22,15 @@ import {
 
 /** DEFAULT_SETTINGS before the schema (src/app/settings.ts, mind/params.ts, control/gains.ts at 2820995). */
 const PRE_SCHEMA_DEFAULTS = {
+  // Added with the approach trigger, the reach model, re-prediction and the ensemble.
+  triggerMode: 'approach',
+  threatRadiusM: 0.25,
+  threatHorizonS: 0.5,
+  approachMinSpeedMps: 0.3,
+  repredictIntervalS: 0.01,
+  reactionDelayS: 0,
+  extrapolation: 'reach',
+  ensembleSize: 1,
   triggerSpeedMps: 2,
   triggerAngleRad: Math.PI / 8,
   triggerTimeToContactS: 0.5,
@@ -59,7 +68,8 @@ const PRE_SCHEMA_DEFAULTS = {
   pelvisKw: 40,
   handKp: 4000,
   handKd: 120,
-  handMaxForceN: 350,
+  // Human-scale strength (docs/body-strength.md); 350 N before.
+  handMaxForceN: 250,
   headKp: 4000,
   headKd: 180,
   chestKp: 15000,
@@ -101,7 +111,7 @@ const refusal = (patch: Record<string, unknown>): string => {
 };
 
 describe('settings schema', () => {
-  it('keeps every default of before the schema', () => {
+  it('keeps every default of before the schema, and those added since', () => {
     expect(DEFAULT_SETTINGS).toStrictEqual(PRE_SCHEMA_DEFAULTS);
   });
 

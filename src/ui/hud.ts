@@ -29,7 +29,10 @@ export function formatMindHud(m: MindSnapshot | undefined, enabled: boolean): st
   return [
     `VH body ${m.state.body}   left arm ${m.state.left}   right arm ${m.state.right}`,
     `Sim β ${m.predicting ? `predicting… (${m.contactsSoFar} contacts so far)` : 'idle'}   look-ahead ${(m.lastLookAheadS * 1000).toFixed(0)} ms   speed ${m.betaSpeed.toFixed(0)}× real time`,
-    d ? `decision ${d.glyph} (VH ${d.vh}, user ${d.avatar}) at t=${d.predictedTimeS.toFixed(3)} s` : 'decision —',
+    d
+      ? `decision ${d.glyph} (VH ${d.vh}, user ${d.avatar}) at t=${d.predictedTimeS.toFixed(3)} s, ` +
+        `p ${d.probability.toFixed(2)} over ${Math.max(m.fan.length, 1)} rollouts`
+      : 'decision —',
   ].join('\n');
 }
 

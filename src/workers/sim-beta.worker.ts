@@ -1,7 +1,7 @@
 // The Sim β Web Worker: its own MuJoCo and World of the same model. A rollout yields after each chunk of steps;
 // the worker then lets queued messages in, so a newer request (which makes the older one stale) takes over at once.
 import { fetchWithProgress, loadMujocoFromBytes } from '../physics/load-mujoco';
-import { rollout, type PredictionRequest } from '../mind/sim-beta';
+import { ensembleRollout, type PredictionRequest } from '../mind/sim-beta';
 import { World } from '../world/world';
 import type { FromWorker, ToWorker } from '../mind/worker-protocol';
 
@@ -27,7 +27,7 @@ async function run(): Promise<void> {
       const req = latest;
       latest = undefined;
       const t0 = performance.now();
-      const chunks = rollout(beta, req);
+      const chunks = ensembleRollout(beta, req);
       for (;;) {
         const next = chunks.next();
         if (next.done) {

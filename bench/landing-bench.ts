@@ -1,0 +1,175 @@
+// Issue 8's landing bench: every punch of the library (bench/punch-library.ts: shapes × peak speeds × hands ×
+// regions × variations) thrown at the VH in Sim α under the manual clock, with and without reaction. Per shape
+// and speed: the share landing on head or chest, the mean decision latency, the peak contact forces of blocked
+// and of landed punches; for feints, the share of reactions revised within 50 ms of the stop. Figures are
+// printed, never asserted. `npx tsx bench/landing-bench.ts [variations] [shard/shards]` runs it alone.
+import { fileURLToPath } from 'node:url';
+import { SimAlpha } from '../src/app/sim-alpha';
+import { DEFAULT_SCENE } from '../src/body/mjcf';
+import type { Role } from '../src/body/roles';
+import { shapedPunch } from '../src/input/punch';
+import { seededRandom } from '../src/math/random';
+import { Mind } from '../src/mind/mind';
+import { DEFAULT_MIND_PARAMS, type MindParams } from '../src/mind/params';
+import { LocalPredictor, type Predictor } from '../src/mind/predictor';
+import type { Mujoco } from '../src/physics/load-mujoco';
+import { nodeMujoco } from '../src/physics/node-mujoco';
+import { ContactLog } from '../src/physics/contact-log';
+import {
+  LIBRARY_PEAK_SPEEDS_MPS,
+  LIBRARY_SHAPES,
+  punchLibrary,
+  type LibraryPunch,
+  type LibraryShape,
+  type Region,
+} from './punch-library';
+
+const SETTLE_STEPS = 300;
+/** After the punch is back home, the episode runs on this long, s. */
+const TAIL_S = 0.1;
+/** A feint's reaction counts as revised if it ends within this long of the stop, s. */
+const REVISE_WITHIN_S = 0.05;
+
+/** The point a punch at a region aims at: 5 cm in front of the body's centre, to its left or right. */
+export function regionPoint(w: SimAlpha, r: Region): [number, number, number] {
+  const c = w.bodyPos('vh', r.part);
+  const dy = (r.side === 'left' ? 1 : -1) * (r.part === 'head' ? 0.04 : 0.06);
+  return [c[0] + 0.05, c[1] + dy, c[2] + (r.part === 'head' ? 0 : -0.03)];
+}
+
+/** The library for the default scene, from the settled guard of both humans. */
+export function defaultLibrary(mj: Mujoco, variations: number, seed = 8): LibraryPunch[] {
+  const w = new SimAlpha(mj, DEFAULT_SCENE);
+  w.run(SETTLE_STEPS);
+  const guard = { left: w.bodyPos('avatar', 'left_hand'), right: w.bodyPos('avatar', 'right_hand') };
+  const lib = punchLibrary({ regionPoint: (r) => regionPoint(w, r), guard, seed, variations });
+  w.dispose();
+  return lib;
+}
+
+export interface LibraryOutcome {
+  id: string;
+  shape: LibraryShape;
+  peakSpeedMps: number;
+  reactive: boolean;
+  landed: boolean;
+  /** Largest contact force of the fist on the VH's head or chest (landed) or its arms (blocked), N. */
+  peakLandedN: number;
+  peakBlockedN: number;
+  /** Wall time from the attack onset to the first reaction (a ① or a ③ block), ms. */
+  decisionLatencyMs?: number;
+  reacted: boolean;
+  /** Feints the VH reacted to: whether it called the reaction off within REVISE_WITHIN_S of the stop. */
+  revisedInTime?: boolean;
+}
+
+const isTorso = (r: Role) => r === 'head' || r === 'chest';
+
+/** One punch of the library, thrown from where the hand is after settling. */
+export function runLibraryEpisode(
+  mj: Mujoco,
+  predictor: Predictor,
+  entry: LibraryPunch,
+  reactive: boolean,
+  params: MindParams = DEFAULT_MIND_PARAMS,
+): LibraryOutcome {
+  const w = new SimAlpha(mj, DEFAULT_SCENE);
+  const seed = 17 + entry.variation;
+  w.mind = new Mind(
+    { ...params, predictionEnabled: reactive, spontaneousAttacks: false },
+    predictor,
+    seededRandom(seed),
+    true,
+    seed,
+  );
+  w.run(SETTLE_STEPS);
+  const punch = shapedPunch({ ...entry.spec, from: w.bodyPos('avatar', `${entry.hand}_hand`), startS: w.time });
+  w.throwPunch(punch);
+  const fist: Role = `${entry.hand}_hand`;
+  const log = new ContactLog();
+  const steps = Math.round((punch.durationS + punch.returnS + TAIL_S) / w.timestep);
+  for (let i = 0; i < steps; i++) log.record(w.time, w.tick());
+  const pairs = log.touched().filter((p) => p.avatar === fist);
+  const landedPairs = pairs.filter((p) => isTorso(p.vh));
+  const events = w.mind.events();
+  const reactions = events.filter((e) => e.kind === 'reaction');
+  const stopS = punch.startS + punch.durationS;
+  const revised = events.some((e) => e.kind === 'revised' && e.why === 'threat over' && e.t <= stopS + REVISE_WITHIN_S);
+  const outcome: LibraryOutcome = {
+    id: entry.id,
+    shape: entry.shape,
+    peakSpeedMps: entry.peakSpeedMps,
+    reactive,
+    landed: landedPairs.length > 0,
+    peakLandedN: Math.max(0, ...landedPairs.map((p) => p.peakNormalForceN)),
+    peakBlockedN: Math.max(0, ...pairs.filter((p) => !isTorso(p.vh)).map((p) => p.peakNormalForceN)),
+    decisionLatencyMs: reactions.length ? w.mind.lastDecisionLatencyMs : undefined,
+    reacted: reactions.length > 0,
+    revisedInTime: entry.shape === 'feint' && reactions.length ? revised : undefined,
+  };
+  w.dispose();
+  return outcome;
+}
+
+/** The library's punches (every `shards`-th from `shard`), each with and without reaction. */
+export function benchLibraryLanding(mj: Mujoco, variations: number, shard = 0, shards = 1): LibraryOutcome[] {
+  const predictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
+  const lib = defaultLibrary(mj, variations).filter((_, i) => i % shards === shard);
+  const out: LibraryOutcome[] = [];
+  lib.forEach((entry, i) => {
+    for (const reactive of [true, false]) out.push(runLibraryEpisode(mj, predictor, entry, reactive));
+    if (i % 50 === 0) process.stderr.write(`  landing bench: ${i + 1}/${lib.length} punches\n`);
+  });
+  predictor.dispose();
+  return out;
+}
+
+const mean = (xs: readonly number[]) => (xs.length ? xs.reduce((a, b) => a + b, 0) / xs.length : NaN);
+const share = (xs: readonly boolean[]) => (xs.length ? xs.filter(Boolean).length / xs.length : NaN);
+const fmt = (x: number, digits = 2) => (Number.isNaN(x) ? '—' : x.toFixed(digits));
+
+/** Tables: landing share per shape × speed with and without reaction; per shape latency, forces, revisions. */
+export function landingTables(outcomes: readonly LibraryOutcome[]): string {
+  const lines: string[] = [];
+  const speeds = LIBRARY_PEAK_SPEEDS_MPS.map((v) => `${v} m/s`);
+  lines.push(['shape', 'reaction', ...speeds].join(' | '));
+  for (const shape of LIBRARY_SHAPES) {
+    for (const reactive of [true, false]) {
+      const cells = LIBRARY_PEAK_SPEEDS_MPS.map((v) => {
+        const cell = outcomes.filter((o) => o.shape === shape && o.peakSpeedMps === v && o.reactive === reactive);
+        return `${fmt(share(cell.map((o) => o.landed)))} (${cell.length})`;
+      });
+      lines.push([shape, reactive ? 'yes' : 'no', ...cells].join(' | '));
+    }
+  }
+  lines.push('');
+  lines.push(
+    'shape | decision latency ms (mean) | peak force blocked N (mean / max) | peak force landed N (mean / max) | feints revised ≤ 50 ms',
+  );
+  for (const shape of LIBRARY_SHAPES) {
+    const mine = outcomes.filter((o) => o.shape === shape && o.reactive);
+    const lat = mine.flatMap((o) => (o.decisionLatencyMs === undefined ? [] : [o.decisionLatencyMs]));
+    const blocked = mine.filter((o) => !o.landed && o.peakBlockedN > 0).map((o) => o.peakBlockedN);
+    const landed = outcomes.filter((o) => o.shape === shape && o.landed).map((o) => o.peakLandedN);
+    const feints = mine.flatMap((o) => (o.revisedInTime === undefined ? [] : [o.revisedInTime]));
+    lines.push(
+      [
+        shape,
+        fmt(mean(lat), 1),
+        `${fmt(mean(blocked), 0)} / ${fmt(blocked.length ? Math.max(...blocked) : NaN, 0)}`,
+        `${fmt(mean(landed), 0)} / ${fmt(landed.length ? Math.max(...landed) : NaN, 0)}`,
+        shape === 'feint' ? `${fmt(share(feints))} of ${feints.length}` : '',
+      ].join(' | '),
+    );
+  }
+  return lines.join('\n');
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  const variations = Number(process.argv[2] ?? 10);
+  const [shard, shards] = (process.argv[3] ?? '0/1').split('/').map(Number);
+  const mj = await nodeMujoco();
+  const outcomes = benchLibraryLanding(mj, variations, shard, shards);
+  if (process.env.RVH_LANDING_JSON) process.stdout.write(JSON.stringify(outcomes));
+  else console.log(landingTables(outcomes));
+}

@@ -1,0 +1,78 @@
+// What the mind knows of one user hand: its recent samples, and the plan Sim β assumes for it, fitted from
+// them by the chosen extrapolation: appendix B's weighted least-squares polynomial (newest N samples), or the
+// reach model (a minimum-jerk reach with a bend, fitted to the samples since movement onset).
+import type { Vec3 } from '../math/vec';
+import { fitHand, HandHistory } from './extrapolate';
+import type { HandPlan } from './hand-plan';
+import type { MindParams } from './params';
+import { fitReach, sampleReachFits, type ReachFitOptions } from './reach-model';
+
+/** The reach model's samples: this often, over this long (a slow 1 m/s punch lasts about 0.9 s), s. */
+export const REACH_SAMPLE_INTERVAL_S = 0.005;
+export const REACH_HISTORY_S = 1;
+/**
+ * The reach model's prior on where a reach ends: in front of the middle of the VH's head and chest, this far
+ * ahead of it, with this spread, m. Early in a punch the samples barely fix its end; the prior does (bench).
+ */
+export const REACH_END_AHEAD_M = 0.05;
+export const REACH_END_PRIOR_SIGMA_M = 0.15;
+
+export class HandTracker {
+  private readonly polynomial: HandHistory;
+  private readonly reach = new HandHistory(
+    Math.ceil(REACH_HISTORY_S / REACH_SAMPLE_INTERVAL_S),
+    REACH_SAMPLE_INTERVAL_S,
+  );
+  private cached: { t: number; plan: HandPlan | undefined } | undefined;
+
+  constructor(
+    private readonly params: MindParams,
+    private readonly reachOptions: Partial<ReachFitOptions>,
+  ) {
+    this.polynomial = new HandHistory(params.fitSamples, params.fitSampleIntervalS);
+  }
+
+  offer(t: number, pos: Vec3): void {
+    this.polynomial.offer(t, pos);
+    this.reach.offer(t, pos);
+  }
+
+  clear(): void {
+    this.polynomial.clear();
+    this.reach.clear();
+    this.cached = undefined;
+  }
+
+  /** Whether there are samples enough to fit (appendix B: all N). */
+  get ready(): boolean {
+    return this.params.extrapolation === 'reach' ? this.reach.newestFirst().length >= 3 : this.polynomial.full;
+  }
+
+  /**
+   * The fitted plan at time t (fitted once per t), or undefined when the samples do not allow a fit. `vhFront`:
+   * the point in front of the VH's head and chest, where the reach model expects a punch to end.
+   */
+  plan(t: number, vhFront: Vec3): HandPlan | undefined {
+    if (this.cached?.t === t) return this.cached.plan;
+    let plan: HandPlan | undefined;
+    if (!this.ready) plan = undefined;
+    else if (this.params.extrapolation === 'polynomial') {
+      plan = { kind: 'fit', fit: fitHand(this.polynomial.newestFirst(), this.params.fitDegree) };
+    } else {
+      try {
+        const endPrior = { point: vhFront, sigmaM: REACH_END_PRIOR_SIGMA_M };
+        plan = { kind: 'reach', fit: fitReach(this.reach.newestFirst(), { endPrior, ...this.reachOptions }) };
+      } catch {
+        plan = undefined;
+      }
+    }
+    this.cached = { t, plan };
+    return plan;
+  }
+
+  /** K − 1 further plausible plans for an ensemble, drawn from the reach fit's uncertainty (none for the polynomial). */
+  members(plan: HandPlan, count: number, random: () => number): HandPlan[] {
+    if (plan.kind !== 'reach' || count <= 0) return [];
+    return sampleReachFits(plan.fit, count, random).map((fit) => ({ kind: 'reach', fit }));
+  }
+}
