@@ -50,11 +50,19 @@ async function attack(page: Page, a: (typeof ATTACKS)[number]): Promise<AttackOu
   }, a);
 }
 
-test.describe('the VH reacts to the 8 attacks of section 4.3', () => {
+test.describe('in paper mode the VH reacts to the 8 attacks of section 4.3', () => {
   test.beforeEach(async ({ page }) => {
     await openApp(page, 'clock=manual&seed=11');
     await page.evaluate(() => {
-      window.rvh.settings.spontaneousAttacks = false;
+      // The paper's model (PAPER_MODE, src/mind/params.ts): the speed trigger, the degree-1 fit, one rollout.
+      Object.assign(window.rvh.settings, {
+        spontaneousAttacks: false,
+        triggerMode: 'speed',
+        extrapolation: 'polynomial',
+        ensembleSize: 1,
+        repredictIntervalS: 0.04,
+        braceOnBlock: false,
+      });
     });
   });
   for (const a of ATTACKS) {
@@ -93,7 +101,8 @@ test('the HUD shows the mind and rvh.state() carries it', async ({ page }) => {
       target: [st.vh.head.pos[0] + 0.05, st.vh.head.pos[1], st.vh.head.pos[2]],
       duration: 0.3,
     });
-    await window.rvh.step(160);
+    // Step until the first ① decision is in (the mind re-predicts every 10 ms, so later ones follow).
+    for (let i = 0; i < 60 && window.rvh.state().mind?.decision?.glyph !== '①'; i++) await window.rvh.step(5);
     return window.rvh.state().mind;
   });
   expect(s?.state.body).toBe('dodge');

@@ -18,6 +18,7 @@ import { dist, type Vec3 } from '../math/vec';
 import { stepCommands } from '../mind/commands';
 import { handPlanTarget, type HandPlan } from '../mind/hand-plan';
 import type { Mind, MindSnapshot } from '../mind/mind';
+import type { ThreatTarget } from '../mind/trigger';
 import type { MindWorld } from '../mind/world-view';
 import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
@@ -62,6 +63,8 @@ export class SimAlpha implements MindWorld {
   private readonly roles: Role[];
   /** Guard hand positions of each human, world, from the reset pose. */
   readonly guardHands: Record<HumanId, Record<Side, Vec3>>;
+  /** The VH's head and chest in the guard stance, world, with the fist's touching distance (MindWorld.vhTargets). */
+  readonly vhTargets: Record<'head' | 'chest', ThreatTarget>;
   private punches: Punch[] = [];
   input: InputSource = IDLE_SOURCE;
   readonly stepMicros = new RollingStats(4096);
@@ -75,6 +78,16 @@ export class SimAlpha implements MindWorld {
     this.roles = humanRoles(scene.upperBody);
     const handsOf = (h: HumanId) => ({ left: this.bodyPos(h, 'left_hand'), right: this.bodyPos(h, 'right_hand') });
     this.guardHands = { vh: handsOf('vh'), avatar: handsOf('avatar') };
+    // Touching distance: the body's mean half-axis plus the fist's (the ellipsoids' size on average over directions).
+    const halfAxis = (human: HumanId, role: Role) => {
+      const sizes = this.sim
+        .geoms()
+        .flatMap((g) => (g.body?.human === human && g.body.role === role ? [...g.size] : []));
+      return sizes.reduce((a, b) => a + b, 0) / sizes.length;
+    };
+    const fist = Math.max(halfAxis('avatar', 'left_hand'), halfAxis('avatar', 'right_hand'));
+    const target = (role: 'head' | 'chest') => ({ pos: this.bodyPos('vh', role), reachM: halfAxis('vh', role) + fist });
+    this.vhTargets = { head: target('head'), chest: target('chest') };
   }
 
   get sim() {

@@ -16,6 +16,9 @@ export const REACH_HISTORY_S = 1;
  */
 export const REACH_END_AHEAD_M = 0.05;
 export const REACH_END_PRIOR_SIGMA_M = 0.15;
+/** A fit whose residuals exceed this is refitted to the newest SUBMOVEMENT_WINDOW_S alone (a retargeted punch), m, s. */
+export const SUBMOVEMENT_RESIDUAL_M = 0.004;
+export const SUBMOVEMENT_WINDOW_S = 0.06;
 
 export class HandTracker {
   private readonly polynomial: HandHistory;
@@ -61,7 +64,15 @@ export class HandTracker {
     } else {
       try {
         const endPrior = { point: vhFront, sigmaM: REACH_END_PRIOR_SIGMA_M };
-        plan = { kind: 'reach', fit: fitReach(this.reach.newestFirst(), { endPrior, ...this.reachOptions }) };
+        const samples = this.reach.newestFirst();
+        let fit = fitReach(samples, { endPrior, ...this.reachOptions });
+        // One reach does not fit a punch that changed its target: fit the newest sub-movement on its own.
+        if (fit.residualRmsM > SUBMOVEMENT_RESIDUAL_M) {
+          const recent = samples.filter((x) => x.t >= t - SUBMOVEMENT_WINDOW_S);
+          const sub = fitReach(recent, { endPrior, ...this.reachOptions, onsetLookBackS: 0 });
+          if (sub.residualRmsM < fit.residualRmsM) fit = sub;
+        }
+        plan = { kind: 'reach', fit };
       } catch {
         plan = undefined;
       }

@@ -103,7 +103,7 @@ export class Mind {
   /** The VH's reaches for the coming Sim α step. */
   update(w: MindWorld): Reach[] {
     this.scheduler.observe(w);
-    this.reactions.finishReaches(w);
+    this.reactions.finishReaches(w, this.scheduler.threatened);
     if (this.params.predictionEnabled) {
       const r = this.scheduler.takeDue(w);
       if (r) {

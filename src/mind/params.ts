@@ -67,18 +67,20 @@ export const MIND_SPECS = [
     choices: ['approach', 'speed'],
     label: { en: 'Trigger', ja: '予測開始の条件' },
     source:
-      'ours: approach = the predicted path comes within the threat radius (sees slow punches, ignores a hand ' +
+      'ours: approach = the predicted path comes within reach of the head or chest (sees slow punches, ignores a hand ' +
       'moving away or passing by); speed = the paper’s 3.3 rule (speed, angle, time to contact)',
   }),
   num({
     ...trigger,
-    key: 'threatRadiusM',
-    default: 0.25,
+    key: 'threatMarginM',
+    default: 0.05,
     unit: 'm',
-    range: [0.05, 1],
+    range: [0, 0.5],
     step: 0.01,
-    label: { en: 'Threat radius', ja: '脅威とみなす距離' },
-    source: 'ours: a head (half-depth ≈ 0.1 m) plus a fist (≈ 0.05 m) plus a margin, from the head’s or chest’s centre',
+    label: { en: 'Threat margin', ja: '脅威とみなす余裕' },
+    source:
+      'ours: a hand threatens when its path comes within touching distance of the head or chest (their largest ' +
+      'half-axis plus the fist’s) plus this margin',
   }),
   num({
     ...trigger,
@@ -215,6 +217,14 @@ export const MIND_SPECS = [
     step: 0.005,
     label: { en: 'Manual-clock prediction latency', ja: '手動クロック時の予測遅延' },
     source: 'ours: like a worker round trip (measured ≈ 10–20 ms), so clock=manual runs are deterministic',
+  }),
+  bool({
+    ...guard,
+    key: 'braceOnBlock',
+    default: true,
+    unit: '',
+    label: { en: 'Brace an arm the fist will meet', ja: '拳が当たる腕を固める' },
+    source: 'ours: a ③ on a waiting arm (the guard stance’s hands) makes it guard, braced; the paper keeps going',
   }),
   num({
     ...dodge,
@@ -429,6 +439,7 @@ export const PAPER_MODE: Partial<MindParams> = {
   extrapolation: 'polynomial',
   ensembleSize: 1,
   repredictIntervalS: 0.04,
+  braceOnBlock: false,
 };
 
 /** The paper's constraints that tie parameters together. */

@@ -72,22 +72,29 @@ function phase(tau: number): { s: number; dsdTau: number } {
   return { s: tau * tau * tau * (10 - 15 * tau + 6 * tau * tau), dsdTau: 30 * tau * tau * (1 - tau) * (1 - tau) };
 }
 
-/** The samples since movement onset, with some before it, oldest first; and when the speed crossed. */
+/**
+ * The samples since movement onset, with the rest before it (up to onsetLookBackS), oldest first; and when the
+ * speed crossed. The rest is cut where the hand moved before it: an earlier movement (a mouse jump, the last
+ * punch) is not part of this reach.
+ */
 export function samplesSinceOnset(
   samples: readonly Sample[],
   opts: ReachFitOptions,
 ): { used: Sample[]; crossS: number } {
   const sorted = [...samples].sort((a, b) => a.t - b.t);
-  let crossS = sorted[0].t;
+  const slow = (i: number) =>
+    dist(sorted[i].pos, sorted[i - 1].pos) < opts.onsetSpeedMps * (sorted[i].t - sorted[i - 1].t);
+  let cross = 0;
   for (let i = sorted.length - 1; i > 0; i--) {
-    const a = sorted[i - 1];
-    const b = sorted[i];
-    if (dist(b.pos, a.pos) < opts.onsetSpeedMps * (b.t - a.t)) {
-      crossS = a.t;
+    if (slow(i)) {
+      cross = i - 1;
       break;
     }
   }
-  return { used: sorted.filter((s) => s.t >= crossS - opts.onsetLookBackS), crossS };
+  const crossS = sorted[cross].t;
+  let first = cross;
+  while (first > 0 && slow(first) && sorted[first - 1].t >= crossS - opts.onsetLookBackS) first--;
+  return { used: sorted.slice(first), crossS };
 }
 
 interface Linear {

@@ -77,12 +77,16 @@ export class Reactions {
     this.partEnd[part] = endS;
   }
 
-  /** Parts whose reach ended, or that a contact stopped, return to wait. */
-  finishReaches(w: MindWorld): void {
+  /**
+   * Parts whose reach ended, or that a contact stopped, return to wait. While `threatened` (the hand being
+   * answered still threatens) a dodge or guard holds on past its end: it ends with the threat (threatOver).
+   */
+  finishReaches(w: MindWorld, threatened: boolean): void {
     const t = w.time;
     for (const part of PARTS) {
       const armState = part === 'body' ? undefined : this.state[part];
       if (stateOf(this.state, part) === 'wait') continue;
+      const holds = threatened && (part === 'body' || armState === 'guard');
       const roles = this.reaches[part].map((r) => r.role);
       // A guard is meant to be hit; attacks stop on a light touch, dodges give up under a heavy one.
       const limit =
@@ -92,7 +96,7 @@ export class Reactions {
             ? this.params.attackStopContactN
             : this.params.reachAbandonContactN;
       const hit = w.contacts.some((c) => roles.includes(c.vhRole) && c.normalForceN > limit);
-      if (hit || t >= this.partEnd[part]) {
+      if (hit || (t >= this.partEnd[part] && !holds)) {
         this.fire({ kind: 'done', part });
         this.log({ t, kind: 'done', part, reason: hit ? 'contact' : 'finished', to: { ...this.state } });
       }
@@ -112,7 +116,7 @@ export class Reactions {
     const prior = this.answering;
     const retarget =
       d.pattern === 1 && prior && (prior.vhRole !== d.vhRole || dist(prior.pos, d.pos) > REVISE_DISTANCE_M);
-    const blockArm = armOf(d.vhRole);
+    const blockArm = this.params.braceOnBlock ? armOf(d.vhRole) : undefined;
     const from = this.fire({
       kind: 'decision',
       pattern: d.pattern,

@@ -32,7 +32,7 @@ export type ThreatNews = 'none' | 'over';
 
 /** In front of the middle of the VH's head and chest (it faces +x): where punches at it end. */
 function vhFront(w: MindWorld): Vec3 {
-  const mid = scale(add(w.bodyPos('vh', 'head'), w.bodyPos('vh', 'chest')), 0.5);
+  const mid = scale(add(w.vhTargets.head.pos, w.vhTargets.chest.pos), 0.5);
   return [mid[0] + REACH_END_AHEAD_M, mid[1], mid[2]];
 }
 
@@ -44,7 +44,7 @@ function closingSpeed(pos: Vec3, vel: Vec3, c: Vec3): number {
 }
 
 /** A hand that touched the VH this recently still threatens it, s. */
-const THREAT_TOUCH_GRACE_S = 0.1;
+const THREAT_TOUCH_GRACE_S = 0.03;
 
 /** Where the path of a threatening hand is searched for the threat radius, s. */
 const THREAT_SAMPLE_S = 0.01;
@@ -81,6 +81,11 @@ export class PredictionScheduler {
     this.lastRequestS = -Infinity;
     this.threatHand = undefined;
     this.lastTouchS.left = this.lastTouchS.right = -Infinity;
+  }
+
+  /** A hand the VH answers still threatens it (approach trigger only). */
+  get threatened(): boolean {
+    return this.threatHand !== undefined;
   }
 
   get predicting(): boolean {
@@ -147,9 +152,9 @@ export class PredictionScheduler {
       const plan = trig.attacking ? tracker.plan(w.time, vhFront(w)) : undefined;
       return plan ? { trigger: trig, plan } : undefined;
     }
-    const targets = [w.bodyPos('vh', 'head'), w.bodyPos('vh', 'chest')];
+    const targets = [w.vhTargets.head, w.vhTargets.chest];
     // A cheap gate before the fit: the hand must close in on the head or the chest.
-    if (!targets.some((c) => closingSpeed(pos, vel, c) >= p.approachMinSpeedMps)) return undefined;
+    if (!targets.some((c) => closingSpeed(pos, vel, c.pos) >= p.approachMinSpeedMps)) return undefined;
     const plan = tracker.plan(w.time, vhFront(w));
     if (!plan) return undefined;
     const trig = approachTrigger((t) => handPlanTarget(plan, t).pos, w.time, pos, vel, targets, p);
@@ -157,17 +162,17 @@ export class PredictionScheduler {
   }
 
   /**
-   * Whether the hand (closing in or not) is predicted to come within the threat radius within the horizon, or
+   * Whether the hand (closing in or not) is predicted to come within reach (plus the margin) within the horizon, or
    * touched the VH within THREAT_TOUCH_GRACE_S: a fist slowed by a guard looks like a feint, but is not one.
    */
   private stillThreatens(w: MindWorld, side: Side): boolean {
     if (w.time - this.lastTouchS[side] < THREAT_TOUCH_GRACE_S) return true;
     const plan = this.hands[side].plan(w.time, vhFront(w));
     if (!plan) return false;
-    const targets: Vec3[] = [w.bodyPos('vh', 'head'), w.bodyPos('vh', 'chest')];
+    const targets = [w.vhTargets.head, w.vhTargets.chest];
     for (let dt = 0; dt <= this.params.threatHorizonS + 1e-9; dt += THREAT_SAMPLE_S) {
       const at = handPlanTarget(plan, w.time + dt).pos;
-      if (targets.some((c) => dist(at, c) <= this.params.threatRadiusM)) return true;
+      if (targets.some((c) => dist(at, c.pos) <= c.reachM + this.params.threatMarginM)) return true;
     }
     return false;
   }

@@ -2,9 +2,9 @@ import { describe, expect, it } from 'vitest';
 import { add, scale, type Vec3 } from '../math/vec';
 import { approachTrigger } from './trigger';
 
-const P = { threatRadiusM: 0.25, threatHorizonS: 0.5, approachMinSpeedMps: 0.3 };
-const head: Vec3 = [0, 0, 1.55];
-const chest: Vec3 = [0, 0, 1.25];
+const P = { threatMarginM: 0.05, threatHorizonS: 0.5, approachMinSpeedMps: 0.3 };
+const head = { pos: [0, 0, 1.55] as Vec3, reachM: 0.2 };
+const chest = { pos: [0, 0, 1.25] as Vec3, reachM: 0.25 };
 /** A straight path at constant velocity from p0 at t = 0. */
 const line = (p0: Vec3, v: Vec3) => (t: number) => add(p0, scale(v, t));
 

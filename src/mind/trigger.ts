@@ -44,9 +44,15 @@ export function attackTrigger(handPos: Vec3, handVel: Vec3, targets: readonly Ve
   return best;
 }
 
+/** A body a hand can hit: its centre, and how near the hand's centre must come to touch it, m. */
+export interface ThreatTarget {
+  pos: Vec3;
+  reachM: number;
+}
+
 export interface ApproachParams {
-  /** A hand is a threat when its predicted path comes this close to the centre of the VH's head or chest, m. */
-  threatRadiusM: number;
+  /** A hand is a threat when its predicted path comes within a target's reach plus this margin, m. */
+  threatMarginM: number;
   /** How far ahead the predicted path is searched, s. */
   threatHorizonS: number;
   /** Least speed towards that target, so a hand at rest, or moving away, is no threat, m/s. */
@@ -58,7 +64,7 @@ const APPROACH_SAMPLE_S = 0.005;
 
 /**
  * The approach trigger (ours, beside the paper's speed trigger): the hand's predicted path (`path`, absolute
- * time → position) comes within threatRadiusM of a target within the horizon while the hand closes in on it.
+ * time → position) comes within a target's reach plus threatMarginM within the horizon while the hand closes in.
  * A slow punch is seen as well as a fast one; a hand moving away or passing by out of reach is not.
  */
 export function approachTrigger(
@@ -66,7 +72,7 @@ export function approachTrigger(
   nowS: number,
   handPos: Vec3,
   handVel: Vec3,
-  targets: readonly Vec3[],
+  targets: readonly ThreatTarget[],
   p: ApproachParams,
 ): TriggerResult {
   const speed = norm(handVel);
@@ -78,15 +84,16 @@ export function approachTrigger(
     timeToContactS: Infinity,
   };
   const closing = targets.map((t) => {
-    const to = sub(t, handPos);
+    const to = sub(t.pos, handPos);
     const d = norm(to);
     return d > 0 ? dot(to, handVel) / d : 0;
   });
   for (let dt = 0; dt <= p.threatHorizonS + 1e-9; dt += APPROACH_SAMPLE_S) {
     const at = path(nowS + dt);
     for (let i = 0; i < targets.length; i++) {
-      if (closing[i] < p.approachMinSpeedMps || norm(sub(targets[i], at)) > p.threatRadiusM) continue;
-      const to = sub(targets[i], handPos);
+      const { pos, reachM } = targets[i];
+      if (closing[i] < p.approachMinSpeedMps || norm(sub(pos, at)) > reachM + p.threatMarginM) continue;
+      const to = sub(pos, handPos);
       const angle = speed > 0 ? Math.acos(Math.min(1, Math.max(-1, dot(to, handVel) / (norm(to) * speed)))) : Math.PI;
       return { attacking: true, speedMps: speed, target: i, angleRad: angle, timeToContactS: dt };
     }

@@ -2,6 +2,7 @@
 import type { Role, Side } from '../body/roles';
 import type { Vec3 } from '../math/vec';
 import type { HumanContact } from '../physics/sim';
+import type { ThreatTarget } from './trigger';
 
 export interface MindWorld {
   /**
@@ -10,6 +11,11 @@ export interface MindWorld {
    * may have stopped while the user's hand goes on.
    */
   userHand(side: Side): { pos: Vec3; vel: Vec3 };
+  /**
+   * The VH's head and chest in the guard stance, with the distance at which the user's fist touches each: a
+   * threat is judged against them, not against where a dodge has taken the body.
+   */
+  readonly vhTargets: Readonly<Record<'head' | 'chest', ThreatTarget>>;
   readonly time: number;
   readonly timestep: number;
   bodyPos(human: 'vh' | 'avatar', role: Role): Vec3;

@@ -24,13 +24,14 @@ import {
 const PRE_SCHEMA_DEFAULTS = {
   // Added with the approach trigger, the reach model, re-prediction and the ensemble.
   triggerMode: 'approach',
-  threatRadiusM: 0.25,
+  threatMarginM: 0.05,
   threatHorizonS: 0.5,
   approachMinSpeedMps: 0.3,
   repredictIntervalS: 0.01,
   reactionDelayS: 0,
   extrapolation: 'reach',
   ensembleSize: 1,
+  braceOnBlock: true,
   triggerSpeedMps: 2,
   triggerAngleRad: Math.PI / 8,
   triggerTimeToContactS: 0.5,

@@ -2,6 +2,7 @@
 // page's language. A refused value shows why next to its own field and changes nothing. Reset, export and import
 // apply whole sets.
 import { constraintOf, type Lang, type ParamSpec } from '../schema/param';
+import { PAPER_MODE } from '../mind/params';
 import {
   DEFAULT_SETTINGS,
   exportSettings,
@@ -31,6 +32,7 @@ interface Field {
 
 const TEXT = {
   reset: { en: 'Reset to defaults', ja: '初期値に戻す' },
+  paper: { en: 'Paper mode (2005 model)', ja: '論文モード（2005年のモデル）' },
   export: { en: 'Export settings', ja: '設定を書き出す' },
   import: { en: 'Import settings', ja: '設定を読み込む' },
   imported: { en: 'Settings imported from', ja: '設定を読み込みました:' },
@@ -166,6 +168,9 @@ export function buildSettingsForm(form: HTMLFormElement, opts: SettingsFormOptio
   actions.className = 'form-actions';
   const reset = button(doc, TEXT.reset[lang]);
   reset.addEventListener('click', () => replaceAll({ ...DEFAULT_SETTINGS }));
+  // The paper's trigger, fit and single rollout over the current settings, for comparison (PAPER_MODE).
+  const paper = button(doc, TEXT.paper[lang]);
+  paper.addEventListener('click', () => replaceAll({ ...opts.get(), ...PAPER_MODE }));
   const exportButton = button(doc, TEXT.export[lang]);
   exportButton.addEventListener('click', () => {
     const a = doc.createElement('a');
@@ -196,7 +201,7 @@ export function buildSettingsForm(form: HTMLFormElement, opts: SettingsFormOptio
     importInput.value = '';
     if (file) void importFile(file);
   });
-  actions.append(reset, exportButton, importLabel);
+  actions.append(reset, paper, exportButton, importLabel);
   status.hidden = true;
   form.append(actions, status);
 

@@ -1,0 +1,130 @@
+// The VH answers the punches people really throw (default settings, manual clock, seeded): slow punches, hooks,
+// uppercuts, feints, punches that change target, and a real mouse click-punch.
+import { expect, test, type Page } from '@playwright/test';
+import type { RvhPunch } from '../src/app/automation';
+import type { MindEvent } from '../src/mind/events';
+import { openApp } from './helpers';
+
+interface Outcome {
+  landed: { vh: string; peakNormalForceN: number }[];
+  /** The fist's peak contact force on the VH's arms (a block), N. */
+  blockedPeakN: number;
+  events: MindEvent[];
+  stopS: number;
+}
+
+type Region = 'head' | 'chest';
+
+/**
+ * Settle, throw one punch at a region point (5 cm in front of its centre, to one side), step it out. With
+ * `retargetTo` the punch switches half-way to a point of that region.
+ */
+async function throwAt(
+  page: Page,
+  region: Region,
+  punch: Omit<RvhPunch, 'target' | 'retarget'>,
+  retargetTo?: Region,
+): Promise<Outcome> {
+  return page.evaluate(
+    async ({ region, punch, retargetTo }) => {
+      const rvh = window.rvh;
+      rvh.reset();
+      await rvh.step(300);
+      const point = (r: Region, dy: number): [number, number, number] => {
+        const c = rvh.state().vh[r].pos;
+        return [c[0] + 0.05, c[1] + dy, c[2] + (r === 'head' ? 0 : -0.03)];
+      };
+      const target = point(region, -0.04);
+      const retarget = retargetTo ? { atShare: 0.5, target: point(retargetTo, 0.06) } : undefined;
+      const { arriveS } = rvh.punch({ ...punch, target, retarget });
+      const pairs = await rvh.step(1400);
+      const fist = `${punch.hand}_hand`;
+      const mine = pairs.filter((p) => p.avatar === fist);
+      return {
+        landed: mine.filter((p) => p.vh === 'head' || p.vh === 'chest'),
+        blockedPeakN: Math.max(
+          0,
+          ...mine.filter((p) => p.vh !== 'head' && p.vh !== 'chest').map((p) => p.peakNormalForceN),
+        ),
+        events: rvh.events(),
+        stopS: arriveS,
+      };
+    },
+    { region, punch, retargetTo },
+  );
+}
+
+const reactions = (o: Outcome) => o.events.filter((e) => e.kind === 'reaction');
+
+test.describe('with the default settings', () => {
+  test.beforeEach(async ({ page }) => {
+    await openApp(page, 'clock=manual&seed=11');
+    await page.evaluate(() => {
+      window.rvh.settings.spontaneousAttacks = false;
+    });
+  });
+
+  test('a slow (1 m/s) straight punch is answered and does not land', async ({ page }) => {
+    const o = await throwAt(page, 'head', { hand: 'right', peakSpeedMps: 1 });
+    expect(reactions(o).length).toBeGreaterThan(0);
+    expect(o.landed).toEqual([]);
+  });
+
+  for (const shape of ['hook', 'uppercut'] as const) {
+    test(`a ${shape} is answered and does not land`, async ({ page }) => {
+      const o = await throwAt(page, 'head', { hand: 'right', shape, peakSpeedMps: 4 });
+      expect(reactions(o).length).toBeGreaterThan(0);
+      expect(o.landed).toEqual([]);
+    });
+  }
+
+  test('a feint that stops short has its reaction called off', async ({ page }) => {
+    const o = await throwAt(page, 'head', { hand: 'right', feintShare: 0.6, peakSpeedMps: 4 });
+    expect(reactions(o).length).toBeGreaterThan(0);
+    const over = o.events.find((e) => e.kind === 'revised' && e.why === 'threat over');
+    expect(over, 'the reaction was revised').toBeDefined();
+    expect(over!.t).toBeLessThan(o.stopS + 0.1);
+    expect(o.landed).toEqual([]);
+  });
+
+  test('a punch that changes target half-way gets its new region guarded', async ({ page }) => {
+    const o = await throwAt(page, 'head', { hand: 'right', peakSpeedMps: 2 }, 'chest');
+    const answered = reactions(o).map((e) => (e.kind === 'reaction' ? e.region : ''));
+    expect(answered).toContain('head');
+    expect(answered).toContain('chest');
+    expect(o.landed).toEqual([]);
+  });
+
+  test('a blocked punch’s peak force stays below a landed one’s', async ({ page }) => {
+    const blocked = await throwAt(page, 'chest', { hand: 'right', peakSpeedMps: 4 });
+    expect(blocked.landed).toEqual([]);
+    expect(blocked.blockedPeakN).toBeGreaterThan(0);
+    await page.evaluate(() => {
+      window.rvh.settings.predictionEnabled = false;
+    });
+    const landed = await throwAt(page, 'chest', { hand: 'right', peakSpeedMps: 4 });
+    expect(landed.landed.length).toBeGreaterThan(0);
+    expect(blocked.blockedPeakN).toBeLessThan(landed.landed[0].peakNormalForceN);
+  });
+});
+
+test('a real mouse click-punch at the VH’s head is answered and does not land', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=11');
+  const head = await page.evaluate(async () => {
+    window.rvh.settings.spontaneousAttacks = false;
+    window.rvh.reset();
+    await window.rvh.step(300);
+    return window.rvh.screenPoint(window.rvh.state().vh.head.pos);
+  });
+  await page.mouse.move(head.x, head.y);
+  await page.evaluate(() => window.rvh.step(20));
+  await page.mouse.down();
+  await page.mouse.up();
+  const out = await page.evaluate(async () => {
+    const pairs = await window.rvh.step(800);
+    return { pairs, events: window.rvh.events() };
+  });
+  expect(out.events.some((e) => e.kind === 'reaction')).toBe(true);
+  const onVh = out.pairs.filter((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === 'right_hand');
+  expect(onVh).toEqual([]);
+});
