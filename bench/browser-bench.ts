@@ -4,14 +4,18 @@ import { fetchWithProgress, loadMujocoFromBytes } from '../src/physics/load-mujo
 import { DEFAULT_SCENE } from '../src/body/mjcf';
 import { DEFAULT_CONTROL_GAINS } from '../src/control/gains';
 import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
-import { WorkerPredictor } from '../src/mind/worker-predictor';
+import { poolSize, WorkerPool } from '../src/mind/worker-pool';
 import { benchLive, benchSimBeta, type BetaFigure, type LiveFigure } from './mind-bench';
 import { runAll, type StepFigures } from './step-bench';
+import { defaultLibrary, runLibraryEpisodeLive, type LibraryOutcome } from './landing-bench';
+import type { Mujoco } from '../src/physics/load-mujoco';
 
 export interface BrowserBench {
   simAlpha: StepFigures[];
   simBeta: BetaFigure[];
   live: LiveFigure;
+  /** The punch library in real time (`variations` per cell), with and without reaction. */
+  library: LibraryOutcome[];
 }
 
 declare global {
@@ -20,21 +24,41 @@ declare global {
   }
 }
 
-const steps = Number(new URLSearchParams(location.search).get('steps') ?? 5000);
+const query = new URLSearchParams(location.search);
+const steps = Number(query.get('steps') ?? 5000);
+const libraryVariations = Number(query.get('libraryVariations') ?? 1);
+
+/** Every punch of the library, live, with and without reaction. */
+async function liveLibrary(mj: Mujoco, predictor: WorkerPool): Promise<LibraryOutcome[]> {
+  const channel = new MessageChannel();
+  const yieldNow = () =>
+    new Promise<void>((resolve) => {
+      channel.port1.onmessage = () => resolve();
+      channel.port2.postMessage(null);
+    });
+  const out: LibraryOutcome[] = [];
+  for (const entry of defaultLibrary(mj, libraryVariations)) {
+    for (const reactive of [true, false])
+      out.push(await runLibraryEpisodeLive(mj, predictor, entry, reactive, yieldNow));
+  }
+  return out;
+}
 window.benchResult = (async () => {
   const mj = await loadMujocoFromBytes(await fetchWithProgress(wasmUrl));
   const simAlpha = runAll(mj, 'Chromium', steps);
   const simBeta = benchSimBeta(mj, [1, 2, 4]);
-  const predictor = new WorkerPredictor(
+  const predictor = new WorkerPool(
     { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS },
     DEFAULT_CONTROL_GAINS,
     wasmUrl,
     (m) => console.error(m),
+    poolSize(navigator.hardwareConcurrency),
   );
   await predictor.whenReady();
   const live = await benchLive(mj, predictor, 4);
+  const library = await liveLibrary(mj, predictor);
   predictor.dispose();
-  const result = { simAlpha, simBeta, live };
+  const result = { simAlpha, simBeta, live, library };
   (document.getElementById('out') as HTMLElement).textContent = JSON.stringify(result, null, 2);
   return result;
 })();

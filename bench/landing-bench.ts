@@ -2,18 +2,16 @@
 // regions × variations) thrown at the VH in Sim α under the manual clock, with and without reaction. Per shape
 // and speed: the share landing on head or chest, the mean decision latency, the peak contact forces of blocked
 // and of landed punches; for feints, the share of reactions revised within 50 ms of the stop. Figures are
-// printed, never asserted. `npx tsx bench/landing-bench.ts [variations] [shard/shards]` runs it alone.
-import { fileURLToPath } from 'node:url';
+// printed, never asserted. Shared by Node (bench/landing-shard.ts) and Chromium (bench/browser-bench.ts).
 import { SimAlpha } from '../src/app/sim-alpha';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
 import type { Role } from '../src/body/roles';
-import { shapedPunch } from '../src/input/punch';
+import { shapedPunch, type Punch } from '../src/input/punch';
 import { seededRandom } from '../src/math/random';
 import { Mind } from '../src/mind/mind';
 import { DEFAULT_MIND_PARAMS, type MindParams } from '../src/mind/params';
-import { LocalPredictor, type Predictor } from '../src/mind/predictor';
+import type { Predictor } from '../src/mind/predictor';
 import type { Mujoco } from '../src/physics/load-mujoco';
-import { nodeMujoco } from '../src/physics/node-mujoco';
 import { ContactLog } from '../src/physics/contact-log';
 import {
   LIBRARY_PEAK_SPEEDS_MPS,
@@ -65,33 +63,40 @@ export interface LibraryOutcome {
 
 const isTorso = (r: Role) => r === 'head' || r === 'chest';
 
-/** One punch of the library, thrown from where the hand is after settling. */
-export function runLibraryEpisode(
+interface Episode {
+  w: SimAlpha;
+  entry: LibraryPunch;
+  punch: Punch;
+  log: ContactLog;
+  steps: number;
+  reactive: boolean;
+}
+
+/** Sim α with the mind, settled, and the library punch thrown from where the hand is. */
+function startEpisode(
   mj: Mujoco,
   predictor: Predictor,
   entry: LibraryPunch,
   reactive: boolean,
-  params: MindParams = DEFAULT_MIND_PARAMS,
-): LibraryOutcome {
+  manualClock: boolean,
+  params: MindParams,
+): Episode {
   const w = new SimAlpha(mj, DEFAULT_SCENE);
   const seed = 17 + entry.variation;
-  w.mind = new Mind(
-    { ...params, predictionEnabled: reactive, spontaneousAttacks: false },
-    predictor,
-    seededRandom(seed),
-    true,
-    seed,
-  );
+  const mindParams = { ...params, predictionEnabled: reactive, spontaneousAttacks: false };
+  w.mind = new Mind(mindParams, predictor, seededRandom(seed), manualClock, seed);
   w.run(SETTLE_STEPS);
   const punch = shapedPunch({ ...entry.spec, from: w.bodyPos('avatar', `${entry.hand}_hand`), startS: w.time });
   w.throwPunch(punch);
-  const fist: Role = `${entry.hand}_hand`;
-  const log = new ContactLog();
   const steps = Math.round((punch.durationS + punch.returnS + TAIL_S) / w.timestep);
-  for (let i = 0; i < steps; i++) log.record(w.time, w.tick());
+  return { w, entry, punch, log: new ContactLog(), steps, reactive };
+}
+
+function endEpisode({ w, entry, punch, log, reactive }: Episode): LibraryOutcome {
+  const fist: Role = `${entry.hand}_hand`;
   const pairs = log.touched().filter((p) => p.avatar === fist);
   const landedPairs = pairs.filter((p) => isTorso(p.vh));
-  const events = w.mind.events();
+  const events = w.mind?.events() ?? [];
   const reactions = events.filter((e) => e.kind === 'reaction');
   const stopS = punch.startS + punch.durationS;
   const revised = events.some((e) => e.kind === 'revised' && e.why === 'threat over' && e.t <= stopS + REVISE_WITHIN_S);
@@ -103,7 +108,7 @@ export function runLibraryEpisode(
     landed: landedPairs.length > 0,
     peakLandedN: Math.max(0, ...landedPairs.map((p) => p.peakNormalForceN)),
     peakBlockedN: Math.max(0, ...pairs.filter((p) => !isTorso(p.vh)).map((p) => p.peakNormalForceN)),
-    decisionLatencyMs: reactions.length ? w.mind.lastDecisionLatencyMs : undefined,
+    decisionLatencyMs: reactions.length ? w.mind?.lastDecisionLatencyMs : undefined,
     reacted: reactions.length > 0,
     revisedInTime: entry.shape === 'feint' && reactions.length ? revised : undefined,
   };
@@ -111,17 +116,37 @@ export function runLibraryEpisode(
   return outcome;
 }
 
-/** The library's punches (every `shards`-th from `shard`), each with and without reaction. */
-export function benchLibraryLanding(mj: Mujoco, variations: number, shard = 0, shards = 1): LibraryOutcome[] {
-  const predictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
-  const lib = defaultLibrary(mj, variations).filter((_, i) => i % shards === shard);
-  const out: LibraryOutcome[] = [];
-  lib.forEach((entry, i) => {
-    for (const reactive of [true, false]) out.push(runLibraryEpisode(mj, predictor, entry, reactive));
-    if (i % 50 === 0) process.stderr.write(`  landing bench: ${i + 1}/${lib.length} punches\n`);
-  });
-  predictor.dispose();
-  return out;
+/** One punch of the library under the manual clock (predictions used exactly manualClockLatencyS later). */
+export function runLibraryEpisode(
+  mj: Mujoco,
+  predictor: Predictor,
+  entry: LibraryPunch,
+  reactive: boolean,
+  params: MindParams = DEFAULT_MIND_PARAMS,
+): LibraryOutcome {
+  const e = startEpisode(mj, predictor, entry, reactive, true, params);
+  for (let i = 0; i < e.steps; i++) e.log.record(e.w.time, e.w.tick());
+  return endEpisode(e);
+}
+
+/**
+ * One punch of the library in real time, as in the page: Sim β in a Web Worker, its results used when they
+ * arrive, Sim α paced by the wall clock and yielding between steps so the worker's messages land.
+ */
+export async function runLibraryEpisodeLive(
+  mj: Mujoco,
+  predictor: Predictor,
+  entry: LibraryPunch,
+  reactive: boolean,
+  yieldNow: () => Promise<void>,
+): Promise<LibraryOutcome> {
+  const e = startEpisode(mj, predictor, entry, reactive, false, DEFAULT_MIND_PARAMS);
+  const start = performance.now();
+  for (let i = 0; i < e.steps; i++) {
+    while (performance.now() - start < i * e.w.timestep * 1000) await yieldNow();
+    e.log.record(e.w.time, e.w.tick());
+  }
+  return endEpisode(e);
 }
 
 const mean = (xs: readonly number[]) => (xs.length ? xs.reduce((a, b) => a + b, 0) / xs.length : NaN);
@@ -163,13 +188,4 @@ export function landingTables(outcomes: readonly LibraryOutcome[]): string {
     );
   }
   return lines.join('\n');
-}
-
-if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
-  const variations = Number(process.argv[2] ?? 10);
-  const [shard, shards] = (process.argv[3] ?? '0/1').split('/').map(Number);
-  const mj = await nodeMujoco();
-  const outcomes = benchLibraryLanding(mj, variations, shard, shards);
-  if (process.env.RVH_LANDING_JSON) process.stdout.write(JSON.stringify(outcomes));
-  else console.log(landingTables(outcomes));
 }

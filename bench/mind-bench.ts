@@ -257,8 +257,9 @@ export interface LiveFigure {
   meanStepDuringPredictionMs: number;
   p99StepDuringPredictionMs: number;
   meanStepOtherwiseMs: number;
-  /** Wall time from the trigger to the chosen reaction (worker round trip included), ms. */
+  /** Wall time from the attack onset to the first reaction (worker round trip included), ms. */
   meanDecisionLatencyMs: number;
+  p95DecisionLatencyMs: number;
   maxDecisionLatencyMs: number;
   landed: number;
 }
@@ -299,12 +300,12 @@ export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: 
       (predicting ? during : other).push(performance.now() - t0);
       hit ||= contacts.some((c) => (c.vhRole === 'head' || c.vhRole === 'chest') && c.avatarRole === `${a.hand}_hand`);
     }
-    if (w.mind.events().some((e) => e.kind === 'decision' && e.pattern === 1))
-      latencies.push(w.mind.lastDecisionLatencyMs);
+    if (w.mind.events().some((e) => e.kind === 'reaction')) latencies.push(w.mind.lastDecisionLatencyMs);
     if (hit) landed++;
     w.dispose();
   }
   const mean = (xs: number[]) => (xs.length ? xs.reduce((s, x) => s + x, 0) / xs.length : NaN);
+  const percentile = (xs: number[], q: number) => [...xs].sort((x, y) => x - y)[Math.floor(q * (xs.length - 1))] ?? NaN;
   const sorted = [...during].sort((x, y) => x - y);
   return {
     attacks: ATTACKS.length,
@@ -313,6 +314,7 @@ export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: 
     p99StepDuringPredictionMs: sorted[Math.floor(0.99 * (sorted.length - 1))] ?? NaN,
     meanStepOtherwiseMs: mean(other),
     meanDecisionLatencyMs: mean(latencies),
+    p95DecisionLatencyMs: percentile(latencies, 0.95),
     maxDecisionLatencyMs: latencies.length ? Math.max(...latencies) : NaN,
     landed,
   };

@@ -1,6 +1,6 @@
 // `npm run bench`: Sim α step time in Node, in headless Chromium and in native MuJoCo of the same version,
 // printed as a table and written to bench/results/. Never run in CI (timings depend on the machine).
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -17,6 +17,9 @@ import { DEFAULT_SCENE } from '../src/body/mjcf';
 import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
 import type { Mujoco } from '../src/physics/load-mujoco';
 import { runSpidarBench } from './spidar-bench';
+import { benchShapedExtrapolation, formatExtrapolationTables } from './extrapolation-bench';
+import { landingTables, type LibraryOutcome } from './landing-bench';
+import { mouseClickPunches } from './mouse-bench';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const STEPS = Number(process.env.RVH_BENCH_STEPS ?? 5000);
@@ -250,7 +253,58 @@ async function mindFigures(mj: Mujoco, browser: BrowserBench) {
       ]),
     ),
   );
-  return { betaRows, extrapolation: extra, live: { node: liveNode, chromium: browser.live }, landing };
+  const library = await libraryFigures(mj, browser);
+  return { betaRows, extrapolation: extra, live: { node: liveNode, chromium: browser.live }, landing, ...library };
+}
+
+/** Node shards of the landing bench, one per core, side by side; their outcomes. */
+function landingShards(variations: number): Promise<LibraryOutcome[]> {
+  const shards = 2;
+  const one = (k: number) =>
+    new Promise<LibraryOutcome[]>((resolve, reject) => {
+      const child = spawn('npx', ['tsx', join(ROOT, 'bench/landing-shard.ts'), String(variations), `${k}/${shards}`], {
+        env: { ...process.env, RVH_LANDING_JSON: '1' },
+        stdio: ['ignore', 'pipe', 'inherit'],
+      });
+      let out = '';
+      child.stdout.on('data', (d: Buffer) => (out += d.toString()));
+      child.on('error', reject);
+      child.on('close', (code) =>
+        code === 0 ? resolve(JSON.parse(out) as LibraryOutcome[]) : reject(new Error(`shard ${k}: ${code}`)),
+      );
+    });
+  return Promise.all(Array.from({ length: shards }, (_, k) => one(k))).then((parts) => parts.flat());
+}
+
+/** Issue 8's figures: the reach model vs the paper's fit, the punch library's landing shares, mouse click-punches. */
+async function libraryFigures(mj: Mujoco, browser: BrowserBench) {
+  const extrapolationVariations = Number(process.env.RVH_BENCH_EXTRAPOLATION_VARIATIONS ?? 1);
+  console.log(
+    `\nHand extrapolation, the paper's fit vs the reach model (${extrapolationVariations} per cell), mean / max mm:`,
+  );
+  const shaped = benchShapedExtrapolation(mj, { variations: extrapolationVariations });
+  console.log(formatExtrapolationTables(shaped));
+  const variations = Number(process.env.RVH_BENCH_LIBRARY_VARIATIONS ?? 10);
+  console.log(
+    `\nThe punch library under the manual clock (${variations} per cell; share landing, punches in brackets):`,
+  );
+  const manual = await landingShards(variations);
+  console.log(landingTables(manual));
+  console.log('\nThe punch library live in Chromium at real time (Sim β in the worker pool):');
+  console.log(landingTables(browser.library));
+  const mouse = await mouseClickPunches();
+  console.log('\nMouse click-punches at the default settings, through the page (manual clock):');
+  console.log(
+    table(
+      ['reaction', 'landed', 'share'],
+      mouse.map((m) => [
+        m.reactive ? 'yes' : 'no (predict=off)',
+        `${m.landed}/${m.clicks}`,
+        (m.landed / m.clicks).toFixed(2),
+      ]),
+    ),
+  );
+  return { shapedExtrapolation: shaped, libraryManual: manual, libraryLive: browser.library, mouse };
 }
 
 await main();
