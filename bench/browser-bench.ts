@@ -8,6 +8,7 @@ import { poolSize, WorkerPool } from '../src/mind/worker-pool';
 import { benchLive, benchSimBeta, type BetaFigure, type LiveFigure } from './mind-bench';
 import { runAll, type StepFigures } from './step-bench';
 import { defaultLibrary, runLibraryEpisodeLive, type LibraryOutcome } from './landing-bench';
+import { eventLoopYielder } from './yield';
 import type { Mujoco } from '../src/physics/load-mujoco';
 
 export interface BrowserBench {
@@ -30,12 +31,7 @@ const libraryVariations = Number(query.get('libraryVariations') ?? 1);
 
 /** Every punch of the library, live, with and without reaction. */
 async function liveLibrary(mj: Mujoco, predictor: WorkerPool): Promise<LibraryOutcome[]> {
-  const channel = new MessageChannel();
-  const yieldNow = () =>
-    new Promise<void>((resolve) => {
-      channel.port1.onmessage = () => resolve();
-      channel.port2.postMessage(null);
-    });
+  const yieldNow = eventLoopYielder();
   const out: LibraryOutcome[] = [];
   for (const entry of defaultLibrary(mj, libraryVariations)) {
     for (const reactive of [true, false])

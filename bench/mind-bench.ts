@@ -13,6 +13,7 @@ import { LocalPredictor, type Predictor } from '../src/mind/predictor';
 import { seededRandom } from '../src/math/random';
 import { runRollout } from '../src/mind/sim-beta';
 import { World } from '../src/world/world';
+import { eventLoopYielder } from './yield';
 
 export const ATTACKS = (['head', 'chest'] as const).flatMap((region) =>
   (['left', 'right'] as const).flatMap((side) => (['left', 'right'] as const).map((hand) => ({ region, side, hand }))),
@@ -270,12 +271,7 @@ export interface LiveFigure {
  * between steps so worker messages land.
  */
 export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: number): Promise<LiveFigure> {
-  const channel = new MessageChannel();
-  const yieldNow = () =>
-    new Promise<void>((resolve) => {
-      channel.port1.onmessage = () => resolve();
-      channel.port2.postMessage(null);
-    });
+  const yieldNow = eventLoopYielder();
   const during: number[] = [];
   const other: number[] = [];
   const latencies: number[] = [];

@@ -1,11 +1,8 @@
 // Mouse click-punches through the page, as a person throws them: the default settings and the default user view,
 // a real mouse (Playwright's) moved onto a point of the VH's head or chest and clicked, under the manual clock.
 // Both hands, a grid of points on each region, with and without reaction. Figures are printed, never asserted.
-import { existsSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
-import { chromium } from '@playwright/test';
-import { createServer } from 'vite';
 import type { RvhApi } from '../src/app/automation';
+import { withChromium } from './chromium';
 
 declare global {
   interface Window {
@@ -13,8 +10,6 @@ declare global {
   }
 }
 
-const ROOT = fileURLToPath(new URL('..', import.meta.url));
-const CHROMIUM = [process.env.RVH_CHROMIUM, '/usr/bin/chromium'].find((p) => p && existsSync(p));
 /** Offsets of the clicked points from the region's centre (VH frame: y left, z up), m. */
 const GRID: readonly [number, number][] = [
   [0, 0],
@@ -31,21 +26,8 @@ export interface MouseFigure {
 }
 
 export async function mouseClickPunches(): Promise<MouseFigure[]> {
-  const server = await createServer({ root: ROOT, logLevel: 'error', server: { port: 5191, strictPort: false } });
-  await server.listen();
-  const url = server.resolvedUrls?.local[0] ?? 'http://localhost:5191/';
-  const browser = await chromium.launch({
-    executablePath: CHROMIUM,
-    args: [
-      '--no-sandbox',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-    ],
-  });
-  const out: MouseFigure[] = [];
-  try {
+  return withChromium(5192, async (browser, url) => {
+    const out: MouseFigure[] = [];
     for (const reactive of [true, false]) {
       const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
       await page.goto(`${url}?clock=manual&seed=11${reactive ? '' : '&predict=off'}`);
@@ -82,9 +64,6 @@ export async function mouseClickPunches(): Promise<MouseFigure[]> {
       out.push(figure);
       await page.close();
     }
-  } finally {
-    await browser.close();
-    await server.close();
-  }
-  return out;
+    return out;
+  });
 }

@@ -5,8 +5,6 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from '@playwright/test';
-import { createServer } from 'vite';
 import { generateSceneMjcf } from '../src/body/mjcf';
 import { nodeMujoco } from '../src/physics/node-mujoco';
 import { runAll, SCENES, type StepFigures } from './step-bench';
@@ -20,33 +18,17 @@ import { runSpidarBench } from './spidar-bench';
 import { benchShapedExtrapolation, formatExtrapolationTables } from './extrapolation-bench';
 import { landingTables, type LibraryOutcome } from './landing-bench';
 import { mouseClickPunches } from './mouse-bench';
+import { withChromium } from './chromium';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const STEPS = Number(process.env.RVH_BENCH_STEPS ?? 5000);
-const CHROMIUM = [process.env.RVH_CHROMIUM, '/usr/bin/chromium'].find((p) => p && existsSync(p));
 
 async function inChromium(): Promise<BrowserBench> {
-  const server = await createServer({ root: ROOT, logLevel: 'error', server: { port: 5190, strictPort: false } });
-  await server.listen();
-  const url = server.resolvedUrls?.local[0] ?? 'http://localhost:5190/';
-  const browser = await chromium.launch({
-    executablePath: CHROMIUM,
-    args: [
-      '--no-sandbox',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-    ],
-  });
-  try {
+  return withChromium(5190, async (browser, url) => {
     const page = await browser.newPage();
     await page.goto(`${url}bench/bench.html?steps=${STEPS}`);
     return await page.evaluate(() => window.benchResult, undefined);
-  } finally {
-    await browser.close();
-    await server.close();
-  }
+  });
 }
 
 /** The fields of bench/native_step.py's JSON line that this file reads. */

@@ -8,8 +8,8 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
-import { chromium, type Page } from '@playwright/test';
-import { createServer } from 'vite';
+import type { Page } from '@playwright/test';
+import { withChromium } from './chromium';
 import type { RvhApi } from '../src/app/automation';
 import { SpidarCore } from '../src/devices/spidar/core';
 import { nodeSpidarModule } from '../src/devices/spidar/node-core';
@@ -23,7 +23,6 @@ declare global {
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const NATIVE_BENCH = join(ROOT, 'build/native/spidar_bench');
-const CHROMIUM = [process.env.RVH_CHROMIUM, '/usr/bin/chromium'].find((p) => p && existsSync(p));
 const TRIALS = Number(process.env.RVH_SPIDAR_TRIALS ?? 30);
 /** Lockstep latencies are whole simulated milliseconds that vary only with the schedules' phase: fewer trials do. */
 const LOCKSTEP_TRIALS = 6;
@@ -200,25 +199,7 @@ function contactLatencyLockstep(page: Page, trials: number) {
 const progress = (what: string) => process.stderr.write(`spidar-bench: ${what}\n`);
 
 async function inChromium(trials: number): Promise<{ micro: MicroFigures; latency: Record<string, Spread> }> {
-  // No file watching or HMR: an edit elsewhere in the tree must not reload the page mid-measurement.
-  const server = await createServer({
-    root: ROOT,
-    logLevel: 'error',
-    server: { port: BENCH_PORT, strictPort: false, hmr: false, watch: null },
-  });
-  await server.listen();
-  const url = server.resolvedUrls?.local[0] ?? `http://localhost:${BENCH_PORT}/`;
-  const browser = await chromium.launch({
-    executablePath: CHROMIUM,
-    args: [
-      '--no-sandbox',
-      '--disable-background-networking',
-      '--disable-component-update',
-      '--disable-sync',
-      '--no-first-run',
-    ],
-  });
-  try {
+  return withChromium(BENCH_PORT, async (browser, url) => {
     const page = await browser.newPage();
     await page.goto(`${url}bench/spidar-bench.html`);
     progress('core timings in Chromium');
@@ -250,10 +231,7 @@ async function inChromium(trials: number): Promise<{ micro: MicroFigures; latenc
       await contactLatencyLockstep(page, Math.min(trials, LOCKSTEP_TRIALS)),
     );
     return { micro, latency };
-  } finally {
-    await browser.close();
-    await server.close();
-  }
+  });
 }
 
 function table(head: string[], rows: string[][]): string {
