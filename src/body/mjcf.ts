@@ -121,7 +121,10 @@ function bodyXml(human: HumanId, link: LinkName, side: Side | undefined, opts: S
   const colour = CLOTHED.has(link) ? COLOURS[human].cloth : COLOURS[human].skin;
   const bits = CONTACT_BITS[human];
   const lines: string[] = [];
-  const g = `<geom name="${bodyName(human, role as never)}" type="ellipsoid" size="${v3(halfAxesM(link, opts.heightM))}" pos="${v3(mirrorY(lay.place[link].geomPos))}" mass="${fmt(linkMassKg(link, opts.weightKg))}" contype="${bits.contype}" conaffinity="${bits.conaffinity}" rgba="${colour}"/>`;
+  const g =
+    `<geom name="${bodyName(human, role as never)}" type="ellipsoid" size="${v3(halfAxesM(link, opts.heightM))}" ` +
+    `pos="${v3(mirrorY(lay.place[link].geomPos))}" mass="${fmt(linkMassKg(link, opts.weightKg))}" ` +
+    `contype="${bits.contype}" conaffinity="${bits.conaffinity}" rgba="${colour}"/>`;
   lines.push(`${indent}  ${g}`);
   for (const { joint, child } of TREE[link]) {
     if (opts.upperBody && LEG_JOINTS.has(joint)) continue;

@@ -28,7 +28,8 @@ export function formatMindHud(m: MindSnapshot | undefined, enabled: boolean): st
   const d = m.decision;
   return [
     `VH body ${m.state.body}   left arm ${m.state.left}   right arm ${m.state.right}`,
-    `Sim β ${m.predicting ? `predicting… (${m.contactsSoFar} contacts so far)` : 'idle'}   look-ahead ${(m.lastLookAheadS * 1000).toFixed(0)} ms   speed ${m.betaSpeed.toFixed(0)}× real time`,
+    `Sim β ${m.predicting ? `predicting… (${m.contactsSoFar} contacts so far)` : 'idle'}   ` +
+      `look-ahead ${(m.lastLookAheadS * 1000).toFixed(0)} ms   speed ${m.betaSpeed.toFixed(0)}× real time`,
     d
       ? `decision ${d.glyph} (VH ${d.vh}, user ${d.avatar}) at t=${d.predictedTimeS.toFixed(3)} s, ` +
         `p ${d.probability.toFixed(2)} over ${Math.max(m.fan.length, 1)} rollouts`
@@ -41,7 +42,9 @@ export function formatSpidarHud(s: HostStatus): string {
   if (!s.available) return 'SPIDAR-H: no Web Serial in this browser';
   if (s.link === 'disconnected') return 'SPIDAR-H not connected';
   const rtt = s.rttMs === undefined ? '—' : `${s.rttMs.toFixed(1)} ms`;
-  const first = `SPIDAR-H ${s.link}${s.live ? '' : ' (mouse in charge)'}   STATE ${(s.stateRateHz ?? 0).toFixed(0)} Hz   RTT ${rtt}   FORCE ${(s.forceRateHz ?? 0).toFixed(0)} Hz`;
+  const first =
+    `SPIDAR-H ${s.link}${s.live ? '' : ' (mouse in charge)'}   STATE ${(s.stateRateHz ?? 0).toFixed(0)} Hz   ` +
+    `RTT ${rtt}   FORCE ${(s.forceRateHz ?? 0).toFixed(0)} Hz`;
   const clamped = (['right', 'left'] as const)
     .map((side) => {
       const h = s.hands?.[side];

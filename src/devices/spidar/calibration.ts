@@ -113,7 +113,8 @@ export function calibrateHome(cal: Calibration, samples: readonly (readonly Vec3
     const spread = Math.max(...list.map((p) => Math.hypot(...sub(p, mean))));
     if (spread > CALIBRATION_MAX_SPREAD_M)
       throw new CalibrationError(
-        `the ${hand === 0 ? 'right' : 'left'} grip moved ${(spread * 1000).toFixed(0)} mm while calibrating; hold both grips still at home and press Calibrate again`,
+        `the ${hand === 0 ? 'right' : 'left'} grip moved ${(spread * 1000).toFixed(0)} mm while calibrating; ` +
+          'hold both grips still at home and press Calibrate again',
       );
     return mean;
   });

@@ -178,7 +178,8 @@ export class SpidarSession {
     if (this.pending?.name !== 'HELLO') return;
     if (info.version !== PROTOCOL_VERSION)
       return this.fail(
-        `The SPIDAR-H speaks protocol version ${info.version}; this page speaks version ${PROTOCOL_VERSION}. Update the device's firmware or the page so that both speak the same version.`,
+        `The SPIDAR-H speaks protocol version ${info.version}; this page speaks version ${PROTOCOL_VERSION}. ` +
+          "Update the device's firmware or the page so that both speak the same version.",
       );
     if (info.hands !== HANDS || info.wires_per_hand !== WIRES_PER_HAND)
       return this.fail(
@@ -201,7 +202,11 @@ export class SpidarSession {
     const c = this.config;
     if (!info) return undefined;
     if (c.tMinN < info.tension_floor || c.tMaxN > info.tension_ceiling || c.tMinN > c.tMaxN)
-      return `The SPIDAR-H allows wire tensions from ${info.tension_floor.toFixed(2)} to ${info.tension_ceiling.toFixed(1)} N; the settings ask for t_min ${c.tMinN} N and t_max ${c.tMaxN} N. Change them in Settings.`;
+      return (
+        `The SPIDAR-H allows wire tensions from ${info.tension_floor.toFixed(2)} to ` +
+        `${info.tension_ceiling.toFixed(1)} N; the settings ask for t_min ${c.tMinN} N and t_max ${c.tMaxN} N. ` +
+        'Change them in Settings.'
+      );
     if (
       c.watchdogMs < WATCHDOG_RANGE_MS[0] ||
       c.watchdogMs > WATCHDOG_RANGE_MS[1] ||
