@@ -28,12 +28,19 @@ declare global {
 const query = new URLSearchParams(location.search);
 const steps = Number(query.get('steps') ?? 5000);
 const libraryVariations = Number(query.get('libraryVariations') ?? 1);
+/** Optional subsets of the live library: shapes and peak speeds, comma separated (e.g. hook,uppercut and 1,2). */
+const libraryShapes = query.get('libraryShapes')?.split(',');
+const librarySpeeds = query.get('librarySpeeds')?.split(',').map(Number);
 
 /** Every punch of the library, live, with and without reaction. */
 async function liveLibrary(mj: Mujoco, predictor: WorkerPool): Promise<LibraryOutcome[]> {
   const yieldNow = eventLoopYielder();
   const out: LibraryOutcome[] = [];
-  for (const entry of defaultLibrary(mj, libraryVariations)) {
+  const chosen = defaultLibrary(mj, libraryVariations).filter(
+    (e) =>
+      (!libraryShapes || libraryShapes.includes(e.shape)) && (!librarySpeeds || librarySpeeds.includes(e.peakSpeedMps)),
+  );
+  for (const entry of chosen) {
     for (const reactive of [true, false])
       out.push(await runLibraryEpisodeLive(mj, predictor, entry, reactive, yieldNow));
   }

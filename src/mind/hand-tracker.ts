@@ -2,7 +2,7 @@
 // them by the chosen extrapolation: appendix B's weighted least-squares polynomial (newest N samples), or the
 // reach model (a minimum-jerk reach with a bend, fitted to the samples since movement onset).
 import type { Vec3 } from '../math/vec';
-import { fitHand, HandHistory } from './extrapolate';
+import { fitHand, HandHistory, type Sample } from './extrapolate';
 import type { HandPlan } from './hand-plan';
 import type { MindParams } from './params';
 import { fitReach, sampleReachFits, type ReachFitOptions } from './reach-model';
@@ -19,6 +19,20 @@ export const REACH_END_PRIOR_SIGMA_M = 0.15;
 /** A fit whose residuals exceed this is refitted to the newest SUBMOVEMENT_WINDOW_S alone (a retargeted punch), m, s. */
 export const SUBMOVEMENT_RESIDUAL_M = 0.004;
 export const SUBMOVEMENT_WINDOW_S = 0.06;
+
+/**
+ * At most REACH_FIT_SAMPLES samples for a fit: the newest half as they are, the older ones evenly thinned. A fit
+ * costs about its sample count in time, and a slow reach has hundreds; the newest samples matter most.
+ */
+export const REACH_FIT_SAMPLES = 40;
+
+export function thinned(newestFirst: readonly Sample[]): Sample[] {
+  if (newestFirst.length <= REACH_FIT_SAMPLES) return [...newestFirst];
+  const keep = REACH_FIT_SAMPLES / 2;
+  const older = newestFirst.slice(keep);
+  const stride = older.length / keep;
+  return [...newestFirst.slice(0, keep), ...Array.from({ length: keep }, (_, i) => older[Math.floor(i * stride)])];
+}
 
 export class HandTracker {
   private readonly polynomial: HandHistory;
@@ -64,7 +78,7 @@ export class HandTracker {
     } else {
       try {
         const endPrior = { point: vhFront, sigmaM: REACH_END_PRIOR_SIGMA_M };
-        const samples = this.reach.newestFirst();
+        const samples = thinned(this.reach.newestFirst());
         let fit = fitReach(samples, { endPrior, ...this.reachOptions });
         // One reach does not fit a punch that changed its target: fit the newest sub-movement on its own.
         if (fit.residualRmsM > SUBMOVEMENT_RESIDUAL_M) {
