@@ -68,8 +68,8 @@ describe('ensemble decision', () => {
     const shares = shareOut(req, 2);
     const xs = shares.map((s) => [s.handPlans, ...(s.members ?? [])].map((p) => (p.right as { pos: number[] }).pos[0]));
     expect(xs).toEqual([
-      [0, 2, 4],
-      [1, 3],
+      [0, 1, 2],
+      [3, 4],
     ]);
     expect(shareOut(req, 8)).toHaveLength(5);
   });

@@ -13,7 +13,7 @@ import type { Predictor } from './predictor';
 import { Reactions } from './reactions';
 import type { ReachFitOptions } from './reach-model';
 import { PredictionScheduler } from './scheduler';
-import type { ActionState } from './state-machine';
+import { reacting, type ActionState } from './state-machine';
 import type { MindWorld } from './world-view';
 
 export interface MindSnapshot {
@@ -37,9 +37,6 @@ export interface MindSnapshot {
   /** The ensemble's planned hand paths (one per rollout). */
   fan: Vec3[][];
 }
-
-/** Whether the VH is answering a threat: dodging or guarding. */
-const reacting = (s: ActionState) => s.body === 'dodge' || s.left === 'guard' || s.right === 'guard';
 
 type LastPrediction = Pick<MindSnapshot, 'lastLookAheadS' | 'handPath' | 'fan' | 'decision'>;
 

@@ -7,7 +7,7 @@ import { add, dist, dot, norm, scale, sub, type Vec3 } from '../math/vec';
 import type { PredictedContact } from './decision';
 import type { LogEvent, Part, ReactionKind } from './events';
 import type { MindParams } from './params';
-import { transition, WAITING, type ActionEvent, type ActionState } from './state-machine';
+import { reacting, transition, WAITING, type ActionEvent, type ActionState } from './state-machine';
 import { dodgeDuration, dodgeTarget, guardDuration, guardTarget } from './targets';
 import type { MindWorld } from './world-view';
 
@@ -106,7 +106,7 @@ export class Reactions {
   /** The threat being answered is over (a feint stopped short): the dodge and guards end. */
   threatOver(w: MindWorld): void {
     this.answering = undefined;
-    if (this.state.body === 'wait' && this.state.left !== 'guard' && this.state.right !== 'guard') return;
+    if (!reacting(this.state)) return;
     this.fire({ kind: 'over' });
     this.log({ t: w.time, kind: 'revised', why: 'threat over', to: { ...this.state } });
   }

@@ -5,7 +5,7 @@
 import { SIDES, hand, type Side } from '../body/roles';
 import type { Reach } from '../control/reach';
 import { seededRandom } from '../math/random';
-import { add, dist, dot, norm, scale, sub, type Vec3 } from '../math/vec';
+import { add, scale, type Vec3 } from '../math/vec';
 import type { LogEvent } from './events';
 import { handPlanTarget, type HandPlan } from './hand-plan';
 import { HandTracker, REACH_END_AHEAD_M } from './hand-tracker';
@@ -13,7 +13,7 @@ import type { MindParams } from './params';
 import type { Predictor, PredictorStats } from './predictor';
 import type { ReachFitOptions } from './reach-model';
 import type { PredictionRequest, PredictionResult } from './sim-beta';
-import { approachTrigger, attackTrigger, type TriggerResult } from './trigger';
+import { approachTrigger, attackTrigger, closingSpeedMps, firstWithinReach, type TriggerResult } from './trigger';
 import type { MindWorld } from './world-view';
 
 interface Pending {
@@ -34,13 +34,6 @@ export type ThreatNews = 'none' | 'over';
 function vhFront(w: MindWorld): Vec3 {
   const mid = scale(add(w.vhTargets.head.pos, w.vhTargets.chest.pos), 0.5);
   return [mid[0] + REACH_END_AHEAD_M, mid[1], mid[2]];
-}
-
-/** How fast a hand at pos moving at vel closes in on c, m/s. */
-function closingSpeed(pos: Vec3, vel: Vec3, c: Vec3): number {
-  const to = sub(c, pos);
-  const d = norm(to);
-  return d > 0 ? dot(to, vel) / d : 0;
 }
 
 /** A hand that touched the VH this recently still threatens it, s. */
@@ -154,7 +147,7 @@ export class PredictionScheduler {
     }
     const targets = [w.vhTargets.head, w.vhTargets.chest];
     // A cheap gate before the fit: the hand must close in on the head or the chest.
-    if (!targets.some((c) => closingSpeed(pos, vel, c.pos) >= p.approachMinSpeedMps)) return undefined;
+    if (!targets.some((c) => closingSpeedMps(pos, vel, c.pos) >= p.approachMinSpeedMps)) return undefined;
     const plan = tracker.plan(w.time, vhFront(w));
     if (!plan) return undefined;
     const trig = approachTrigger((t) => handPlanTarget(plan, t).pos, w.time, pos, vel, targets, p);
@@ -169,12 +162,9 @@ export class PredictionScheduler {
     if (w.time - this.lastTouchS[side] < THREAT_TOUCH_GRACE_S) return true;
     const plan = this.hands[side].plan(w.time, vhFront(w));
     if (!plan) return false;
+    const path = (t: number) => handPlanTarget(plan, t).pos;
     const targets = [w.vhTargets.head, w.vhTargets.chest];
-    for (let dt = 0; dt <= this.params.threatHorizonS + 1e-9; dt += THREAT_SAMPLE_S) {
-      const at = handPlanTarget(plan, w.time + dt).pos;
-      if (targets.some((c) => dist(at, c.pos) <= c.reachM + this.params.threatMarginM)) return true;
-    }
-    return false;
+    return firstWithinReach(path, w.time, targets, this.params, undefined, THREAT_SAMPLE_S) !== undefined;
   }
 
   private request(w: MindWorld, side: Side, plan: HandPlan, vhReaches: Reach[], trig: TriggerResult): void {

@@ -135,7 +135,13 @@ export function* rollout(world: World, req: PredictionRequest): Generator<Predic
 const memberRequest = (req: PredictionRequest, k: number): PredictionRequest =>
   k === 0
     ? { ...req, members: undefined }
-    : { ...req, handPlans: req.members![k - 1], members: undefined, record: undefined };
+    : { ...req, handPlans: memberPlans(req)[k], members: undefined, record: undefined };
+
+/** Every member's hand plans in member order: the request's own, then each of `members`. */
+export const memberPlans = (req: PredictionRequest): PredictionRequest['handPlans'][] => [
+  req.handPlans,
+  ...(req.members ?? []),
+];
 
 /**
  * A prediction under uncertainty: one rollout per member (the request's plans, then each of `members`), run in

@@ -28,6 +28,9 @@ export type ActionEvent =
 
 export const WAITING: ActionState = { body: 'wait', left: 'wait', right: 'wait' };
 
+/** Whether the VH is answering a threat: dodging or guarding. */
+export const reacting = (s: ActionState): boolean => s.body === 'dodge' || s.left === 'guard' || s.right === 'guard';
+
 const other = (s: Side): Side => (s === 'left' ? 'right' : 'left');
 
 export function transition(s: ActionState, e: ActionEvent): ActionState {

@@ -62,6 +62,33 @@ export interface ApproachParams {
 /** Where the approach search samples the predicted path, s. */
 const APPROACH_SAMPLE_S = 0.005;
 
+/** How fast a hand at pos moving at vel closes in on c, m/s. */
+export function closingSpeedMps(pos: Vec3, vel: Vec3, c: Vec3): number {
+  const to = sub(c, pos);
+  const d = norm(to);
+  return d > 0 ? dot(to, vel) / d : 0;
+}
+
+/**
+ * The first time (from nowS, every stepS, up to the horizon) the path comes within a target's reach plus the
+ * margin, and which target; only targets `eligible` says yes to count. Undefined when it never does.
+ */
+export function firstWithinReach(
+  path: (t: number) => Vec3,
+  nowS: number,
+  targets: readonly ThreatTarget[],
+  p: Pick<ApproachParams, 'threatMarginM' | 'threatHorizonS'>,
+  eligible: (i: number) => boolean = () => true,
+  stepS = APPROACH_SAMPLE_S,
+): { target: number; afterS: number } | undefined {
+  for (let dt = 0; dt <= p.threatHorizonS + 1e-9; dt += stepS) {
+    const at = path(nowS + dt);
+    const i = targets.findIndex((c, k) => eligible(k) && norm(sub(c.pos, at)) <= c.reachM + p.threatMarginM);
+    if (i >= 0) return { target: i, afterS: dt };
+  }
+  return undefined;
+}
+
 /**
  * The approach trigger (ours, beside the paper's speed trigger): the hand's predicted path (`path`, absolute
  * time → position) comes within a target's reach plus threatMarginM within the horizon while the hand closes in.
@@ -76,27 +103,10 @@ export function approachTrigger(
   p: ApproachParams,
 ): TriggerResult {
   const speed = norm(handVel);
-  const none: TriggerResult = {
-    attacking: false,
-    speedMps: speed,
-    target: -1,
-    angleRad: Math.PI,
-    timeToContactS: Infinity,
-  };
-  const closing = targets.map((t) => {
-    const to = sub(t.pos, handPos);
-    const d = norm(to);
-    return d > 0 ? dot(to, handVel) / d : 0;
-  });
-  for (let dt = 0; dt <= p.threatHorizonS + 1e-9; dt += APPROACH_SAMPLE_S) {
-    const at = path(nowS + dt);
-    for (let i = 0; i < targets.length; i++) {
-      const { pos, reachM } = targets[i];
-      if (closing[i] < p.approachMinSpeedMps || norm(sub(pos, at)) > reachM + p.threatMarginM) continue;
-      const to = sub(pos, handPos);
-      const angle = speed > 0 ? Math.acos(Math.min(1, Math.max(-1, dot(to, handVel) / (norm(to) * speed)))) : Math.PI;
-      return { attacking: true, speedMps: speed, target: i, angleRad: angle, timeToContactS: dt };
-    }
-  }
-  return none;
+  const closing = targets.map((t) => closingSpeedMps(handPos, handVel, t.pos));
+  const hit = firstWithinReach(path, nowS, targets, p, (i) => closing[i] >= p.approachMinSpeedMps);
+  if (!hit) return { attacking: false, speedMps: speed, target: -1, angleRad: Math.PI, timeToContactS: Infinity };
+  const to = sub(targets[hit.target].pos, handPos);
+  const angle = speed > 0 ? Math.acos(Math.min(1, Math.max(-1, dot(to, handVel) / (norm(to) * speed)))) : Math.PI;
+  return { attacking: true, speedMps: speed, target: hit.target, angleRad: angle, timeToContactS: hit.afterS };
 }

@@ -1,12 +1,17 @@
-// A pool of Sim β workers for an ensemble: the K rollouts of a request are shared out among the workers (member
-// k to worker k mod N), each runs its share in turn, and the shares' results are combined in member order. N comes
+// A pool of Sim β workers for an ensemble: the K rollouts of a request are shared out among the workers in
+// contiguous runs, each runs its share in turn, and the shares' results are combined in member order. N comes
 // from navigator.hardwareConcurrency, leaving one core to Sim α (at least one worker). A newer request makes the
 // older stale in every worker.
 import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
-import { ensembleDecision } from './decision';
 import type { PredictionCallbacks, Predictor } from './predictor';
-import { combineResults, predictionSpeed, type PredictionRequest, type PredictionResult } from './sim-beta';
+import {
+  combineResults,
+  memberPlans,
+  predictionSpeed,
+  type PredictionRequest,
+  type PredictionResult,
+} from './sim-beta';
 import { WorkerPredictor } from './worker-predictor';
 
 /** Workers for a machine with `cores` logical cores: one is left to Sim α and the page. */
@@ -14,19 +19,17 @@ export function poolSize(cores: number | undefined): number {
   return Math.max(1, Math.floor(cores ?? 1) - 1);
 }
 
-/** Member k of the request (0 = its own hand plans, then each of `members`) as a request of its own. */
-function memberPlans(req: PredictionRequest, k: number): PredictionRequest['handPlans'] {
-  return k === 0 ? req.handPlans : req.members![k - 1];
-}
-
-/** The request's members shared out among n workers: worker i gets members i, i + n, … (as a request each). */
+/**
+ * The request's members shared out among n workers in contiguous runs (worker 0 gets the first members, the
+ * request's own plans among them), so the shares' results, taken in worker order, are in member order.
+ */
 export function shareOut(req: PredictionRequest, n: number): PredictionRequest[] {
-  const count = 1 + (req.members?.length ?? 0);
+  const plans = memberPlans(req);
+  const size = Math.ceil(plans.length / Math.max(1, Math.min(n, plans.length)));
   const shares: PredictionRequest[] = [];
-  for (let i = 0; i < Math.min(n, count); i++) {
-    const ks = Array.from({ length: Math.ceil((count - i) / n) }, (_, j) => i + j * n);
-    const [first, ...rest] = ks.map((k) => memberPlans(req, k));
-    const record = i === 0 ? req.record : undefined;
+  for (let from = 0; from < plans.length; from += size) {
+    const [first, ...rest] = plans.slice(from, from + size);
+    const record = from === 0 ? req.record : undefined;
     shares.push({
       ...req,
       state: req.state.slice(),
@@ -36,16 +39,6 @@ export function shareOut(req: PredictionRequest, n: number): PredictionRequest[]
     });
   }
   return shares;
-}
-
-/** One result from the shares' results, in member order again (worker i's j-th member is member i + j·n). */
-function inMemberOrder(parts: readonly PredictionResult[], n: number): PredictionResult {
-  const members = parts
-    .flatMap((p, i) => p.memberDecisions.map((d, j) => ({ k: i + j * n, d, path: p.fan[j] ?? p.handPath })))
-    .sort((a, b) => a.k - b.k);
-  const memberDecisions = members.map((m) => m.d);
-  const { decision, probability } = ensembleDecision(memberDecisions);
-  return { ...combineResults(parts), memberDecisions, fan: members.map((m) => m.path), decision, probability };
 }
 
 export class WorkerPool implements Predictor {
@@ -87,7 +80,7 @@ export class WorkerPool implements Predictor {
           parts[i] = r;
           wallMs = Math.max(wallMs, stats.wallMs);
           if (failed || parts.some((p) => !p)) return;
-          const result = inMemberOrder(parts as PredictionResult[], this.workers.length);
+          const result = combineResults(parts as PredictionResult[]);
           cb.onResult(result, { wallMs, speed: predictionSpeed(result.lookAheadS, wallMs) });
         },
       });
