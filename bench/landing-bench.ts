@@ -116,7 +116,7 @@ function endEpisode({ w, entry, punch, log, reactive }: Episode): LibraryOutcome
   return outcome;
 }
 
-/** One punch of the library under the manual clock (predictions used exactly manualClockLatencyS later). */
+/** One punch of the library under the manual clock (predictions used exactly predictionLatencyS later). */
 export function runLibraryEpisode(
   mj: Mujoco,
   predictor: Predictor,

@@ -219,7 +219,7 @@ async function mindFigures(mj: Mujoco, browser: BrowserBench) {
   );
   const landing = benchLanding(mj, variations);
   console.log(
-    `\nPunches that land on head or chest: 8 attacks × ${variations} seeded variations × 3 peak speeds (manual clock, ${DEFAULT_MIND_PARAMS.manualClockLatencyS * 1000} ms prediction latency):`,
+    `\nPunches that land on head or chest: 8 attacks × ${variations} seeded variations × 3 peak speeds (manual clock, ${DEFAULT_MIND_PARAMS.predictionLatencyS * 1000} ms prediction latency):`,
   );
   console.log(
     table(
@@ -275,14 +275,16 @@ async function libraryFigures(mj: Mujoco, browser: BrowserBench) {
   console.log('\nThe punch library live in Chromium at real time (Sim β in the worker pool):');
   console.log(landingTables(browser.library));
   const mouse = await mouseClickPunches();
-  console.log('\nMouse click-punches at the default settings, through the page (manual clock):');
+  console.log('\nMouse click-punches at the default settings, through the page:');
   console.log(
     table(
-      ['reaction', 'landed', 'share'],
+      ['clock', 'reaction', 'landed', 'share', 'head / chest'],
       mouse.map((m) => [
+        m.clock === 'manual' ? 'manual' : 'live (real time, drawing)',
         m.reactive ? 'yes' : 'no (predict=off)',
         `${m.landed}/${m.clicks}`,
         (m.landed / m.clicks).toFixed(2),
+        `${m.landedOn.head} / ${m.landedOn.chest}`,
       ]),
     ),
   );

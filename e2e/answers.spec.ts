@@ -95,6 +95,15 @@ test.describe('with the default settings', () => {
     expect(o.landed).toEqual([]);
   });
 
+  test('a straight punch at the head is parried, one at the chest met by a step back', async ({ page }) => {
+    const head = await throwAt(page, 'head', { hand: 'right', peakSpeedMps: 2 });
+    expect(reactions(head).map((e) => e.kind === 'reaction' && e.reaction)).toContain('parry');
+    expect(head.landed).toEqual([]);
+    const chest = await throwAt(page, 'chest', { hand: 'right', peakSpeedMps: 4 });
+    expect(reactions(chest).map((e) => e.kind === 'reaction' && e.reaction)).toContain('step back');
+    expect(chest.landed).toEqual([]);
+  });
+
   test('a blocked punch’s peak force stays below a landed one’s', async ({ page }) => {
     const blocked = await throwAt(page, 'chest', { hand: 'right', peakSpeedMps: 4 });
     expect(blocked.landed).toEqual([]);
@@ -108,23 +117,30 @@ test.describe('with the default settings', () => {
   });
 });
 
-test('a real mouse click-punch at the VH’s head is answered and does not land', async ({ page }) => {
+test('real mouse click-punches at the VH’s head, then its chest, are answered and do not land', async ({ page }) => {
   await openApp(page, 'clock=manual&seed=11');
-  const head = await page.evaluate(async () => {
+  await page.evaluate(() => {
     window.rvh.settings.spontaneousAttacks = false;
-    window.rvh.reset();
-    await window.rvh.step(300);
-    return window.rvh.screenPoint(window.rvh.state().vh.head.pos);
   });
-  await page.mouse.move(head.x, head.y);
-  await page.evaluate(() => window.rvh.step(20));
-  await page.mouse.down();
-  await page.mouse.up();
-  const out = await page.evaluate(async () => {
-    const pairs = await window.rvh.step(800);
-    return { pairs, events: window.rvh.events() };
-  });
-  expect(out.events.some((e) => e.kind === 'reaction')).toBe(true);
-  const onVh = out.pairs.filter((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === 'right_hand');
-  expect(onVh).toEqual([]);
+  // The mouse goes from the head to the chest, as a person's would: the second click comes while the hand is
+  // still on its way down (the case where the chest was hit before the step back).
+  for (const region of ['head', 'chest'] as const) {
+    const point = await page.evaluate(async (region) => {
+      window.rvh.reset();
+      await window.rvh.step(300);
+      return window.rvh.screenPoint(window.rvh.state().vh[region].pos);
+    }, region);
+    await page.mouse.move(point.x, point.y);
+    await page.evaluate(() => window.rvh.step(20));
+    await page.mouse.down();
+    await page.mouse.up();
+    const out = await page.evaluate(async () => {
+      const pairs = await window.rvh.step(800);
+      return { pairs, events: window.rvh.events() };
+    });
+    const answered = out.events.filter((e) => e.kind === 'reaction').map((e) => e.region);
+    expect(answered, `the ${region} click was answered`).toContain(region);
+    const onVh = out.pairs.filter((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === 'right_hand');
+    expect(onVh, `the ${region} click`).toEqual([]);
+  }
 });

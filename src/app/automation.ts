@@ -16,6 +16,8 @@ export interface RvhApi {
   readonly manualClock: boolean;
   /** Advance Sim α n steps (awaiting due predictions under the manual clock); the VH–avatar body pairs that touched meanwhile. */
   step(n: number): Promise<TouchedPair[]>;
+  /** The VH–avatar body pairs that touched since the last reset, whatever the clock (a live session's hits). */
+  touched(): TouchedPair[];
   /** The mind's log: predictions, their results, decisions (pattern, importance, times, bodies, states), attacks. */
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
@@ -35,6 +37,7 @@ export interface AutomationHost {
   seed: number;
   manualClock: boolean;
   step(n: number): Promise<TouchedPair[]>;
+  touched(): TouchedPair[];
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
   reset(): void;
@@ -70,6 +73,7 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
         return Promise.reject(new Error(`rvh.step(n) needs a whole number of steps, got ${n}`));
       return host.step(n);
     },
+    touched: () => host.touched(),
     events: () => host.events(),
     state: () => host.state(),
     reset: () => host.reset(),

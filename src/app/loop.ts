@@ -1,6 +1,7 @@
 // The loop: the one stepping policy of the page. Real time: an accumulator turns each frame's wall time into
 // Sim α steps (capped per frame; the excess is dropped and reported); a prediction's result is used when it
-// arrives. Manual clock (rvh.step): a due prediction is awaited, so runs are deterministic. With a SPIDAR-H
+// arrives, and one older than predictionLatencyS holds Sim α until it does (at most maxPredictionHoldMs of wall
+// time, then Sim α goes on without it): the steps owed meanwhile run as soon as it arrives. Manual clock (rvh.step): a due prediction is awaited, so runs are deterministic. With a SPIDAR-H
 // attached (or emulated) Sim α steps one at a time and feeds the FORCE stream after each step; a manual-clock
 // emulated device ticks in lockstep.
 import type { SpidarHost } from '../devices/spidar/host';
@@ -18,6 +19,7 @@ export interface LoopParts {
   emulator: SpidarEmulator | undefined;
   manualClock: boolean;
   maxLagPerFrameMs: () => number;
+  maxPredictionHoldMs: () => number;
   notify: (text: string, level: 'info' | 'error') => void;
 }
 
@@ -27,28 +29,79 @@ export class Loop {
   droppedS = 0;
   /** Simulated time stepped with the SPIDAR-H attached: the SPIDAR-H host clock under the manual clock, ms. */
   steppedMs = 0;
+  /** Wall time Sim α held for late predictions, s, and how many holds. */
+  heldS = 0;
+  holds = 0;
   readonly simRate = new RateMeter();
+  /** Real time: steps paid for and not yet run (they wait while Sim α holds for a prediction). */
+  private owedSteps = 0;
+  /** The prediction Sim α is holding for, or last gave up holding for. */
+  private holdingFor: Promise<void> | undefined;
+  private holding = false;
 
   constructor(private readonly p: LoopParts) {}
 
   /** Forget the time owed (a new world starts from its own time). */
   restart(): void {
     this.accumulatorS = 0;
+    this.owedSteps = 0;
   }
 
-  /** Real time: run the steps this frame's wall time pays for. */
+  /** Real time: run the steps this frame's wall time pays for (at most a frame's lag of them owed at once). */
   frame(nowMs: number, elapsedS: number): void {
     if (this.p.manualClock) return;
     const dt = this.p.alpha().timestep;
-    const adv = advanceAccumulator(this.accumulatorS, elapsedS, dt, this.p.maxLagPerFrameMs() / 1000);
+    const maxLagS = this.p.maxLagPerFrameMs() / 1000;
+    const adv = advanceAccumulator(this.accumulatorS, elapsedS, dt, maxLagS);
     this.accumulatorS = adv.accumulatorS;
     this.droppedS += adv.droppedS;
+    const maxOwed = Math.floor(maxLagS / dt + 1e-9);
+    const owed = this.owedSteps + adv.steps;
+    this.owedSteps = Math.min(owed, maxOwed);
+    this.droppedS += (owed - this.owedSteps) * dt;
+    this.drain(nowMs);
+  }
+
+  /** Run the owed steps, stopping to hold for a late prediction (a new hold for each prediction, bounded in wall time). */
+  private drain(nowMs: number): void {
+    if (this.holding) return;
+    const alpha = this.p.alpha();
+    let ran = 0;
     try {
-      this.guarded(() => this.runNow(adv.steps));
+      this.guarded(() => {
+        while (this.owedSteps > 0) {
+          const late = alpha.mind?.waitFor(alpha.time);
+          if (late && late !== this.holdingFor && this.p.maxPredictionHoldMs() > 0) {
+            this.hold(late);
+            return;
+          }
+          this.runNow(1);
+          this.owedSteps--;
+          ran++;
+        }
+      });
     } catch (e) {
       if (!(e instanceof DivergenceError)) this.p.notify(`simulation error: ${(e as Error).message}`, 'error');
+      this.owedSteps = 0;
     }
-    this.simRate.add(nowMs, adv.steps * dt);
+    this.simRate.add(nowMs, ran * alpha.timestep);
+  }
+
+  /** Wait for the late prediction (or the hold's wall-time limit), then run what is owed. */
+  private hold(late: Promise<void>): void {
+    this.holdingFor = late;
+    this.holding = true;
+    this.holds++;
+    const startMs = performance.now();
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const limit = new Promise<void>((resolve) => (timer = setTimeout(resolve, this.p.maxPredictionHoldMs())));
+    void Promise.race([late, limit]).then(() => {
+      clearTimeout(timer);
+      const now = performance.now();
+      this.heldS += (now - startMs) / 1000;
+      this.holding = false;
+      this.drain(now);
+    });
   }
 
   /** rvh.step: n Sim α steps, awaiting due predictions; the VH–avatar body pairs that touched meanwhile. */

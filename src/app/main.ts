@@ -74,6 +74,7 @@ class App {
       emulator,
       manualClock: url.manualClock,
       maxLagPerFrameMs: () => this.settings.maxLagPerFrameMs,
+      maxPredictionHoldMs: () => this.settings.maxPredictionHoldMs,
       notify,
     });
   }
@@ -120,7 +121,7 @@ class App {
     this.spidarApi = spidarApi(host, this.emulator);
     // A demo without a device: the mouse moves the emulated grips, which move the avatar through the driver.
     this.emulator?.followHands((side) => {
-      const p = this.mouse.handTarget(side)?.pos;
+      const p = this.mouse.handTarget(side, this.alpha.time)?.pos;
       return p && host.worldToGrip(side, p);
     });
     const el = (id: string) => document.getElementById(id);
@@ -188,6 +189,7 @@ class App {
       avatarX: this.alpha.bodyPos('avatar', 'waist')[0],
       shoulders: { left: shoulder('left'), right: shoulder('right') },
       reachM: 0.95 * (lay.armLengthM - lay.place.hand.geomPos[2] * -1),
+      guardHands: this.alpha.guardHands.avatar,
     };
   }
 
@@ -250,6 +252,8 @@ class App {
       stepP99Us: st.p99,
       realTimeFactor: manual ? 0 : this.loop.simRate.rate(),
       droppedS: this.loop.droppedS,
+      heldS: this.loop.heldS,
+      holds: this.loop.holds,
       clock: manual ? 'manual' : 'real time',
       simTimeS: this.alpha.time,
       input,
@@ -324,6 +328,7 @@ installAutomation(
     seed: url.seed,
     manualClock: url.manualClock,
     step: (n) => need().loop.step(n),
+    touched: () => need().alpha.touchedSinceReset.touched(),
     events: () => need().alpha.mind?.events() ?? [],
     state: () => need().alpha.snapshot(),
     reset: () => need().alpha.reset(),

@@ -1,7 +1,7 @@
 // Sim α: the real-time World. Its commands each step come from the VH's mind (the reaches) and the avatar's
 // hand plans (a scripted punch, the input source, or guard); its contacts are logged (docs/design-notes.md §1).
 import type { SceneOptions } from '../body/mjcf';
-import { HUMANS, SIDES, hand, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
+import { HUMANS, SIDES, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
 import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
 import { durationForPeakSpeed } from '../control/min-jerk';
 import {
@@ -68,6 +68,8 @@ export class SimAlpha implements MindWorld {
   private punches: Punch[] = [];
   input: InputSource = IDLE_SOURCE;
   readonly stepMicros = new RollingStats(4096);
+  /** Every body pair that touched since the last reset, in any clock (rvh.touched()). */
+  readonly touchedSinceReset = new ContactLog();
 
   constructor(
     mj: Mujoco,
@@ -119,6 +121,7 @@ export class SimAlpha implements MindWorld {
   reset(): void {
     this.world.reset();
     this.punches = [];
+    this.touchedSinceReset.clear();
     this.mind?.reset();
   }
 
@@ -146,6 +149,7 @@ export class SimAlpha implements MindWorld {
     const contacts = this.world.step((now) =>
       stepCommands(this.mind ? this.mind.update(this) : [], this.handPlans(now), now),
     );
+    this.touchedSinceReset.record(t, contacts);
     this.stepMicros.push((performance.now() - t0) * 1000);
     return contacts;
   }
@@ -174,11 +178,13 @@ export class SimAlpha implements MindWorld {
   }
 
   /**
-   * Throw a punch with the avatar's hand at a world point from where the hand is (replacing one already
-   * running): a straight minimum-jerk punch, or a shaped one (hook, uppercut, feint, retarget; src/input/punch.ts).
+   * Throw a punch with the avatar's hand at a world point (replacing one already running): a straight
+   * minimum-jerk punch, or a shaped one (hook, uppercut, feint, retarget; src/input/punch.ts). It starts where the
+   * user's hand is (the target the avatar's hand follows), so the hand the mind watches moves on without a jump
+   * when the avatar's hand still lags a mouse move.
    */
   punch(req: PunchRequest): Punch {
-    const from = this.bodyPos('avatar', hand(req.hand));
+    const from = this.userHand(req.hand).pos;
     if (req.duration === undefined && req.peakSpeedMps === undefined) {
       throw new Error('a punch needs a duration or a peak speed');
     }

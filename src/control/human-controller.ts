@@ -110,14 +110,16 @@ export function controlHuman(view: BodyView, rig: HumanRig, cmd: HumanCommand): 
   view.vel(rig.waist, v);
   view.quat(rig.waist, q);
   view.angVel(rig.waist, w);
-  const f = pdForce(x, v, rig.pelvisPos, ZERO, g.kp, g.kd, g.maxForceN);
+  // A waist target (a step back) moves the pelvis hold itself: the hold carries the body, so a second PD would fight it.
+  const moved = cmd.bodyTargets.find((t) => t.role === 'waist');
+  const f = pdForce(x, v, moved?.pos ?? rig.pelvisPos, moved?.vel ?? ZERO, g.kp, g.kd, g.maxForceN);
   f[2] += rig.carryWeightN;
   view.addWrench(rig.waist, f, pdTorque(q, w, rig.pelvisQuat, ZERO, g.kr, g.kw));
 
   const relaxedGroups = new Set<PostureGroup>();
   for (const t of cmd.bodyTargets) {
     const body = rig.bodies.get(t.role);
-    if (body === undefined) continue;
+    if (body === undefined || t === moved) continue;
     const group = groupOfTarget(t.role);
     const gains = t.brace
       ? rig.guardGains

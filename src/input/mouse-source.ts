@@ -2,8 +2,24 @@
 // of the avatar, the wheel moves that plane nearer or farther, a key or button switches hands, and a click
 // throws a fast punch at the point under the cursor (the punch itself is run by Sim α).
 import type { Side } from '../body/roles';
+import { durationForPeakSpeed, minimumJerk } from '../control/min-jerk';
 import { add, dist, scale, sub, type Vec3 } from '../math/vec';
 import type { HandTarget, InputSource } from './source';
+
+/**
+ * The hand goes to a new pointer point as an arm would: a minimum-jerk move at this peak speed, m/s. A pointer
+ * jumps; a hand does not, and the mind fits the hand's path (a jump looked like a punch's start).
+ */
+export const MOUSE_HAND_PEAK_SPEED_MPS = 2.5;
+/** The shortest such move, s. */
+export const MOUSE_HAND_MIN_MOVE_S = 0.05;
+
+interface HandMove {
+  from: Vec3;
+  to: Vec3;
+  t0: number;
+  tf: number;
+}
 
 export interface MouseGeometry {
   /** Avatar pelvis x (it faces −x), m. */
@@ -12,11 +28,14 @@ export interface MouseGeometry {
   shoulders: Record<Side, Vec3>;
   /** Farthest a hand centre can be from its shoulder, m. */
   reachM: number;
+  /** The avatar's guard hands, world: where a hand's first move starts. */
+  guardHands: Record<Side, Vec3>;
 }
 
 export class MouseSource implements InputSource {
   readonly name = 'mouse';
   private targets: Partial<Record<Side, Vec3>> = {};
+  private moves: Partial<Record<Side, HandMove>> = {};
 
   constructor(
     private geom: MouseGeometry,
@@ -27,6 +46,7 @@ export class MouseSource implements InputSource {
   setGeometry(g: MouseGeometry): void {
     this.geom = g;
     this.targets = {};
+    this.moves = {};
   }
 
   /** Where a pointer ray meets the hand plane, limited to what the active arm can reach; undefined if it misses. */
@@ -69,8 +89,25 @@ export class MouseSource implements InputSource {
     this.targets = {};
   }
 
-  handTarget(hand: Side): HandTarget | undefined {
-    const p = this.targets[hand];
-    return p ? { pos: p, vel: [0, 0, 0] } : undefined;
+  /** The hand on its way to the pointer's point (a new move from where it is whenever the point changes). */
+  handTarget(hand: Side, t: number): HandTarget | undefined {
+    const goal = this.targets[hand];
+    if (!goal) {
+      this.moves[hand] = undefined;
+      return undefined;
+    }
+    let m = this.moves[hand];
+    // Time went back (a reset): the hand starts again from its guard.
+    const from = !m || t < m.t0 ? this.geom.guardHands[hand] : m.to === goal ? undefined : this.at(m, t).pos;
+    if (from) {
+      const moveS = Math.max(MOUSE_HAND_MIN_MOVE_S, durationForPeakSpeed(dist(from, goal), MOUSE_HAND_PEAK_SPEED_MPS));
+      m = { from, to: goal, t0: t, tf: t + moveS };
+      this.moves[hand] = m;
+    }
+    return this.at(m!, t);
+  }
+
+  private at(m: HandMove, t: number): HandTarget {
+    return minimumJerk(m.from, m.to, m.t0, m.tf, t);
   }
 }

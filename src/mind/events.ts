@@ -3,8 +3,11 @@ import type { Role, Side } from '../body/roles';
 import type { Pattern } from './classify';
 import type { ActionState } from './state-machine';
 
-/** The reaction repertoire: dodges of the head (slip sideways, lean back), of the chest (lean), and guards. */
-export type ReactionKind = 'slip' | 'lean back' | 'lean' | 'block';
+/**
+ * The reaction repertoire: dodges of the head (slip sideways, lean back), of the chest (lean), a step back of the
+ * whole body, and the arm's block or parry.
+ */
+export type ReactionKind = 'slip' | 'lean back' | 'lean' | 'step back' | 'block' | 'parry';
 
 /** A part of the VH the state machines drive. */
 export type Part = 'body' | Side;

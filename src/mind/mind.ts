@@ -53,7 +53,7 @@ export class Mind {
     public params: MindParams,
     predictor: Predictor,
     random: () => number,
-    /** Manual clock: results are used exactly manualClockLatencyS after the request (deterministic). */
+    /** Manual clock: results are used exactly predictionLatencyS after the request (deterministic); real time: on arrival. */
     manualClock: boolean,
     /** Seeds the ensemble's draws. */
     ensembleSeed = 1,
@@ -92,7 +92,7 @@ export class Mind {
     };
   }
 
-  /** Manual clock: a promise to await before stepping on, when the result due now has not arrived yet. */
+  /** A promise to await before stepping on, when a prediction Sim α should hold for has not arrived yet. */
   waitFor(t: number): Promise<void> | undefined {
     return this.scheduler.waitFor(t);
   }

@@ -210,13 +210,14 @@ export const MIND_SPECS = [
   }),
   num({
     ...simBeta,
-    key: 'manualClockLatencyS',
+    key: 'predictionLatencyS',
     default: 0.01,
     unit: 's',
     range: [0, 0.2],
     step: 0.005,
-    label: { en: 'Manual-clock prediction latency', ja: '手動クロック時の予測遅延' },
-    source: 'ours: like a worker round trip (measured ≈ 10–20 ms), so clock=manual runs are deterministic',
+    label: { en: 'Prediction latency', ja: '予測の遅延' },
+    source:
+      'ours: like a worker round trip (measured ≈ 10–20 ms). Manual clock: a result is used exactly this long after its request (deterministic). Real time: on arrival, and Sim α holds at this age until it arrives (at most maxPredictionHoldMs of wall time), so a slow machine slows the world rather than blinding the VH',
   }),
   bool({
     ...guard,
@@ -245,6 +246,47 @@ export const MIND_SPECS = [
     step: 0.1,
     label: { en: 'Dodge u', ja: '回避の u' },
     source: 'paper 3.6: r = b + u(b − q), u > 0 (value ours)',
+  }),
+  choice({
+    ...dodge,
+    key: 'repertoire',
+    default: 'full',
+    unit: '',
+    choices: ['full', 'paper'],
+    label: { en: 'Reaction repertoire', ja: '反応の種類' },
+    source:
+      'ours: full = a step back for a ① at the chest, a parry of a straight punch at the head, else Table 1’s dodge and block; paper = dodge and block only',
+  }),
+  num({
+    ...dodge,
+    key: 'stepBackM',
+    default: 0.2,
+    unit: 'm',
+    range: [0, 0.4],
+    step: 0.01,
+    label: { en: 'Step back distance', ja: '後退の距離' },
+    source: 'ours: about a third of a stride; the pelvis hold’s target moves with the body (feet stay, issue 12)',
+  }),
+  num({
+    ...guard,
+    key: 'parryMinTimeS',
+    default: 0.12,
+    unit: 's',
+    range: [0.01, 5],
+    step: 0.01,
+    label: { en: 'Parry from time to contact', ja: 'パリィする接触予想時間' },
+    source: 'ours: the hand needs about this long to reach the punch line (guard u·(t1 − t0) ≥ 50 ms)',
+  }),
+  num({
+    ...guard,
+    key: 'parrySweepM',
+    default: 0.1,
+    unit: 'm',
+    range: [0, 0.3],
+    step: 0.01,
+    label: { en: 'Parry sweep', ja: 'パリィの払い幅' },
+    source:
+      'ours: the hand carries on across the punch line this far, pushing the fist aside (about a fist and a half)',
   }),
   num({
     ...dodge,
@@ -440,6 +482,7 @@ export const PAPER_MODE: Partial<MindParams> = {
   ensembleSize: 1,
   repredictIntervalS: 0.04,
   braceOnBlock: false,
+  repertoire: 'paper',
 };
 
 /** The paper's constraints that tie parameters together. */

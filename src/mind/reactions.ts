@@ -8,6 +8,7 @@ import type { PredictedContact } from './decision';
 import type { LogEvent, Part, ReactionKind } from './events';
 import type { MindParams } from './params';
 import { reacting, transition, WAITING, type ActionEvent, type ActionState } from './state-machine';
+import { chooseMoves, isStraightPunch, parryTarget, stepBackShift } from './repertoire';
 import { dodgeDuration, dodgeTarget, guardDuration, guardTarget } from './targets';
 import type { MindWorld } from './world-view';
 
@@ -40,6 +41,8 @@ export class Reactions {
   private partEnd: Record<Part, number> = { body: Infinity, left: Infinity, right: Infinity };
   /** The ① being answered: the VH body and the contact point. */
   private answering: { vhRole: Role; pos: Vec3 } | undefined;
+  /** Arms guarding where they are, for a ③ (braceInPlace), not yet for a ①. */
+  private bracedInPlace: Record<Side, boolean> = { left: false, right: false };
 
   constructor(
     private readonly params: MindParams,
@@ -48,6 +51,7 @@ export class Reactions {
 
   reset(): void {
     this.answering = undefined;
+    this.bracedInPlace = { left: false, right: false };
     this.state = WAITING;
     this.reaches = { body: [], left: [], right: [] };
     this.partEnd = { body: Infinity, left: Infinity, right: Infinity };
@@ -156,6 +160,7 @@ export class Reactions {
     };
     this.log({ t: t0, kind: 'reaction', id, reaction: 'block', region: d.vhRole, arm });
     this.start(arm, [hold(`${arm}_forearm`), hold(`${arm}_hand`)], tf + this.params.reachHoldS);
+    this.bracedInPlace[arm] = true;
   }
 
   private guardPoint(w: MindWorld, d: PredictedContact, arm: Side): Vec3 {
@@ -168,15 +173,16 @@ export class Reactions {
   }
 
   /**
-   * Reaches for the new dodge and guard (Table 1, Figs. 10–11). A part that was already dodging or guarding
-   * keeps its target (a fresh dodge from where the body now is would add up) and only hurries if the new
-   * prediction puts the contact earlier.
+   * Reaches for the new dodge and guard (Table 1, Figs. 10–11, and the repertoire's step back and parry). A part
+   * that was already dodging or guarding keeps its target (a fresh dodge from where the body now is would add up)
+   * and only hurries if the new prediction puts the contact earlier.
    */
   private react(w: MindWorld, d: PredictedContact, from: ActionState, id: number): void {
     const t0 = w.time;
     const t1 = d.predictedTimeS;
     const p = this.params;
     const a = w.bodyPos('avatar', d.userRole);
+    const moves = chooseMoves(d.vhRole, t1 - t0, isStraightPunch(a, w.bodyVel('avatar', d.userRole), d.pos), p);
     const hurry = (part: Part, tf: number) => {
       if (tf >= this.reaches[part][0].tf) return;
       this.reaches[part] = this.reaches[part].map((r) => ({ ...r, from: w.bodyPos('vh', r.role), t0, tf }));
@@ -185,41 +191,67 @@ export class Reactions {
     const dodgeTf = t0 + dodgeDuration(t0, t1, p.dodgeTimeShare, p.dodgeMinDurationS);
     if (this.state.body === 'dodge' && from.body === 'dodge' && this.reaches.body.length) hurry('body', dodgeTf);
     else if (this.state.body === 'dodge') {
-      const primary: Role = d.vhRole === 'chest' ? 'chest' : 'head';
-      const follower: Role = primary === 'head' ? 'chest' : 'head';
-      const b = w.bodyPos('vh', primary);
-      const { r } = dodgeTarget(a, b, d.pos, p.dodgeS, p.dodgeU, p.dodgeMinDistanceM, a, p.dodgeBackShare);
-      const fb = w.bodyPos('vh', follower);
-      const reaction = dodgeKind(primary, sub(r, b), sub(d.pos, a));
+      const [reaction, reaches] = moves.body === 'step back' ? this.stepBack(w, a, d.pos) : this.dodge(w, a, d);
       this.log({ t: t0, kind: 'reaction', id, reaction, region: d.vhRole });
       this.start(
         'body',
-        [
-          { role: primary, from: b, to: r, t0, tf: dodgeTf },
-          { role: follower, from: fb, to: add(fb, scale(sub(r, b), p.dodgeFollowShare)), t0, tf: dodgeTf },
-        ],
+        reaches.map((r) => ({ ...r, t0, tf: dodgeTf })),
         dodgeTf + p.reachHoldS,
       );
     }
     const guardTf = t0 + guardDuration(t0, t1, p.guardU, p.guardMinDurationS);
     for (const arm of SIDES) {
       if (this.state[arm] !== 'guard') continue;
-      if (from[arm] === 'guard' && this.reaches[arm].length) {
+      // A guard already answering a ① hurries; one braced in place for a ③ moves to meet the ①.
+      if (from[arm] === 'guard' && this.reaches[arm].length && !this.bracedInPlace[arm]) {
         hurry(arm, guardTf);
         continue;
       }
+      this.bracedInPlace[arm] = false;
       const fa = w.bodyPos('vh', `${arm}_forearm`);
       const hd = w.bodyPos('vh', `${arm}_hand`);
-      const q = this.guardPoint(w, d, arm);
-      this.log({ t: t0, kind: 'reaction', id, reaction: 'block', region: d.vhRole, arm });
+      // A block puts the forearm across the punch line; a parry puts the hand on it and sweeps across.
+      const handTo = moves.arm === 'parry' ? parryTarget(a, d.pos, hd, p.guardS, p.parrySweepM) : undefined;
+      const forearmTo = handTo ? add(handTo, sub(fa, hd)) : this.guardPoint(w, d, arm);
+      this.log({ t: t0, kind: 'reaction', id, reaction: moves.arm, region: d.vhRole, arm });
       this.start(
         arm,
         [
-          { role: `${arm}_forearm`, from: fa, to: q, t0, tf: guardTf, brace: true },
-          { role: `${arm}_hand`, from: hd, to: add(q, sub(hd, fa)), t0, tf: guardTf, brace: true },
+          { role: `${arm}_forearm`, from: fa, to: forearmTo, t0, tf: guardTf, brace: true },
+          { role: `${arm}_hand`, from: hd, to: handTo ?? add(forearmTo, sub(hd, fa)), t0, tf: guardTf, brace: true },
         ],
         guardTf + p.reachHoldS,
       );
     }
   }
+
+  /** Table 1's dodge of the body the punch aims at (head or chest), the other following part of the way. */
+  private dodge(w: MindWorld, a: Vec3, d: PredictedContact): [ReactionKind, BodyReach[]] {
+    const p = this.params;
+    const primary: Role = d.vhRole === 'chest' ? 'chest' : 'head';
+    const follower: Role = primary === 'head' ? 'chest' : 'head';
+    const b = w.bodyPos('vh', primary);
+    const { r } = dodgeTarget(a, b, d.pos, p.dodgeS, p.dodgeU, p.dodgeMinDistanceM, a, p.dodgeBackShare);
+    const fb = w.bodyPos('vh', follower);
+    return [
+      dodgeKind(primary, sub(r, b), sub(d.pos, a)),
+      [
+        { role: primary, from: b, to: r },
+        { role: follower, from: fb, to: add(fb, scale(sub(r, b), p.dodgeFollowShare)) },
+      ],
+    ];
+  }
+
+  /** The whole body moves back along the punch: the waist (the pelvis hold's target), chest and head alike. */
+  private stepBack(w: MindWorld, a: Vec3, c: Vec3): [ReactionKind, BodyReach[]] {
+    const shift = stepBackShift(a, c, this.params.stepBackM);
+    const move = (role: Role): BodyReach => {
+      const at = w.bodyPos('vh', role);
+      return { role, from: at, to: add(at, shift) };
+    };
+    return ['step back', [move('waist'), move('chest'), move('head')]];
+  }
 }
+
+/** A body move of a dodge or step back, before its times are set. */
+type BodyReach = Omit<Reach, 't0' | 'tf'>;

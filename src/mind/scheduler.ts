@@ -1,7 +1,8 @@
 // Scheduling of predictions (paper Fig. 2, 3.3): the user's hands, the trigger, one pending request to Sim β at
 // a time, renewed with the newest fit every repredictIntervalS while the threat lasts, and when a result may be
-// used: as soon as it arrives (real time) or exactly manualClockLatencyS after the request (manual clock, so runs
-// are deterministic), in both cases no sooner than reactionDelayS after the request.
+// used: as soon as it arrives (real time) or exactly predictionLatencyS after the request (manual clock, so runs
+// are deterministic), in both cases no sooner than reactionDelayS after the request. A result not yet arrived
+// predictionLatencyS after its request (plus the delay) holds Sim α: waitFor says so in either clock.
 import { SIDES, hand, type Side } from '../body/roles';
 import type { Reach } from '../control/reach';
 import { seededRandom } from '../math/random';
@@ -20,8 +21,12 @@ interface Pending {
   id: number;
   /** The result is used at this Sim α time at the earliest. */
   dueS: number;
+  /** Sim α waits for the result from this time on (waitFor). */
+  holdS: number;
   result?: PredictionResult;
   failed?: boolean;
+  /** Resolves when the result (or a failure) arrives; made by the first waitFor. */
+  arrival?: Promise<void>;
   arrived?: () => void;
   /** Contacts Sim β has streamed back so far. */
   found: number;
@@ -70,6 +75,7 @@ export class PredictionScheduler {
 
   reset(): void {
     for (const s of SIDES) this.hands[s].clear();
+    this.pending?.arrived?.();
     this.pending = undefined;
     this.lastRequestS = -Infinity;
     this.threatHand = undefined;
@@ -88,11 +94,12 @@ export class PredictionScheduler {
     return this.pending?.found ?? 0;
   }
 
-  /** Manual clock: a promise to await before stepping on, when the result due now has not arrived yet. */
+  /** A promise to await before stepping on, when the result Sim α should hold for has not arrived yet (the same one until it does). */
   waitFor(t: number): Promise<void> | undefined {
     const p = this.pending;
-    if (!p || p.result || p.failed || t + 1e-12 < p.dueS) return undefined;
-    return new Promise<void>((resolve) => (p.arrived = resolve));
+    if (!p || p.result || p.failed || t + 1e-12 < p.holdS) return undefined;
+    p.arrival ??= new Promise<void>((resolve) => (p.arrived = resolve));
+    return p.arrival;
   }
 
   /** Sample the user's hands (every step; each history keeps one sample per its interval). */
@@ -183,11 +190,8 @@ export class PredictionScheduler {
       horizonS: p.horizonS,
       mediumWindowS: p.mediumWindowS,
     };
-    const pending: Pending = {
-      id,
-      dueS: t + (this.manualClock ? p.manualClockLatencyS : 0) + p.reactionDelayS,
-      found: 0,
-    };
+    const holdS = t + p.predictionLatencyS + p.reactionDelayS;
+    const pending: Pending = { id, dueS: this.manualClock ? holdS : t + p.reactionDelayS, holdS, found: 0 };
     this.pending = pending;
     this.lastRequestS = t;
     this.log({ t, kind: 'prediction', id, hand: side, speedMps: trig.speedMps, timeToContactS: trig.timeToContactS });

@@ -27,6 +27,10 @@ export class ContactLog {
     }
   }
 
+  clear(): void {
+    this.pairs.clear();
+  }
+
   /** Pairs in order of first contact. */
   touched(): TouchedPair[] {
     return [...this.pairs.values()].sort((a, b) => a.firstContactS - b.firstContactS).map((p) => ({ ...p }));

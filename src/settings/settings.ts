@@ -100,6 +100,18 @@ const BODY_SPECS = [
     source: 'ours: beyond this a slow frame drops time instead of spiralling (shown in the HUD)',
   }),
   num({
+    ...sim,
+    rebuilds: 'nothing',
+    key: 'maxPredictionHoldMs',
+    default: 250,
+    unit: 'ms',
+    range: [0, 2000],
+    step: 10,
+    label: { en: 'Max hold for a prediction', ja: '予測を待つ最大時間' },
+    source:
+      'ours: real time, the longest wall time Sim α waits for a prediction older than predictionLatencyS (0: never waits); the HUD shows the time held',
+  }),
+  num({
     ...input,
     key: 'punchPeakSpeedMps',
     default: 5,

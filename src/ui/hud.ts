@@ -8,6 +8,9 @@ export interface HudFigures {
   stepP99Us: number;
   realTimeFactor: number;
   droppedS: number;
+  /** Wall time Sim α held for late predictions, s, over this many holds. */
+  heldS: number;
+  holds: number;
   clock: 'real time' | 'manual';
   simTimeS: number;
   input: string;
@@ -17,7 +20,7 @@ export function formatHud(f: HudFigures): string {
   return [
     `fps ${f.fps.toFixed(0)}   clock ${f.clock}   t ${f.simTimeS.toFixed(2)} s`,
     `Sim α step ${f.stepMeanUs.toFixed(0)} µs mean, ${f.stepP99Us.toFixed(0)} µs p99`,
-    `real-time factor ${f.realTimeFactor.toFixed(2)}   dropped ${f.droppedS.toFixed(2)} s`,
+    `real-time factor ${f.realTimeFactor.toFixed(2)}   dropped ${f.droppedS.toFixed(2)} s   held for Sim β ${f.heldS.toFixed(2)} s (${f.holds}×)`,
     `input ${f.input}`,
   ].join('\n');
 }

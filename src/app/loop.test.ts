@@ -1,0 +1,77 @@
+import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import type { SpidarHost } from '../devices/spidar/host';
+import { Loop } from './loop';
+import type { SimAlpha } from './sim-alpha';
+
+/** A Sim α stand-in: 1 ms steps, and a mind whose prediction is late from `lateAtS` until `arrive()`. */
+function fakeWorld(lateAtS: number) {
+  let resolve = () => {};
+  const arrival = new Promise<void>((r) => (resolve = r));
+  let arrived = false;
+  const alpha = {
+    time: 0,
+    timestep: 0.001,
+    run(n: number) {
+      this.time += n * 0.001;
+      return [];
+    },
+    mind: {
+      waitFor: (t: number) => (!arrived && t + 1e-12 >= lateAtS ? arrival : undefined),
+    },
+  };
+  const arrive = () => {
+    arrived = true;
+    resolve();
+  };
+  return { alpha, arrive };
+}
+
+function loopFor(alpha: unknown, maxHoldMs: number): Loop {
+  return new Loop({
+    alpha: () => alpha as SimAlpha,
+    spidar: { engaged: false } as unknown as SpidarHost,
+    emulator: undefined,
+    manualClock: false,
+    maxLagPerFrameMs: () => 50,
+    maxPredictionHoldMs: () => maxHoldMs,
+    notify: () => {},
+  });
+}
+
+describe('the real-time loop and a late prediction', () => {
+  beforeEach(() => vi.useFakeTimers());
+  afterEach(() => vi.useRealTimers());
+
+  it('holds Sim α where the prediction is due and runs the owed steps when it arrives', async () => {
+    const { alpha, arrive } = fakeWorld(0.01);
+    const loop = loopFor(alpha, 250);
+    loop.frame(0, 0.03);
+    expect(alpha.time).toBeCloseTo(0.01, 12);
+    loop.frame(16, 0.016);
+    expect(alpha.time).toBeCloseTo(0.01, 12);
+    arrive();
+    await vi.advanceTimersByTimeAsync(0);
+    expect(alpha.time).toBeCloseTo(0.046, 12);
+    expect(loop.holds).toBe(1);
+  });
+
+  it('gives up holding after maxPredictionHoldMs and does not hold again for the same prediction', async () => {
+    const { alpha } = fakeWorld(0.005);
+    const loop = loopFor(alpha, 100);
+    loop.frame(0, 0.02);
+    expect(alpha.time).toBeCloseTo(0.005, 12);
+    await vi.advanceTimersByTimeAsync(100);
+    expect(alpha.time).toBeCloseTo(0.02, 12);
+    loop.frame(116, 0.01);
+    expect(alpha.time).toBeCloseTo(0.03, 12);
+    expect(loop.holds).toBe(1);
+  });
+
+  it('never holds with maxPredictionHoldMs = 0', () => {
+    const { alpha } = fakeWorld(0.005);
+    const loop = loopFor(alpha, 0);
+    loop.frame(0, 0.02);
+    expect(alpha.time).toBeCloseTo(0.02, 12);
+    expect(loop.holds).toBe(0);
+  });
+});
