@@ -3,7 +3,9 @@
 // and speed: the share landing on head or chest, the mean decision latency, the peak contact forces of blocked
 // and of landed punches; for feints, the share of reactions revised within 50 ms of the stop. Figures are
 // printed, never asserted. Shared by Node (bench/landing-shard.ts) and Chromium (bench/browser-bench.ts).
+import { Loop } from '../src/app/loop';
 import { SimAlpha } from '../src/app/sim-alpha';
+import { DEFAULT_SETTINGS } from '../src/settings/settings';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
 import type { Role } from '../src/body/roles';
 import { shapedPunch, type Punch } from '../src/input/punch';
@@ -12,7 +14,6 @@ import { Mind } from '../src/mind/mind';
 import { DEFAULT_MIND_PARAMS, type MindParams } from '../src/mind/params';
 import type { Predictor } from '../src/mind/predictor';
 import type { Mujoco } from '../src/physics/load-mujoco';
-import { ContactLog } from '../src/physics/contact-log';
 import {
   LIBRARY_PEAK_SPEEDS_MPS,
   LIBRARY_SHAPES,
@@ -67,7 +68,6 @@ interface Episode {
   w: SimAlpha;
   entry: LibraryPunch;
   punch: Punch;
-  log: ContactLog;
   steps: number;
   reactive: boolean;
 }
@@ -89,12 +89,12 @@ function startEpisode(
   const punch = shapedPunch({ ...entry.spec, from: w.bodyPos('avatar', `${entry.hand}_hand`), startS: w.time });
   w.throwPunch(punch);
   const steps = Math.round((punch.durationS + punch.returnS + TAIL_S) / w.timestep);
-  return { w, entry, punch, log: new ContactLog(), steps, reactive };
+  return { w, entry, punch, steps, reactive };
 }
 
-function endEpisode({ w, entry, punch, log, reactive }: Episode): LibraryOutcome {
+function endEpisode({ w, entry, punch, reactive }: Episode): LibraryOutcome {
   const fist: Role = `${entry.hand}_hand`;
-  const pairs = log.touched().filter((p) => p.avatar === fist);
+  const pairs = w.touchedSinceReset.touched().filter((p) => p.avatar === fist);
   const landedPairs = pairs.filter((p) => isTorso(p.vh));
   const events = w.mind?.events() ?? [];
   const reactions = events.filter((e) => e.kind === 'reaction');
@@ -125,13 +125,14 @@ export function runLibraryEpisode(
   params: MindParams = DEFAULT_MIND_PARAMS,
 ): LibraryOutcome {
   const e = startEpisode(mj, predictor, entry, reactive, true, params);
-  for (let i = 0; i < e.steps; i++) e.log.record(e.w.time, e.w.tick());
+  e.w.run(e.steps);
   return endEpisode(e);
 }
 
 /**
  * One punch of the library in real time, as in the page: Sim β in a Web Worker, its results used when they
- * arrive, Sim α paced by the wall clock and yielding between steps so the worker's messages land.
+ * arrive, Sim α stepped by the page's own loop (src/app/loop.ts: the wall clock, the lag cap, the hold for a late
+ * prediction), with a frame whenever the event loop is free so the worker's messages land.
  */
 export async function runLibraryEpisodeLive(
   mj: Mujoco,
@@ -141,12 +142,33 @@ export async function runLibraryEpisodeLive(
   yieldNow: () => Promise<void>,
 ): Promise<LibraryOutcome> {
   const e = startEpisode(mj, predictor, entry, reactive, false, DEFAULT_MIND_PARAMS);
-  const start = performance.now();
-  for (let i = 0; i < e.steps; i++) {
-    while (performance.now() - start < i * e.w.timestep * 1000) await yieldNow();
-    e.log.record(e.w.time, e.w.tick());
-  }
+  await runLive(e.w, e.steps, yieldNow);
   return endEpisode(e);
+}
+
+/**
+ * Run Sim α `steps` steps in real time with the page's own loop (src/app/loop.ts: the wall clock, the lag cap, the
+ * hold for a late prediction), a frame whenever the event loop is free so the worker's messages land.
+ */
+export async function runLive(w: SimAlpha, steps: number, yieldNow: () => Promise<void>): Promise<{ heldS: number }> {
+  const loop = new Loop({
+    alpha: () => w,
+    spidar: { engaged: false, afterStep: () => {} },
+    emulator: undefined,
+    manualClock: false,
+    maxLagPerFrameMs: () => DEFAULT_SETTINGS.maxLagPerFrameMs,
+    maxPredictionHoldMs: () => DEFAULT_SETTINGS.maxPredictionHoldMs,
+    notify: (m) => console.error(m),
+  });
+  const endS = w.time + steps * w.timestep - 1e-9;
+  let last = performance.now();
+  while (w.time < endS) {
+    await yieldNow();
+    const now = performance.now();
+    loop.frame(now, (now - last) / 1000);
+    last = now;
+  }
+  return { heldS: loop.heldS };
 }
 
 const mean = (xs: readonly number[]) => (xs.length ? xs.reduce((a, b) => a + b, 0) / xs.length : NaN);

@@ -1,6 +1,7 @@
 // Benchmarks of the predictive action model, shared by Node and Chromium (figures are printed, never asserted):
 // Sim β speed and accuracy per Δt1, the extrapolation error, the whole-system step during prediction, the
 // decision latency, and the share of punches that land with and without reactive motion.
+import { runLive } from './landing-bench';
 import { SimAlpha } from '../src/app/sim-alpha';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
 import { durationForPeakSpeed } from '../src/control/min-jerk';
@@ -253,29 +254,33 @@ export function benchLanding(
 
 export interface LiveFigure {
   attacks: number;
-  /** Sim α steps taken while the worker was predicting, and their mean and p99 wall time, ms. */
-  stepsDuringPrediction: number;
-  meanStepDuringPredictionMs: number;
-  p99StepDuringPredictionMs: number;
-  meanStepOtherwiseMs: number;
+  /** Wall time of a Sim α step (settling included), mean and the attacks' mean p99, ms. */
+  meanStepMs: number;
+  p99StepMs: number;
   /** Wall time from the attack onset to the first reaction (worker round trip included), ms. */
   meanDecisionLatencyMs: number;
   p95DecisionLatencyMs: number;
   maxDecisionLatencyMs: number;
+  /** The same in Sim α time (the hold for a late prediction keeps it near predictionLatencyS), ms. */
+  meanDecisionLatencySimMs: number;
+  maxDecisionLatencySimMs: number;
+  /** Wall time Sim α held for late predictions, per attack, ms. */
+  meanHeldMs: number;
   landed: number;
 }
 
 /**
- * The page's real arrangement: Sim β in a Web Worker, results used when they arrive (no manual-clock
- * latency), Sim α paced at real time (a step is due every Δt0 of wall time) and yielding to the event loop
- * between steps so worker messages land.
+ * The page's real arrangement: Sim β in a Web Worker, results used when they arrive, Sim α stepped in real time
+ * by the page's own loop (runLive: the hold for a late prediction included).
  */
 export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: number): Promise<LiveFigure> {
   const yieldNow = eventLoopYielder();
-  const during: number[] = [];
-  const other: number[] = [];
+  const steps: number[] = [];
+  const p99s: number[] = [];
   const latencies: number[] = [];
+  const simLatencies: number[] = [];
   let landed = 0;
+  let heldMs = 0;
   for (const a of ATTACKS) {
     const w = new SimAlpha(mj, DEFAULT_SCENE);
     w.mind = new Mind({ ...DEFAULT_MIND_PARAMS, spontaneousAttacks: false }, predictor, seededRandom(5), false);
@@ -286,32 +291,32 @@ export async function benchLive(mj: Mujoco, predictor: Predictor, peakSpeedMps: 
       target,
       duration: durationForPeakSpeed(dist(w.bodyPos('avatar', `${a.hand}_hand`), target), peakSpeedMps),
     });
-    let hit = false;
-    const start = performance.now();
-    for (let i = 0; i < 600; i++) {
-      while (performance.now() - start < i * w.timestep * 1000) await yieldNow();
-      const predicting = w.mind.snapshot().predicting;
-      const t0 = performance.now();
-      const contacts = w.tick();
-      (predicting ? during : other).push(performance.now() - t0);
-      hit ||= contacts.some((c) => (c.vhRole === 'head' || c.vhRole === 'chest') && c.avatarRole === `${a.hand}_hand`);
+    heldMs += (await runLive(w, 600, yieldNow)).heldS * 1000;
+    const st = w.stepMicros.summary();
+    steps.push(st.mean / 1000);
+    p99s.push(st.p99 / 1000);
+    const hit = w.touchedSinceReset
+      .touched()
+      .some((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === `${a.hand}_hand`);
+    if (w.mind.events().some((e) => e.kind === 'reaction')) {
+      latencies.push(w.mind.lastDecisionLatencyMs);
+      simLatencies.push(w.mind.lastDecisionLatencyS * 1000);
     }
-    if (w.mind.events().some((e) => e.kind === 'reaction')) latencies.push(w.mind.lastDecisionLatencyMs);
     if (hit) landed++;
     w.dispose();
   }
   const mean = (xs: number[]) => (xs.length ? xs.reduce((s, x) => s + x, 0) / xs.length : NaN);
   const percentile = (xs: number[], q: number) => [...xs].sort((x, y) => x - y)[Math.floor(q * (xs.length - 1))] ?? NaN;
-  const sorted = [...during].sort((x, y) => x - y);
   return {
     attacks: ATTACKS.length,
-    stepsDuringPrediction: during.length,
-    meanStepDuringPredictionMs: mean(during),
-    p99StepDuringPredictionMs: sorted[Math.floor(0.99 * (sorted.length - 1))] ?? NaN,
-    meanStepOtherwiseMs: mean(other),
+    meanStepMs: mean(steps),
+    p99StepMs: mean(p99s),
     meanDecisionLatencyMs: mean(latencies),
     p95DecisionLatencyMs: percentile(latencies, 0.95),
     maxDecisionLatencyMs: latencies.length ? Math.max(...latencies) : NaN,
+    meanDecisionLatencySimMs: mean(simLatencies),
+    maxDecisionLatencySimMs: simLatencies.length ? Math.max(...simLatencies) : NaN,
+    meanHeldMs: heldMs / ATTACKS.length,
     landed,
   };
 }

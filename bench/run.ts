@@ -185,36 +185,31 @@ async function mindFigures(mj: Mujoco, browser: BrowserBench) {
   const liveNode = await benchLive(mj, localPredictor, 4);
   localPredictor.dispose();
   console.log(
-    '\nWhole system during prediction, 8 attacks at 4 m/s (paper, Pentium 4, upper bodies: Sim α 1.34 ms, step during prediction 4.60 ms, whole system 1.55 ms):',
+    '\nWhole system in real time, 8 attacks at 4 m/s, the page’s loop (paper, Pentium 4, upper bodies: Sim α 1.34 ms, step during prediction 4.60 ms, whole system 1.55 ms):',
   );
   console.log(
     table(
       [
         'arrangement',
-        'steps predicting',
-        'step while predicting ms (mean / p99)',
-        'other steps ms',
-        'decision latency ms (mean / max)',
+        'step ms (mean / p99)',
+        'decision latency wall ms (mean / p95 / max)',
+        'decision latency Sim α ms (mean / max)',
+        'held ms per attack',
         'landed',
       ],
-      [
+      (
         [
-          'Node, Sim β in the same thread',
-          String(liveNode.stepsDuringPrediction),
-          `${liveNode.meanStepDuringPredictionMs.toFixed(3)} / ${liveNode.p99StepDuringPredictionMs.toFixed(3)}`,
-          liveNode.meanStepOtherwiseMs.toFixed(3),
-          `${liveNode.meanDecisionLatencyMs.toFixed(1)} / ${liveNode.maxDecisionLatencyMs.toFixed(1)}`,
-          `${liveNode.landed}/8`,
-        ],
-        [
-          'Chromium, Sim β in a Web Worker',
-          String(browser.live.stepsDuringPrediction),
-          `${browser.live.meanStepDuringPredictionMs.toFixed(3)} / ${browser.live.p99StepDuringPredictionMs.toFixed(3)}`,
-          browser.live.meanStepOtherwiseMs.toFixed(3),
-          `${browser.live.meanDecisionLatencyMs.toFixed(1)} / ${browser.live.maxDecisionLatencyMs.toFixed(1)}`,
-          `${browser.live.landed}/8`,
-        ],
-      ],
+          ['Node, Sim β in the same thread', liveNode],
+          ['Chromium, Sim β in a Web Worker', browser.live],
+        ] as const
+      ).map(([name, l]) => [
+        name,
+        `${l.meanStepMs.toFixed(3)} / ${l.p99StepMs.toFixed(3)}`,
+        `${l.meanDecisionLatencyMs.toFixed(1)} / ${l.p95DecisionLatencyMs.toFixed(1)} / ${l.maxDecisionLatencyMs.toFixed(1)}`,
+        `${l.meanDecisionLatencySimMs.toFixed(1)} / ${l.maxDecisionLatencySimMs.toFixed(1)}`,
+        l.meanHeldMs.toFixed(0),
+        `${l.landed}/${l.attacks}`,
+      ]),
     ),
   );
   const landing = benchLanding(mj, variations);

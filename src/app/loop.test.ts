@@ -1,5 +1,4 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import type { SpidarHost } from '../devices/spidar/host';
 import { Loop } from './loop';
 import type { SimAlpha } from './sim-alpha';
 
@@ -29,7 +28,7 @@ function fakeWorld(lateAtS: number) {
 function loopFor(alpha: unknown, maxHoldMs: number): Loop {
   return new Loop({
     alpha: () => alpha as SimAlpha,
-    spidar: { engaged: false } as unknown as SpidarHost,
+    spidar: { engaged: false, afterStep: () => {} },
     emulator: undefined,
     manualClock: false,
     maxLagPerFrameMs: () => 50,

@@ -15,7 +15,7 @@ import type { SimAlpha } from './sim-alpha';
 export interface LoopParts {
   /** The current Sim α (it is rebuilt when the model changes). */
   alpha: () => SimAlpha;
-  spidar: SpidarHost;
+  spidar: Pick<SpidarHost, 'engaged' | 'afterStep'>;
   emulator: SpidarEmulator | undefined;
   manualClock: boolean;
   maxLagPerFrameMs: () => number;

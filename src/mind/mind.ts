@@ -46,8 +46,9 @@ export class Mind {
   private readonly reactions: Reactions;
   private readonly attacks: SpontaneousAttacks;
   private last: LastPrediction = { lastLookAheadS: 0, handPath: [], fan: [] };
-  /** Wall time from the attack onset to the first reaction (a dodge or a guard) to it, ms. */
+  /** Wall time and Sim α time from the attack onset (the trigger) to the first reaction (a dodge or a guard), ms and s. */
   lastDecisionLatencyMs = 0;
+  lastDecisionLatencyS = 0;
 
   constructor(
     public params: MindParams,
@@ -120,6 +121,7 @@ export class Mind {
           this.reactions.decide(w, d, r.id);
           if (calm && reacting(this.reactions.state)) {
             this.lastDecisionLatencyMs = performance.now() - this.scheduler.onsetWallMs;
+            this.lastDecisionLatencyS = w.time - this.scheduler.onsetS;
           }
         }
       }

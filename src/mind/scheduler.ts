@@ -56,8 +56,9 @@ export class PredictionScheduler {
   private threatHand: Side | undefined;
   /** When each hand last touched the VH: a fist that a guard has just stopped still threatens, s. */
   private readonly lastTouchS: Record<Side, number> = { left: -Infinity, right: -Infinity };
-  /** Wall time of the attack onset that started the running prediction, ms. */
+  /** Wall time and Sim α time of the attack onset that started the running prediction, ms and s. */
   onsetWallMs = 0;
+  onsetS = 0;
   /** Simulated seconds per wall second of the last prediction. */
   betaSpeed = 0;
 
@@ -129,7 +130,10 @@ export class PredictionScheduler {
     for (const side of order) {
       const found = this.assess(w, side);
       if (!found) continue;
-      this.onsetWallMs = this.threatHand === side ? this.onsetWallMs : performance.now();
+      if (this.threatHand !== side) {
+        this.onsetWallMs = performance.now();
+        this.onsetS = w.time;
+      }
       this.threatHand = this.params.triggerMode === 'approach' ? side : undefined;
       this.request(w, side, found.plan, vhReaches, found.trigger);
       return 'none';
