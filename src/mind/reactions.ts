@@ -133,7 +133,7 @@ export class Reactions {
     if (d.pattern === 1) {
       this.answering = { vhRole: d.vhRole, pos: d.pos };
       // A new target is answered afresh, from where the body now is; the same one only hurries.
-      this.react(w, d, retarget ? WAITING : from, id);
+      this.react(w, d, retarget ? WAITING : from, id, retarget === true);
       if (retarget) this.log({ t: w.time, kind: 'revised', why: 'new target', to: { ...this.state } });
     }
     this.log({
@@ -177,12 +177,13 @@ export class Reactions {
    * that was already dodging or guarding keeps its target (a fresh dodge from where the body now is would add up)
    * and only hurries if the new prediction puts the contact earlier.
    */
-  private react(w: MindWorld, d: PredictedContact, from: ActionState, id: number): void {
+  private react(w: MindWorld, d: PredictedContact, from: ActionState, id: number, retargeted: boolean): void {
     const t0 = w.time;
     const t1 = d.predictedTimeS;
     const p = this.params;
     const a = w.bodyPos('avatar', d.userRole);
-    const moves = chooseMoves(d.vhRole, t1 - t0, isStraightPunch(a, w.bodyVel('avatar', d.userRole), d.pos), p);
+    const straight = isStraightPunch(a, w.bodyVel('avatar', d.userRole), d.pos);
+    const moves = chooseMoves(d.vhRole, t1 - t0, straight, retargeted, p);
     const hurry = (part: Part, tf: number) => {
       if (tf >= this.reaches[part][0].tf) return;
       this.reaches[part] = this.reaches[part].map((r) => ({ ...r, from: w.bodyPos('vh', r.role), t0, tf }));

@@ -6,14 +6,18 @@ import { chooseMoves, isStraightPunch, parryTarget, stepBackShift } from './repe
 const p = DEFAULT_MIND_PARAMS;
 
 describe('the reaction repertoire (ours)', () => {
-  it('chooses by the region and the time to contact', () => {
-    expect(chooseMoves('head', 0.05, true, p)).toEqual({ body: 'dodge', arm: 'block' });
-    expect(chooseMoves('head', p.parryMinTimeS, true, p)).toEqual({ body: 'dodge', arm: 'parry' });
-    expect(chooseMoves('head', p.parryMinTimeS, false, p)).toEqual({ body: 'dodge', arm: 'block' });
-    expect(chooseMoves('chest', 0.05, true, p)).toEqual({ body: 'step back', arm: 'block' });
-    expect(chooseMoves('head', 1, true, p)).toEqual({ body: 'dodge', arm: 'parry' });
-    expect(chooseMoves('chest', 1, true, { ...p, repertoire: 'paper' })).toEqual({ body: 'dodge', arm: 'block' });
-    expect(chooseMoves('head', 1, true, { ...p, repertoire: 'paper' })).toEqual({ body: 'dodge', arm: 'block' });
+  it('chooses by the region, the time to contact and a change of target', () => {
+    expect(chooseMoves('head', 0.05, true, false, p)).toEqual({ body: 'dodge', arm: 'block' });
+    expect(chooseMoves('head', p.parryMinTimeS, true, false, p)).toEqual({ body: 'dodge', arm: 'parry' });
+    expect(chooseMoves('head', p.parryMinTimeS, false, false, p)).toEqual({ body: 'dodge', arm: 'block' });
+    expect(chooseMoves('chest', 0.05, true, false, p)).toEqual({ body: 'step back', arm: 'block' });
+    expect(chooseMoves('head', 1, true, false, p)).toEqual({ body: 'dodge', arm: 'parry' });
+    expect(chooseMoves('head', 0.05, true, true, p)).toEqual({ body: 'step back', arm: 'block' });
+    expect(chooseMoves('chest', 1, true, false, { ...p, repertoire: 'paper' })).toEqual({
+      body: 'dodge',
+      arm: 'block',
+    });
+    expect(chooseMoves('head', 1, true, false, { ...p, repertoire: 'paper' })).toEqual({ body: 'dodge', arm: 'block' });
   });
   it('calls a punch straight when the hand moves within 30° of its line to the contact', () => {
     const a: Vec3 = [0, 0, 1.5];

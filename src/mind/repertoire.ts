@@ -11,8 +11,9 @@ export type ArmMove = 'block' | 'parry';
 export const PARRY_MAX_ANGLE_RAD = Math.PI / 6;
 
 /**
- * The repertoire's choice: a ① at the chest is answered by stepping back; a straight punch at the head with time
- * to meet it is parried; otherwise Table 1's dodge and block. The 20 kg chest cannot
+ * The repertoire's choice: a ① at the chest, or one on a new target (a punch that changed its aim), is answered by
+ * stepping back; a straight punch at the head with time to meet it is parried; otherwise Table 1's dodge and
+ * block. A slip for a punch that switched sides moves into its new line, and has no time to turn. The 20 kg chest cannot
  * lean out of a fast punch's way in time (mouse click-punches at the chest landed 5 times in 10 with the lean),
  * while the whole body carried back by the pelvis hold takes it out of reach. The paper's repertoire is dodge and
  * block only.
@@ -21,11 +22,12 @@ export function chooseMoves(
   region: Role,
   timeToContactS: number,
   straight: boolean,
+  retargeted: boolean,
   p: Pick<MindParams, 'repertoire' | 'parryMinTimeS'>,
 ): { body: BodyMove; arm: ArmMove } {
   const full = p.repertoire === 'full';
   return {
-    body: full && region === 'chest' ? 'step back' : 'dodge',
+    body: full && (region === 'chest' || retargeted) ? 'step back' : 'dodge',
     arm: full && region === 'head' && straight && timeToContactS >= p.parryMinTimeS ? 'parry' : 'block',
   };
 }

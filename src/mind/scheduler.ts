@@ -175,7 +175,8 @@ export class PredictionScheduler {
     if (!plan) return false;
     const path = (t: number) => handPlanTarget(plan, t).pos;
     const targets = [w.vhTargets.head, w.vhTargets.chest];
-    return firstWithinReach(path, w.time, targets, this.params, undefined, THREAT_SAMPLE_S) !== undefined;
+    const touching = { ...this.params, threatMarginM: 0 };
+    return firstWithinReach(path, w.time, targets, touching, undefined, THREAT_SAMPLE_S) !== undefined;
   }
 
   private request(w: MindWorld, side: Side, plan: HandPlan, vhReaches: Reach[], trig: TriggerResult): void {
