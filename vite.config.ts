@@ -9,7 +9,8 @@ export default defineConfig({
   server: { headers: isolation, strictPort: true },
   preview: { headers: isolation },
   optimizeDeps: { exclude: ['@mujoco/mujoco'] },
-  build: { target: 'es2022' },
+  // The app and the legibility study are pages of their own.
+  build: { target: 'es2022', rollupOptions: { input: { main: 'index.html', study: 'study.html' } } },
   worker: { format: 'es' },
   test: {
     include: ['src/**/*.test.ts', 'models/**/*.test.ts'],

@@ -18,6 +18,7 @@ import { runSpidarBench } from './spidar-bench';
 import { benchShapedExtrapolation, formatExtrapolationTables } from './extrapolation-bench';
 import { landingTables, type LibraryOutcome } from './landing-bench';
 import { mouseClickPunches } from './mouse-bench';
+import { benchLegibility, legibilityTables } from './legibility-bench';
 import { withChromium } from './chromium';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -135,6 +136,17 @@ async function main(): Promise<void> {
   const mind = await mindFigures(mj, browser);
   writeFileSync(join(dir, 'mind.json'), JSON.stringify({ date: new Date().toISOString(), ...mind }, null, 2));
   console.log(`\nwrote bench/results/mind.json`);
+  const legibilityVariations = Number(process.env.RVH_BENCH_LEGIBILITY_VARIATIONS ?? 10);
+  console.log(
+    `\n== Legibility (paper 4.3): the automated observer, 8 attacks × ${legibilityVariations} variations, leave-one-out ==`,
+  );
+  const legibility = benchLegibility(mj, legibilityVariations);
+  console.log(legibilityTables(legibility));
+  writeFileSync(
+    join(dir, 'legibility.json'),
+    JSON.stringify({ date: new Date().toISOString(), ...legibility }, null, 2),
+  );
+  console.log(`\nwrote bench/results/legibility.json`);
   console.log('\n== SPIDAR-H ==\n');
   buildNativeCore();
   await runSpidarBench();

@@ -20,6 +20,7 @@ export const LAYERS: readonly (readonly string[])[] = [
   ['ui'],
   ['workers'],
   ['app'],
+  ['study'],
 ];
 
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');

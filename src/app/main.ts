@@ -38,12 +38,7 @@ import {
 } from '../settings/settings';
 import type { SimAlpha } from './sim-alpha';
 import { parseUrlOptions, type UrlOptions } from './url-options';
-
-/** The user camera sits this far behind the avatar's head (along +x, away from the VH), m. */
-const USER_VIEW_BEHIND_HEAD_M = 0.3;
-/** The avatar's eyes relative to its head's centre (it faces −x), m. */
-const EYE_AHEAD_OF_HEAD_M = 0.06;
-const EYE_ABOVE_HEAD_M = 0.03;
+import { avatarEye } from '../render/eye';
 
 class App {
   alpha!: SimAlpha;
@@ -169,15 +164,8 @@ class App {
     this.alpha.mind = buildMind(this.settings, this.url, this.predictor);
   }
 
-  /**
-   * The user's viewpoint at the avatar's eyes: for the projector exactly there (life-size needs the true
-   * eye), for the user view a little behind the head so the avatar's own arms are in view.
-   */
   private avatarEye(): [number, number, number] {
-    const head = this.alpha.bodyPos('avatar', 'head');
-    const eye: [number, number, number] = [head[0] - EYE_AHEAD_OF_HEAD_M, head[1], head[2] + EYE_ABOVE_HEAD_M];
-    if (this.settings.camera !== 'projector') eye[0] += EYE_AHEAD_OF_HEAD_M + USER_VIEW_BEHIND_HEAD_M;
-    return eye;
+    return avatarEye(this.alpha.bodyPos('avatar', 'head'), this.settings.camera);
   }
 
   private mouseGeometry(): MouseGeometry {

@@ -10,6 +10,8 @@ export interface ViewOptions {
   /** user: the avatar's view; side: an onlooker's; projector: life-size through the calibrated screen. */
   camera: 'user' | 'side' | 'projector';
   screen: ProjectionScreen;
+  /** Draw the avatar (default); the legibility study's clips show the VH alone, as the paper's did. */
+  showAvatar?: boolean;
 }
 
 export interface PickedPoint {
@@ -100,7 +102,8 @@ export class View {
         mesh.receiveShadow = !ownView;
         mesh.userData = { human: g.body?.human, role: g.body?.role };
         // From the avatar's eyes its own head and chest would fill the screen; the user sees their arms.
-        mesh.visible = !(ownView && (g.body?.role === 'head' || g.body?.role === 'chest'));
+        const hidden = g.body?.human === 'avatar' && this.opts.showAvatar === false;
+        mesh.visible = !hidden && !(ownView && (g.body?.role === 'head' || g.body?.role === 'chest'));
       }
       mesh.matrixAutoUpdate = false;
       this.world.add(mesh);
@@ -147,31 +150,75 @@ export class View {
   /** Pose every mesh from the sim's current geom poses. */
   update(sim: Sim): void {
     const { xpos, xmat } = sim.geomPoses();
-    for (const { mesh, geom, size } of this.meshes) {
-      const p = 3 * geom;
-      const r = 9 * geom;
-      const [sx, sy, sz] = size;
-      this.m4.set(
-        xmat[r] * sx,
-        xmat[r + 1] * sy,
-        xmat[r + 2] * sz,
-        xpos[p],
-        xmat[r + 3] * sx,
-        xmat[r + 4] * sy,
-        xmat[r + 5] * sz,
-        xpos[p + 1],
-        xmat[r + 6] * sx,
-        xmat[r + 7] * sy,
-        xmat[r + 8] * sz,
-        xpos[p + 2],
-        0,
-        0,
-        0,
-        1,
-      );
-      mesh.matrix.copy(this.m4);
-    }
+    this.pose(xpos, xmat);
+  }
+
+  /** Pose every mesh from geom positions (3 per geom) and rotation matrices (9 per geom). */
+  private pose(xpos: ArrayLike<number>, xmat: ArrayLike<number>): void {
+    for (const { mesh, geom, size } of this.meshes) this.poseMesh(mesh, size, xpos, xmat, 3 * geom, 9 * geom);
     this.world.updateMatrixWorld(true);
+  }
+
+  /** Pose the meshes of some geoms (a recorded clip's): positions and rotation matrices in the order of `geoms`. */
+  poseGeoms(geoms: readonly number[], xpos: ArrayLike<number>, xmat: ArrayLike<number>): void {
+    geoms.forEach((g, k) => {
+      const m = this.meshes.find((e) => e.geom === g);
+      if (m) this.poseMesh(m.mesh, m.size, xpos, xmat, 3 * k, 9 * k);
+    });
+    this.world.updateMatrixWorld(true);
+  }
+
+  /**
+   * The largest distance between where some geoms' meshes are drawn (their world transforms, read back into MuJoCo's
+   * frame) and the positions given: a replay's check against its recording, m.
+   */
+  drawnDistance(geoms: readonly number[], xpos: ArrayLike<number>): number {
+    const at = new THREE.Vector3();
+    return Math.max(
+      0,
+      ...geoms.map((g, k) => {
+        const m = this.meshes.find((e) => e.geom === g);
+        if (!m) return Infinity;
+        const p = fromThree(at.setFromMatrixPosition(m.mesh.matrixWorld));
+        return Math.hypot(p[0] - xpos[3 * k], p[1] - xpos[3 * k + 1], p[2] - xpos[3 * k + 2]);
+      }),
+    );
+  }
+
+  /** How many meshes of a human would be drawn. */
+  visibleMeshes(human: HumanId): number {
+    return this.meshes.filter(({ mesh }) => mesh.visible && (mesh.userData as { human?: HumanId }).human === human)
+      .length;
+  }
+
+  private poseMesh(
+    mesh: THREE.Mesh,
+    size: ArrayLike<number>,
+    xpos: ArrayLike<number>,
+    xmat: ArrayLike<number>,
+    p: number,
+    r: number,
+  ): void {
+    const [sx, sy, sz] = [size[0], size[1], size[2]];
+    this.m4.set(
+      xmat[r] * sx,
+      xmat[r + 1] * sy,
+      xmat[r + 2] * sz,
+      xpos[p],
+      xmat[r + 3] * sx,
+      xmat[r + 4] * sy,
+      xmat[r + 5] * sz,
+      xpos[p + 1],
+      xmat[r + 6] * sx,
+      xmat[r + 7] * sy,
+      xmat[r + 8] * sz,
+      xpos[p + 2],
+      0,
+      0,
+      0,
+      1,
+    );
+    mesh.matrix.copy(this.m4);
   }
 
   resize(): void {

@@ -1,0 +1,110 @@
+// The legibility study (paper 4.3) as a participant does it: the keyboard, real replays in Chromium, the answers
+// exported and kept across a reload; and a recorded clip replayed exactly, with the avatar not drawn.
+import { readFileSync } from 'node:fs';
+import { expect, test, type Page } from '@playwright/test';
+import type { StudyApi } from '../src/study/page';
+import { REGIONS } from '../src/study/regions';
+import { fromCsv, type Answer } from '../src/study/results';
+import { STRINGS } from '../src/study/strings';
+
+declare global {
+  interface Window {
+    study: StudyApi;
+  }
+}
+
+async function openStudy(page: Page): Promise<string[]> {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
+  await page.goto('/study.html');
+  await page.evaluate(() => window.study.ready);
+  await expect(page.locator('#setup')).toBeVisible();
+  return errors;
+}
+
+/** A short design: 8 clips per condition (each attack once), both conditions, in English. */
+async function setUp(page: Page, participant: string): Promise<void> {
+  await page.selectOption('#lang', 'en');
+  await page.fill('#participant', participant);
+  await page.fill('#seed', '3');
+  await page.fill('#clips', '8');
+  await page.click('#start');
+}
+
+/** The scripted participant's answer to trial i (keys 1–4): not always right, so the matrix has off-diagonals. */
+const keyFor = (i: number) => String((i % 4) + 1);
+
+test('a scripted participant does a short study with the keyboard; export, matrix and reload agree', async ({
+  page,
+}) => {
+  const errors = await openStudy(page);
+  await setUp(page, 'p, "1"');
+  const trials = 16;
+  for (let i = 0; i < trials; i++) {
+    await expect(page.locator('#trial-count')).toHaveText(`Clip ${i + 1} of ${trials}`);
+    await expect(page.locator('#answers button').first()).toBeEnabled({ timeout: 60_000 });
+    await page.keyboard.press(keyFor(i));
+  }
+  await expect(page.locator('#results')).toBeVisible();
+  const stored = await page.evaluate(() => window.study.answers());
+  expect(stored).toHaveLength(trials);
+  stored.forEach((a) => expect(a.answer).toBe(REGIONS[Number(keyFor(a.trial)) - 1]));
+
+  const download = page.waitForEvent('download');
+  await page.click('#export-csv');
+  const csv = readFileSync(await (await download).path(), 'utf8');
+  expect(csv.split(/\r?\n/)[0]).toBe('participant,trial,attack,condition,occlusion,answer,correct,response_time_ms');
+  const exported = fromCsv(csv);
+  const key = (a: Answer) => [a.participant, a.trial, a.attack.region, a.attack.arm, a.condition, a.answer, a.correct];
+  expect(exported.map(key)).toEqual(stored.map(key));
+
+  const readMatrix = (condition: string) =>
+    page.$$eval(`table.confusion[data-kind="ours"][data-condition="${condition}"] tbody tr`, (rows) =>
+      rows.map((r) => [...r.querySelectorAll('td')].map((td) => Number(td.textContent))),
+    );
+  for (const condition of ['reaction', 'none'] as const) {
+    const mine = stored.filter((a) => a.condition === condition);
+    const expected = REGIONS.map((truth) => {
+      const row = mine.filter((a) => a.attack.region === truth);
+      return REGIONS.map((r) => +(row.filter((a) => a.answer === r).length / row.length).toFixed(3));
+    });
+    expect(await readMatrix(condition)).toEqual(expected);
+  }
+
+  await page.reload();
+  await page.evaluate(() => window.study.ready);
+  await page.click('#show-results');
+  expect(await readMatrix('reaction')).toHaveLength(4);
+  expect(await page.evaluate(() => window.study.answers())).toEqual(stored);
+  expect(errors).toEqual([]);
+});
+
+test('a recorded clip replayed is the recording, frame by frame, and the avatar is not drawn', async ({ page }) => {
+  await openStudy(page);
+  await setUp(page, 'replay');
+  await expect(page.locator('#answers button').first()).toBeEnabled({ timeout: 60_000 });
+  const count = await page.evaluate(() => window.study.clipCount());
+  expect(count).toBe(16);
+  for (const i of [0, count - 1]) {
+    const r = await page.evaluate((i) => window.study.replayCheck(i), i);
+    expect(r.frames).toBeGreaterThan(30);
+    expect(r.maxDifference).toBeLessThan(1e-6);
+    expect(r.avatarMeshesDrawn).toBe(0);
+  }
+});
+
+test('the study screens have every string in Japanese and English', async ({ page }) => {
+  const html = readFileSync(new URL('../study.html', import.meta.url), 'utf8');
+  const keys = [...html.matchAll(/data-t="([^"]+)"/g)].map((m) => m[1]);
+  for (const key of keys) expect(Object.keys(STRINGS.en), key).toContain(key);
+  await openStudy(page);
+  for (const lang of ['ja', 'en'] as const) {
+    await page.selectOption('#lang', lang);
+    const texts = await page.$$eval('[data-t]', (nodes) => nodes.map((n) => n.textContent ?? ''));
+    expect(texts.length).toBe(keys.length);
+    for (const [i, text] of texts.entries()) expect(text, keys[i]).toBe(STRINGS[lang][keys[i] as 'setup.title']);
+  }
+});

@@ -1,0 +1,101 @@
+// Clips for the legibility study (paper 4.3): real Sim α runs, seeded, under the manual clock, through the same
+// code as the app (SimAlpha, its Mind, Sim β), stored as pose trajectories of the VH: its bodies (for the automated
+// observer) and its geoms' poses (for an exact replay in three.js). Nothing is re-simulated at replay.
+import { SimAlpha } from '../app/sim-alpha';
+import { DEFAULT_SCENE, type SceneOptions } from '../body/mjcf';
+import { humanRoles, type Side } from '../body/roles';
+import { seededRandom } from '../math/random';
+import type { Vec3 } from '../math/vec';
+import { Mind } from '../mind/mind';
+import { DEFAULT_MIND_PARAMS } from '../mind/params';
+import type { Predictor } from '../mind/predictor';
+import type { Mujoco } from '../physics/load-mujoco';
+import { DEFAULT_SETTINGS } from '../settings/settings';
+import type { Clip } from './clip';
+import type { Condition } from './design';
+import { regionPart, regionSide, type Attack } from './regions';
+
+/** A frame every 1/60 s, as a display shows it. */
+export const CLIP_FRAME_S = 1 / 60;
+/** A clip starts this long before the punch and ends this long after the fist is due, s. */
+export const CLIP_LEAD_S = 0.3;
+export const CLIP_TAIL_S = 0.4;
+/** Both humans settle into guard for this long before a clip starts, s. */
+const SETTLE_S = 0.3;
+/** The aimed point is jittered by up to this much per axis, so repeated attacks differ, m. */
+const AIM_JITTER_M = 0.01;
+
+/** The point of a region a punch aims at: 5 cm in front of the head or chest, to the region's side. */
+export function regionPoint(w: SimAlpha, part: 'head' | 'chest', side: Side, jitter: () => number = () => 0): Vec3 {
+  const c = w.bodyPos('vh', part);
+  const dy = (side === 'left' ? 1 : -1) * (part === 'head' ? 0.04 : 0.06);
+  return [c[0] + 0.05 + jitter(), c[1] + dy + jitter(), c[2] + (part === 'head' ? 0 : -0.03) + jitter()];
+}
+
+export interface ClipSpec {
+  id: string;
+  attack: Attack;
+  condition: Condition;
+  seed: number;
+}
+
+/** A clip with its geoms' world poses per frame (ids into the model's geoms: the VH's only). */
+export interface RecordedClip extends Clip {
+  geomIds: number[];
+  geomFrames: { xpos: number[]; xmat: number[] }[];
+}
+
+export function recordClip(mj: Mujoco, predictor: Predictor, spec: ClipSpec, scene: SceneOptions = DEFAULT_SCENE) {
+  const w = new SimAlpha(mj, scene);
+  try {
+    const random = seededRandom(spec.seed);
+    const reaction = spec.condition === 'reaction';
+    const params = { ...DEFAULT_MIND_PARAMS, predictionEnabled: reaction, spontaneousAttacks: false };
+    w.mind = new Mind(params, predictor, seededRandom(spec.seed), true, spec.seed);
+    const dt = w.timestep;
+    const framesEvery = Math.max(1, Math.round(CLIP_FRAME_S / dt));
+    const roles = humanRoles(scene.upperBody);
+    const geomIds = w.sim.geoms().flatMap((g, i) => (g.body?.human === 'vh' ? [i] : []));
+    const clip: RecordedClip = {
+      id: spec.id,
+      attack: spec.attack,
+      condition: spec.condition,
+      seed: spec.seed,
+      dtS: framesEvery * dt,
+      punchStartS: 0,
+      contactDueS: 0,
+      frames: [],
+      geomIds,
+      geomFrames: [],
+    };
+    const capture = () => {
+      const bodies: Clip['frames'][number]['bodies'] = {};
+      for (const role of roles) bodies[role] = { pos: w.bodyPos('vh', role), quat: w.world.bodyQuat('vh', role) };
+      clip.frames.push({ t: w.time, bodies });
+      const { xpos, xmat } = w.sim.geomPoses();
+      clip.geomFrames.push({
+        xpos: geomIds.flatMap((g) => Array.from(xpos.subarray(3 * g, 3 * g + 3))),
+        xmat: geomIds.flatMap((g) => Array.from(xmat.subarray(9 * g, 9 * g + 9))),
+      });
+    };
+    const runRecording = (seconds: number) => {
+      const steps = Math.round(seconds / dt);
+      for (let i = 0; i < steps; i++) {
+        if (i % framesEvery === 0) capture();
+        w.run(1);
+      }
+    };
+    w.run(Math.round(SETTLE_S / dt));
+    runRecording(CLIP_LEAD_S);
+    const jitter = () => (2 * random() - 1) * AIM_JITTER_M;
+    const target = regionPoint(w, regionPart(spec.attack.region), regionSide(spec.attack.region), jitter);
+    const punch = w.punch({ hand: spec.attack.arm, target, peakSpeedMps: DEFAULT_SETTINGS.punchPeakSpeedMps });
+    clip.punchStartS = punch.startS;
+    clip.contactDueS = punch.startS + punch.durationS;
+    runRecording(punch.durationS + CLIP_TAIL_S);
+    capture();
+    return clip;
+  } finally {
+    w.dispose();
+  }
+}
