@@ -10,7 +10,7 @@ export default defineConfig({
   preview: { headers: isolation },
   optimizeDeps: { exclude: ['@mujoco/mujoco'] },
   // The app and the legibility study are pages of their own.
-  build: { target: 'es2022', rollupOptions: { input: { main: 'index.html', study: 'study.html' } } },
+  build: { target: 'es2022', rolldownOptions: { input: { main: 'index.html', study: 'study.html' } } },
   worker: { format: 'es' },
   test: {
     include: ['src/**/*.test.ts', 'models/**/*.test.ts'],
