@@ -157,7 +157,9 @@ export async function runLive(w: SimAlpha, steps: number, yieldNow: () => Promis
     emulator: undefined,
     manualClock: false,
     maxLagPerFrameMs: () => DEFAULT_SETTINGS.maxLagPerFrameMs,
+    timeScale: () => 1,
     maxPredictionHoldMs: () => DEFAULT_SETTINGS.maxPredictionHoldMs,
+    nextFrame: yieldNow,
     notify: (m) => console.error(m),
   });
   const endS = w.time + steps * w.timestep - 1e-9;

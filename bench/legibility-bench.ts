@@ -7,7 +7,7 @@ import { LocalPredictor } from '../src/mind/predictor';
 import type { Mujoco } from '../src/physics/load-mujoco';
 import { clipId } from '../src/study/clip';
 import { CONDITIONS } from '../src/study/design';
-import { leaveOneOut, type ObserverScore } from '../src/study/observer';
+import { leaveOneOut, OBSERVER_WINDOWS, type ObserverScore } from '../src/study/observer';
 import { PAPER_RESULTS } from '../src/study/paper-results';
 import { recordClip, type RecordedClip } from '../src/study/record';
 import { ATTACKS, REGIONS } from '../src/study/regions';
@@ -32,9 +32,7 @@ export function benchLegibility(mj: Mujoco, variations: number): LegibilityFigur
   } finally {
     predictor.dispose();
   }
-  const scores = (['whole', 'anticipation'] as const).flatMap((w) =>
-    leaveOneOut(clips, w).map(({ guesses: _guesses, ...s }) => s),
-  );
+  const scores = OBSERVER_WINDOWS.flatMap((w) => leaveOneOut(clips, w).map(({ guesses: _guesses, ...s }) => s));
   return { variations, scores };
 }
 

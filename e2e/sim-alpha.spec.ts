@@ -194,3 +194,15 @@ test('the projector view is life-size: the calibrated screen’s corners fall on
   // Farther away along the same line of sight: the same pixel column.
   expect(r.farther.x).toBeCloseTo(0, 0);
 });
+
+test('a fixed world point is drawn at the same pixel after cycling the views and returning', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=7&predict=off');
+  const point = () => page.evaluate(() => window.rvh.screenPoint([0.2, 0.1, 1.4]));
+  expect(await page.evaluate(() => window.rvh.settings.camera)).toBe('user');
+  const before = await point();
+  for (let i = 0; i < 3; i++) await page.keyboard.press('v');
+  expect(await page.evaluate(() => window.rvh.settings.camera)).toBe('user');
+  const after = await point();
+  expect(after.x).toBeCloseTo(before.x, 1);
+  expect(after.y).toBeCloseTo(before.y, 1);
+});

@@ -5,9 +5,13 @@ import type { SpidarApi } from '../devices/spidar/api';
 import type { Settings } from '../settings/settings';
 import type { PunchRequest, SimAlphaSnapshot } from './sim-alpha';
 import type { MindEvent } from '../mind/events';
+import { checkPunch } from './punch-check';
 
 /** rvh.punch: a straight punch, or a shaped one (hook, uppercut, feint, retarget); peak speed from the setting. */
 export type RvhPunch = Omit<PunchRequest, 'peakSpeedMps'> & { peakSpeedMps?: number };
+
+/** The most steps one rvh.step call takes (100 s of Sim α at Δt0 = 1 ms); call it again for more. */
+export const MAX_STEPS_PER_CALL = 100_000;
 
 export interface RvhApi {
   /** Resolves when the engine and the model are loaded and the first frame is drawn; rejects on failure. */
@@ -69,15 +73,20 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
     seed: host.seed,
     manualClock: host.manualClock,
     step: (n) => {
-      if (!Number.isInteger(n) || n < 0)
-        return Promise.reject(new Error(`rvh.step(n) needs a whole number of steps, got ${n}`));
+      if (!Number.isInteger(n) || n < 0 || n > MAX_STEPS_PER_CALL)
+        return Promise.reject(
+          new Error(`rvh.step(n) needs a whole number of steps from 0 to ${MAX_STEPS_PER_CALL}, got ${String(n)}`),
+        );
       return host.step(n);
     },
     touched: () => host.touched(),
     events: () => host.events(),
     state: () => host.state(),
     reset: () => host.reset(),
-    punch: (p) => host.punch(p),
+    punch: (p) => {
+      checkPunch(p);
+      return host.punch(p);
+    },
     get settings() {
       return settingsProxy;
     },

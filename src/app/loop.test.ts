@@ -32,7 +32,9 @@ function loopFor(alpha: unknown, maxHoldMs: number): Loop {
     emulator: undefined,
     manualClock: false,
     maxLagPerFrameMs: () => 50,
+    timeScale: () => 1,
     maxPredictionHoldMs: () => maxHoldMs,
+    nextFrame: () => Promise.resolve(),
     notify: () => {},
   });
 }

@@ -19,9 +19,19 @@ export interface LoopParts {
   emulator: SpidarEmulator | undefined;
   manualClock: boolean;
   maxLagPerFrameMs: () => number;
+  /** Real time: Sim α seconds per wall second (slow motion below 1). */
+  timeScale: () => number;
   maxPredictionHoldMs: () => number;
+  /** Resolves once the page has had a chance to draw (rvh.step's yield). */
+  nextFrame: () => Promise<void>;
   notify: (text: string, level: 'info' | 'error') => void;
 }
+
+/** One frame of a 60 Hz display: what a single step while paused advances, s. */
+export const FRAME_S = 1 / 60;
+/** rvh.step yields to the page this often, ms of wall time, and checks the clock every this many steps. */
+export const STEP_YIELD_MS = 100;
+const STEP_CHUNK = 20;
 
 export class Loop {
   private accumulatorS = 0;
@@ -47,18 +57,31 @@ export class Loop {
     this.owedSteps = 0;
   }
 
-  /** Real time: run the steps this frame's wall time pays for (at most a frame's lag of them owed at once). */
+  /** Real time: while paused, Sim α stands still (singleStep moves it one frame). */
+  paused = false;
+
+  /**
+   * Real time: run the steps this frame's wall time pays for, slowed by timeScale (at most a frame's lag of them
+   * owed at once).
+   */
   frame(nowMs: number, elapsedS: number): void {
-    if (this.p.manualClock) return;
+    if (this.p.manualClock || this.paused) return;
     const dt = this.p.alpha().timestep;
     const maxLagS = this.p.maxLagPerFrameMs() / 1000;
-    const adv = advanceAccumulator(this.accumulatorS, elapsedS, dt, maxLagS);
+    const adv = advanceAccumulator(this.accumulatorS, elapsedS * this.p.timeScale(), dt, maxLagS);
     this.accumulatorS = adv.accumulatorS;
     this.droppedS += adv.droppedS;
     const maxOwed = Math.floor(maxLagS / dt + 1e-9);
     const owed = this.owedSteps + adv.steps;
     this.owedSteps = Math.min(owed, maxOwed);
     this.droppedS += (owed - this.owedSteps) * dt;
+    this.drain(nowMs);
+  }
+
+  /** While paused: one frame's worth of steps (FRAME_S of Sim α time). */
+  singleStep(nowMs: number): void {
+    if (!this.paused) return;
+    this.owedSteps += Math.round(FRAME_S / this.p.alpha().timestep);
     this.drain(nowMs);
   }
 
@@ -104,17 +127,26 @@ export class Loop {
     });
   }
 
-  /** rvh.step: n Sim α steps, awaiting due predictions; the VH–avatar body pairs that touched meanwhile. */
+  /**
+   * rvh.step: n Sim α steps, awaiting due predictions; the VH–avatar body pairs that touched meanwhile. Every
+   * STEP_YIELD_MS of wall time it lets the page draw a frame, so a long run does not freeze the tab.
+   */
   async step(n: number): Promise<TouchedPair[]> {
     const alpha = this.p.alpha();
     const { spidar, emulator } = this.p;
     return this.guarded(async () => {
-      if (!spidar.engaged && !emulator) return alpha.runAwaitingMind(n);
       const log = new ContactLog();
-      for (let i = 0; i < n; i++) {
-        const t = alpha.time;
-        await alpha.runAwaitingMind(1);
-        log.record(t, alpha.contacts);
+      const oneByOne = spidar.engaged || emulator !== undefined;
+      let sliceStartMs = performance.now();
+      for (let done = 0; done < n;) {
+        if (performance.now() - sliceStartMs >= STEP_YIELD_MS) {
+          await this.p.nextFrame();
+          sliceStartMs = performance.now();
+        }
+        const chunk = oneByOne ? 1 : Math.min(STEP_CHUNK, n - done);
+        await alpha.runAwaitingMind(chunk, log);
+        done += chunk;
+        if (!oneByOne) continue;
         this.afterSpidarStep();
         if (emulator?.clock === 'manual') await emulator.advance(alpha.timestep * 1000);
       }

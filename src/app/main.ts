@@ -69,7 +69,17 @@ class App {
       emulator,
       manualClock: url.manualClock,
       maxLagPerFrameMs: () => this.settings.maxLagPerFrameMs,
+      timeScale: () => this.settings.timeScale,
       maxPredictionHoldMs: () => this.settings.maxPredictionHoldMs,
+      // A hidden tab draws no frames: a short timeout stands in, so rvh.step still runs.
+      nextFrame: () =>
+        new Promise<void>((resolve) => {
+          const timer = setTimeout(resolve, 50);
+          requestAnimationFrame(() => {
+            clearTimeout(timer);
+            resolve();
+          });
+        }),
       notify,
     });
   }
@@ -87,6 +97,7 @@ class App {
       alpha: () => this.alpha,
       settings: () => this.settings,
       applySettings: (p) => this.applySettings(p),
+      loop: this.loop,
     });
     showActiveHand(this.mouse);
     const form = document.getElementById('settings-form') as HTMLFormElement;
@@ -242,7 +253,7 @@ class App {
       droppedS: this.loop.droppedS,
       heldS: this.loop.heldS,
       holds: this.loop.holds,
-      clock: manual ? 'manual' : 'real time',
+      clock: manual ? 'manual' : this.loop.paused ? 'paused' : 'real time',
       simTimeS: this.alpha.time,
       input,
     } as const;

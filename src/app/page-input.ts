@@ -1,9 +1,11 @@
 // The page's input: the pointer drives the mouse source (move) and throws click-punches at the point under the
-// cursor, the wheel moves the hand plane, keys and buttons switch hands, cycle the cameras and reset.
+// cursor, the wheel moves the hand plane, keys and buttons switch hands, cycle the cameras, reset, pause and
+// single-step, go fullscreen, present (HUD and panels hidden) and show the help.
 import type { MouseSource } from '../input/mouse-source';
 import { add, scale } from '../math/vec';
 import type { View } from '../render/view';
 import type { Settings } from '../settings/settings';
+import type { Loop } from './loop';
 import type { SimAlpha } from './sim-alpha';
 
 /** A click-punch aims this far beyond the surface point, so the fist lands rather than stops at the skin, m. */
@@ -23,6 +25,22 @@ export interface PageInputParts {
   alpha: () => SimAlpha;
   settings: () => Settings;
   applySettings: (patch: Partial<Settings>) => void;
+  loop: Loop;
+}
+
+/** Presentation: the HUD, the panel and the messages hidden (a class on <body>); Esc ends it. */
+export function setPresenting(on: boolean): void {
+  document.body.classList.toggle('presenting', on);
+}
+
+function toggleHelp(open?: boolean): void {
+  const help = document.getElementById('help');
+  if (help) help.hidden = !(open ?? help.hidden);
+}
+
+function requestFullscreen(): void {
+  if (document.fullscreenElement) void document.exitFullscreen();
+  else document.documentElement.requestFullscreen().catch(() => undefined);
 }
 
 export function wirePageInput(p: PageInputParts): void {
@@ -58,14 +76,32 @@ export function wirePageInput(p: PageInputParts): void {
   );
   const switchHand = () => p.applySettings({ activeHand: mouse.switchHand() });
   const reset = () => p.alpha().reset();
-  document.getElementById('switch-hand')?.addEventListener('click', switchHand);
-  document.getElementById('reset')?.addEventListener('click', reset);
+  const pause = () => (p.loop.paused = !p.loop.paused);
+  const on = (id: string, run: () => void) => document.getElementById(id)?.addEventListener('click', run);
+  on('switch-hand', switchHand);
+  on('reset', reset);
+  on('pause', pause);
+  on('fullscreen', requestFullscreen);
+  on('present', () => setPresenting(true));
+  on('help-open', () => toggleHelp(true));
+  on('help-close', () => toggleHelp(false));
   window.addEventListener('keydown', (ev) => {
     if (ev.target instanceof HTMLInputElement || ev.target instanceof HTMLSelectElement) return;
     const key = ev.key.toLowerCase();
     if (key === 'h') switchHand();
     else if (key === 'r') reset();
     else if (key === 'v') p.applySettings({ camera: NEXT_CAMERA[p.settings().camera] });
+    else if (key === ' ') {
+      ev.preventDefault();
+      pause();
+    } else if (key === '.') p.loop.singleStep(performance.now());
+    else if (key === 'f') requestFullscreen();
+    else if (key === 'p') setPresenting(!document.body.classList.contains('presenting'));
+    else if (key === '?') toggleHelp();
+    else if (key === 'escape') {
+      setPresenting(false);
+      toggleHelp(false);
+    }
   });
 }
 

@@ -166,9 +166,11 @@ export class SimAlpha implements MindWorld {
     return log.touched();
   }
 
-  /** Advance n steps; under the manual clock, waits for a prediction whose result is due before going on. */
-  async runAwaitingMind(n: number): Promise<TouchedPair[]> {
-    const log = new ContactLog();
+  /**
+   * Advance n steps; under the manual clock, waits for a prediction whose result is due before going on. The
+   * touched pairs are added to `log` (a caller's, over several calls) and returned.
+   */
+  async runAwaitingMind(n: number, log = new ContactLog()): Promise<TouchedPair[]> {
     for (let i = 0; i < n; i++) {
       const due = this.mind?.waitFor(this.world.time);
       if (due) await due;

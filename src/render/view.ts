@@ -235,9 +235,16 @@ export class View {
     }
   }
 
-  /** The life-size frustum (the eye's right is the world's +y for the avatar, which faces −x). */
+  /**
+   * Each camera's projection, set whenever it is chosen: the life-size frustum for the projector (the eye's right
+   * is the world's +y for the avatar, which faces −x), else the perspective camera's own (a view chosen after the
+   * projector's once kept its off-axis frustum).
+   */
   private applyProjection(): void {
-    if (this.opts.camera !== 'projector') return;
+    if (this.opts.camera !== 'projector') {
+      this.camera.updateProjectionMatrix();
+      return;
+    }
     const f = offAxisFrustum(this.opts.screen, this.eye[1], this.eye[2], this.camera.near);
     this.camera.projectionMatrix.makePerspective(f.left, f.right, f.top, f.bottom, f.near, this.camera.far);
     this.camera.projectionMatrixInverse.copy(this.camera.projectionMatrix).invert();

@@ -90,6 +90,7 @@ const PRE_SCHEMA_DEFAULTS = {
   activeHand: 'right',
   maxLagPerFrameMs: 50,
   maxPredictionHoldMs: 250,
+  timeScale: 1,
   camera: 'user',
   screenWidthM: 1.6,
   screenHeightM: 1.2,

@@ -102,6 +102,17 @@ const BODY_SPECS = [
   num({
     ...sim,
     rebuilds: 'nothing',
+    key: 'timeScale',
+    default: 1,
+    unit: '',
+    range: [0.05, 1],
+    step: 0.05,
+    label: { en: 'Time scale (slow motion)', ja: '時間の速さ（スロー再生）' },
+    source: 'ours: real time, Sim α seconds per wall second; 0.25 and 0.1 show a punch and its answer slowly',
+  }),
+  num({
+    ...sim,
+    rebuilds: 'nothing',
     key: 'maxPredictionHoldMs',
     default: 250,
     unit: 'ms',

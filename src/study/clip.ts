@@ -29,6 +29,8 @@ export interface Clip {
   punchStartS: number;
   /** When the avatar's fist is due at the region. */
   contactDueS: number;
+  /** The first touch of the two humans after the punch started (a block or a hit), if any. */
+  firstContactS?: number;
   frames: ClipFrame[];
 }
 

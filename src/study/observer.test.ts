@@ -58,15 +58,19 @@ const library = (reactS?: number) =>
   );
 
 describe('automated observer: features', () => {
-  it('are each body’s displacement from the window start at 1/4, 1/2, 3/4 and the end of the window', () => {
+  it('are each body’s visible displacement from the window start at 1/4, 1/2, 3/4 and the end of the window', () => {
     const c = clip(ATTACKS[0], 'none', 1);
     for (const f of c.frames) f.bodies.head!.pos = [0.1 * f.t, 0, 1.6];
     const whole = clipFeatures(c, 'whole');
     expect(whole).toHaveLength(4 * 4 * 3);
-    expect(whole.slice(0, 12).map((x) => +x.toFixed(9))).toEqual([0.025, 0, 0, 0.05, 0, 0, 0.075, 0, 0, 0.1, 0, 0]);
+    // Each shrunk by VISIBLE_MOTION_M (5 mm).
+    expect(whole.slice(0, 12).map((x) => +x.toFixed(9))).toEqual([0.02, 0, 0, 0.045, 0, 0, 0.07, 0, 0, 0.095, 0, 0]);
     const anticipation = clipFeatures(c, 'anticipation');
-    expect(anticipation[9]).toBeCloseTo(0.03, 9);
-    expect(anticipation[0]).toBeCloseTo(0.0075, 9);
+    expect(anticipation[9]).toBeCloseTo(0.025, 9);
+    expect(anticipation[0]).toBeCloseTo(0.0025, 9);
+    // A sub-millimetre drift is not visible.
+    for (const f of c.frames) f.bodies.head!.pos = [1e-4 * f.t, 0, 1.6];
+    expect(clipFeatures(c, 'whole').slice(0, 12).every((x) => x === 0)).toBe(true);
   });
   it('read the forearms when every clip has them, and need the head, chest and hands', () => {
     const arms = { ...REST, left_forearm: [0.2, 0.2, 1.3] as Vec3, right_forearm: [0.2, -0.2, 1.3] as Vec3 };

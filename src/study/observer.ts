@@ -7,8 +7,12 @@ import { CONDITIONS, type Condition } from './design';
 import { accuracy, confusionMatrix, type ConfusionMatrix, type Scored } from './results';
 import { ATTACKS, sameAttack, type Attack, type Region } from './regions';
 
-/** The whole clip, or the anticipation window: from the punch start to when the fist is due (before any hit). */
-export type ObserverWindow = 'whole' | 'anticipation';
+/**
+ * The whole clip; the anticipation window, from the punch start to when the fist is due; and the part of it
+ * before the first touch of the two humans, which a hit cannot give away (a landed fist shows where it landed).
+ */
+export type ObserverWindow = 'whole' | 'anticipation' | 'before contact';
+export const OBSERVER_WINDOWS: readonly ObserverWindow[] = ['whole', 'anticipation', 'before contact'];
 
 /** Where in the window the displacements are sampled, as shares of it. */
 export const FEATURE_FRACTIONS: readonly number[] = [0.25, 0.5, 0.75, 1];
@@ -23,8 +27,9 @@ const MIN_SPREAD = 1e-12;
 export function windowOf(clip: Clip, window: ObserverWindow): [number, number] {
   const first = clip.frames[0].t;
   const last = clip.frames[clip.frames.length - 1].t;
-  const [start, end] =
-    window === 'whole' ? [first, last] : [Math.max(first, clip.punchStartS), Math.min(last, clip.contactDueS)];
+  const due =
+    window === 'before contact' ? Math.min(clip.contactDueS, clip.firstContactS ?? Infinity) : clip.contactDueS;
+  const [start, end] = window === 'whole' ? [first, last] : [Math.max(first, clip.punchStartS), Math.min(last, due)];
   if (!(end > start)) throw new Error(`clip ${clip.id}: its ${window} window is empty (${start} to ${end} s)`);
   return [start, end];
 }
@@ -50,8 +55,8 @@ function positionAt(clip: Clip, role: Role, t: number): [number, number, number]
 }
 
 /**
- * Each role's displacement from where it was at the window's start, at each of FEATURE_FRACTIONS of the window,
- * concatenated (role by role, x y z): 3 × roles × fractions numbers.
+ * Each role's visible displacement from where it was at the window's start, at each of FEATURE_FRACTIONS of the
+ * window, concatenated (role by role, x y z): 3 × roles × fractions numbers.
  */
 export function clipFeatures(
   clip: Clip,
@@ -61,9 +66,17 @@ export function clipFeatures(
   const [start, end] = windowOf(clip, window);
   return roles.flatMap((role) => {
     const p0 = positionAt(clip, role, start);
-    return FEATURE_FRACTIONS.flatMap((f) => sub(positionAt(clip, role, start + f * (end - start)), p0));
+    return FEATURE_FRACTIONS.flatMap((f) => sub(positionAt(clip, role, start + f * (end - start)), p0).map(visible));
   });
 }
+
+/**
+ * Motion an observer can see: a displacement shrunk by VISIBLE_MOTION_M towards 0 (and 0 below it). Without it, the
+ * machine read the VH's sub-millimetre settling, whose length differs by attack, and named the region with no
+ * reaction to see.
+ */
+export const VISIBLE_MOTION_M = 0.005;
+const visible = (x: number): number => Math.sign(x) * Math.max(0, Math.abs(x) - VISIBLE_MOTION_M);
 
 export interface ObserverScore {
   condition: Condition;

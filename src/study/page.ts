@@ -12,7 +12,7 @@ import { View } from '../render/view';
 import { loadingDone, loadingProgress } from '../ui/messages';
 import { PAPER_DESIGN, trialList, validateDesign, type Condition, type StudyDesign, type Trial } from './design';
 import { clipId as recordingId, shownUntilS } from './clip';
-import { leaveOneOut } from './observer';
+import { leaveOneOut, OBSERVER_WINDOWS, type ObserverWindow } from './observer';
 import { PAPER_RESULTS } from './paper-results';
 import { recordClip, type RecordedClip } from './record';
 import { REGIONS, type Region } from './regions';
@@ -33,7 +33,7 @@ import { StudyStore } from './store';
 import { LANGS, t, type Lang, type StringKey, type StringParams } from './strings';
 
 /** The clips' format; a change makes every browser record them afresh. */
-const CLIP_FORMAT = 'clip-v1';
+const CLIP_FORMAT = 'clip-v2';
 /** The design the set-up screen shows first (the last one started, else the paper's). */
 const DESIGN_KEY = 'rvh-study-design';
 
@@ -415,10 +415,15 @@ class StudyPage {
     box.replaceChildren(paragraph(this.text('observer.title'), 'b'));
     const clips = [...this.clips.values()];
     box.append(paragraph(this.text('observer.method', { clips: clips.length })));
-    for (const window of ['whole', 'anticipation'] as const) {
+    const label: Record<ObserverWindow, StringKey> = {
+      whole: 'observer.whole',
+      anticipation: 'observer.anticipation',
+      'before contact': 'observer.beforeContact',
+    };
+    for (const window of OBSERVER_WINDOWS) {
       const usable = clips.filter((c) => clips.filter((d) => d.condition === c.condition).length >= 2);
       for (const r of leaveOneOut(usable, window)) {
-        const which = this.text(window === 'whole' ? 'observer.whole' : 'observer.anticipation');
+        const which = this.text(label[window]);
         const title = `${which} · ${this.text(r.condition === 'reaction' ? 'results.withReaction' : 'results.withoutReaction')}`;
         box.append(this.matrixBlock(title, r.matrix.shares, r.accuracy, r.condition, 1, 'observer'));
       }

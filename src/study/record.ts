@@ -94,6 +94,8 @@ export function recordClip(mj: Mujoco, predictor: Predictor, spec: ClipSpec, sce
     clip.contactDueS = punch.startS + punch.durationS;
     runRecording(punch.durationS + CLIP_TAIL_S);
     capture();
+    const touches = w.touchedSinceReset.touched().filter((pair) => pair.firstContactS >= punch.startS);
+    if (touches.length) clip.firstContactS = touches[0].firstContactS;
     return clip;
   } finally {
     w.dispose();

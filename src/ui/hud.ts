@@ -11,7 +11,7 @@ export interface HudFigures {
   /** Wall time Sim α held for late predictions, s, over this many holds. */
   heldS: number;
   holds: number;
-  clock: 'real time' | 'manual';
+  clock: 'real time' | 'paused' | 'manual';
   simTimeS: number;
   input: string;
 }

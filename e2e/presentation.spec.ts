@@ -1,0 +1,50 @@
+// The page for visitors and the projector: presentation mode, fullscreen, help, pause and single step.
+import { expect, test } from '@playwright/test';
+import { openApp } from './helpers';
+
+test('presentation mode hides the HUD and the panel, and Esc restores them', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=7');
+  await expect(page.locator('#hud')).toBeVisible();
+  await page.keyboard.press('p');
+  await expect(page.locator('#hud')).toBeHidden();
+  await expect(page.locator('#panel')).toBeHidden();
+  await page.keyboard.press('Escape');
+  await expect(page.locator('#hud')).toBeVisible();
+  await expect(page.locator('#panel')).toBeVisible();
+  await page.click('#present');
+  await expect(page.locator('#panel')).toBeHidden();
+});
+
+test('F requests fullscreen, and ? opens the help', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=7');
+  await page.evaluate(() => {
+    const w = window as unknown as { fullscreenRequests: number };
+    w.fullscreenRequests = 0;
+    document.documentElement.requestFullscreen = () => {
+      w.fullscreenRequests++;
+      return Promise.resolve();
+    };
+  });
+  await page.keyboard.press('f');
+  expect(await page.evaluate(() => (window as unknown as { fullscreenRequests: number }).fullscreenRequests)).toBe(1);
+  await expect(page.locator('#help')).toBeHidden();
+  await page.keyboard.press('?');
+  await expect(page.locator('#help')).toBeVisible();
+  await page.keyboard.press('Escape');
+  await expect(page.locator('#help')).toBeHidden();
+});
+
+test('pause stops Sim α time, and a single step advances it by one frame', async ({ page }) => {
+  await openApp(page, 'seed=7');
+  await page.waitForFunction(() => window.rvh.state().time > 0.05);
+  await page.keyboard.press(' ');
+  await expect(page.locator('#hud')).toContainText('clock paused');
+  const t1 = await page.evaluate(() => window.rvh.state().time);
+  await page.waitForTimeout(300);
+  expect(await page.evaluate(() => window.rvh.state().time)).toBe(t1);
+  await page.keyboard.press('.');
+  const t2 = await page.evaluate(() => window.rvh.state().time);
+  expect(t2 - t1).toBeCloseTo(Math.round(1000 / 60) * 0.001, 9);
+  await page.keyboard.press(' ');
+  await page.waitForFunction((t) => window.rvh.state().time > t + 0.02, t2);
+});
