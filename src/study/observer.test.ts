@@ -70,7 +70,11 @@ describe('automated observer: features', () => {
     expect(anticipation[0]).toBeCloseTo(0.0025, 9);
     // A sub-millimetre drift is not visible.
     for (const f of c.frames) f.bodies.head!.pos = [1e-4 * f.t, 0, 1.6];
-    expect(clipFeatures(c, 'whole').slice(0, 12).every((x) => x === 0)).toBe(true);
+    expect(
+      clipFeatures(c, 'whole')
+        .slice(0, 12)
+        .every((x) => x === 0),
+    ).toBe(true);
   });
   it('read the forearms when every clip has them, and need the head, chest and hands', () => {
     const arms = { ...REST, left_forearm: [0.2, 0.2, 1.3] as Vec3, right_forearm: [0.2, -0.2, 1.3] as Vec3 };
