@@ -76,9 +76,7 @@ test('a scripted participant does a short study with the keyboard; export, matri
 
   // Importing the export again merges nothing new.
   await page.setInputFiles('#import', { name: 'again.csv', mimeType: 'text/csv', buffer: Buffer.from(csv) });
-  await expect(page.locator('#results-message')).toHaveText(
-    `Imported 0 answers (${trials} were already here).`,
-  );
+  await expect(page.locator('#results-message')).toHaveText(`Imported 0 answers (${trials} were already here).`);
   expect(await page.evaluate(() => window.study.answers())).toHaveLength(trials);
 
   await page.reload();
