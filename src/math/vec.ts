@@ -12,7 +12,8 @@ export const toVec3 = (a: ArrayLike<number>): Vec3 => [a[0], a[1], a[2]];
 
 /** Clamp a vector's length to at most max. */
 export function clampNorm(a: Vec3, max: number): Vec3 {
-  const n = norm(a);
+  // hypot, not √(a·a): the square of a finite but huge force overflows to Infinity, which scaled the force to 0.
+  const n = Math.hypot(a[0], a[1], a[2]);
   return n > max ? scale(a, max / n) : a;
 }
 

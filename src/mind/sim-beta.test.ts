@@ -5,7 +5,8 @@ import type { HumanId, Role } from '../body/roles';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
 import { World } from '../world/world';
-import { runRollout } from './sim-beta';
+import { resultProblem } from './result-check';
+import { runRollout, type PredictionRequest, type PredictionResult } from './sim-beta';
 
 let mj: Mujoco;
 beforeAll(async () => {
@@ -95,6 +96,20 @@ describe('Sim β', () => {
     expect((x / hx) ** 2 + (y / hy) ** 2 + (z / hz) ** 2).toBeGreaterThan(0.8);
     expect((x / hx) ** 2 + (y / hy) ** 2 + (z / hz) ** 2).toBeLessThan(1.2);
     expect(r.lookAheadS).toBeCloseTo(r.decision!.predictedTimeS - alpha.time, 9);
+    // The mind's check passes the real result and refuses corrupted copies of it (a faulty worker's).
+    const req = { id: 7, realTimeS: alpha.time, horizonS: 0.5 } as PredictionRequest;
+    expect(resultProblem(req, r)).toBeUndefined();
+    const bad = (change: (x: PredictionResult) => void) => {
+      const copy = structuredClone(r);
+      change(copy);
+      return resultProblem(req, copy);
+    };
+    expect(bad((x) => (x.decision!.pos[0] = NaN))).toMatch(/not finite/);
+    expect(bad((x) => (x.contacts[0].vhRole = 'tail' as Role))).toMatch(/unknown body/);
+    expect(bad((x) => (x.contacts[0].predictedTimeS += 2))).toMatch(/outside the horizon/);
+    expect(bad((x) => (x.lookAheadS = Infinity))).toMatch(/look-ahead/);
+    expect(bad((x) => (x.id = 8))).toMatch(/request 8/);
+    expect(bad((x) => x.handPath.push([0, NaN, 0]))).toMatch(/hand path/);
     alpha.dispose();
     beta.dispose();
   });

@@ -1,9 +1,10 @@
 // Sim β in a real Web Worker. Results stream back; a request made while another runs makes that one stale.
-// A crashed worker is reported and replaced on the next request.
+// A crashed worker, or one that sends an invalid result, is reported and replaced on the next request.
 import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
 import type { FromWorker, ToWorker } from './worker-protocol';
 import type { PredictionCallbacks, Predictor } from './predictor';
+import { resultProblem } from './result-check';
 import { predictionSpeed, type PredictionRequest } from './sim-beta';
 
 /** A prediction not answered within this wall time means the worker is dead or hung (generous: a restarted
@@ -14,7 +15,8 @@ export class WorkerPredictor implements Predictor {
   private timer: ReturnType<typeof setTimeout> | undefined;
   private worker: Worker | undefined;
   private ready: Promise<void> | undefined;
-  private pending: ({ id: number } & PredictionCallbacks) | undefined;
+  private pending:
+    ({ id: number; req: Pick<PredictionRequest, 'id' | 'realTimeS' | 'horizonS'> } & PredictionCallbacks) | undefined;
 
   constructor(
     private readonly scene: SceneOptions,
@@ -42,6 +44,14 @@ export class WorkerPredictor implements Predictor {
         } else if (m.type === 'result') {
           const p = this.pending;
           if (p && p.id === m.result.id) {
+            const problem = resultProblem(p.req, m.result);
+            if (problem) {
+              // A faulty worker: its result is dropped, and a fresh worker takes the next request.
+              this.fail(`Sim β sent an invalid result (${problem}); the worker was restarted`);
+              this.worker?.terminate();
+              this.worker = undefined;
+              return;
+            }
             this.pending = undefined;
             clearTimeout(this.timer);
             p.onResult(m.result, { wallMs: m.wallMs, speed: predictionSpeed(m.result.lookAheadS, m.wallMs) });
@@ -79,7 +89,7 @@ export class WorkerPredictor implements Predictor {
 
   request(req: PredictionRequest, cb: PredictionCallbacks): void {
     if (!this.worker) this.start();
-    this.pending = { id: req.id, ...cb };
+    this.pending = { id: req.id, req: { id: req.id, realTimeS: req.realTimeS, horizonS: req.horizonS }, ...cb };
     clearTimeout(this.timer);
     this.timer = setTimeout(() => {
       this.worker?.terminate();
