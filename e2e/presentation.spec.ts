@@ -48,3 +48,23 @@ test('pause stops Sim α time, and a single step advances it by one frame', asyn
   await page.keyboard.press(' ');
   await page.waitForFunction((t) => window.rvh.state().time > t + 0.02, t2);
 });
+
+test('a landed punch counts in the score and fires the hit feedback; a reset of the score clears it', async ({
+  page,
+}) => {
+  await openApp(page, 'clock=manual&seed=7&predict=off');
+  await page.evaluate(() => {
+    window.rvh.settings.spontaneousAttacks = false;
+  });
+  const head = await page.evaluate(() => window.rvh.screenPoint(window.rvh.state().vh.head.pos));
+  await page.mouse.move(head.x, head.y);
+  await page.mouse.down();
+  await page.mouse.up();
+  await page.evaluate(() => window.rvh.step(900));
+  const score = await page.evaluate(() => window.rvh.score());
+  expect(score.landed).toBe(1);
+  expect(score.feedback).toBeGreaterThan(0);
+  await expect(page.locator('#hud')).toContainText('you landed 1');
+  await page.click('#reset-score');
+  expect((await page.evaluate(() => window.rvh.score())).landed).toBe(0);
+});

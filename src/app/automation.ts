@@ -6,6 +6,7 @@ import type { Settings } from '../settings/settings';
 import type { PunchRequest, SimAlphaSnapshot } from './sim-alpha';
 import type { MindEvent } from '../mind/events';
 import { checkPunch } from './punch-check';
+import type { Score } from './score';
 
 /** rvh.punch: a straight punch, or a shaped one (hook, uppercut, feint, retarget); peak speed from the setting. */
 export type RvhPunch = Omit<PunchRequest, 'peakSpeedMps'> & { peakSpeedMps?: number };
@@ -22,6 +23,8 @@ export interface RvhApi {
   step(n: number): Promise<TouchedPair[]>;
   /** The VH–avatar body pairs that touched since the last reset, whatever the clock (a live session's hits). */
   touched(): TouchedPair[];
+  /** The round's score (punches landed on the VH, the VH's landed on you, blocked, dodged) and the feedback fired. */
+  score(): Score & { feedback: number };
   /** The mind's log: predictions, their results, decisions (pattern, importance, times, bodies, states), attacks. */
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
@@ -42,6 +45,7 @@ export interface AutomationHost {
   manualClock: boolean;
   step(n: number): Promise<TouchedPair[]>;
   touched(): TouchedPair[];
+  score(): Score & { feedback: number };
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
   reset(): void;
@@ -80,6 +84,7 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
       return host.step(n);
     },
     touched: () => host.touched(),
+    score: () => host.score(),
     events: () => host.events(),
     state: () => host.state(),
     reset: () => host.reset(),

@@ -39,6 +39,11 @@ import {
 import type { SimAlpha } from './sim-alpha';
 import { parseUrlOptions, type UrlOptions } from './url-options';
 import { avatarEye } from '../render/eye';
+import { playTouch } from '../ui/sound';
+import type { Touch } from './score';
+
+/** How long the screen's edge flashes when the VH's fist lands on you, ms. */
+const EDGE_FLASH_MS = 250;
 
 class App {
   alpha!: SimAlpha;
@@ -158,6 +163,9 @@ class App {
   /** (Re)generate the model from the settings and build Sim α, the meshes, the mouse geometry and the mind. */
   private buildWorld(): void {
     const next = buildSimAlpha(this.mj, this.settings);
+    // The round's score goes on across a regenerated model.
+    if (this.alpha) next.score = this.alpha.score;
+    next.onTouch = (t) => this.showTouch(t);
     this.alpha?.dispose();
     this.alpha = next;
     const geometry = this.mouseGeometry();
@@ -174,6 +182,19 @@ class App {
   private buildMind(): void {
     this.alpha.mind = buildMind(this.settings, this.url, this.predictor);
   }
+
+  /** A touch that has just begun: the hit body glows, a sound plays; a hit on you flashes the screen's edge. */
+  private showTouch(t: Touch): void {
+    this.feedbackCount++;
+    playTouch(t.kind);
+    if (t.kind === 'landed') this.view.flash('vh', t.vhRole);
+    if (t.kind === 'on you') {
+      document.body.classList.add('hit-on-you');
+      setTimeout(() => document.body.classList.remove('hit-on-you'), EDGE_FLASH_MS);
+    }
+  }
+  /** Feedback fired so far (rvh.score()). */
+  feedbackCount = 0;
 
   private avatarEye(): [number, number, number] {
     return avatarEye(this.alpha.bodyPos('avatar', 'head'), this.settings.camera);
@@ -252,6 +273,7 @@ class App {
       realTimeFactor: manual ? 0 : this.loop.simRate.rate(),
       droppedS: this.loop.droppedS,
       heldS: this.loop.heldS,
+      score: this.alpha.score,
       holds: this.loop.holds,
       clock: manual ? 'manual' : this.loop.paused ? 'paused' : 'real time',
       simTimeS: this.alpha.time,
@@ -328,6 +350,7 @@ installAutomation(
     manualClock: url.manualClock,
     step: (n) => need().loop.step(n),
     touched: () => need().alpha.touchedSinceReset.touched(),
+    score: () => ({ ...need().alpha.score, feedback: need().feedbackCount }),
     events: () => need().alpha.mind?.events() ?? [],
     state: () => need().alpha.snapshot(),
     reset: () => need().alpha.reset(),

@@ -81,6 +81,7 @@ export function wirePageInput(p: PageInputParts): void {
   on('switch-hand', switchHand);
   on('reset', reset);
   on('pause', pause);
+  on('reset-score', () => p.alpha().resetScore());
   on('fullscreen', requestFullscreen);
   on('present', () => setPresenting(true));
   on('help-open', () => toggleHelp(true));

@@ -24,6 +24,7 @@ import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
 import type { HumanContact } from '../physics/sim';
 import { World } from '../world/world';
+import { EMPTY_SCORE, punchOutcome, touchOf, userFistOf, type Score, type Touch } from './score';
 
 export interface BodyState {
   pos: Vec3;
@@ -70,6 +71,14 @@ export class SimAlpha implements MindWorld {
   readonly stepMicros = new RollingStats(4096);
   /** Every body pair that touched since the last reset, in any clock (rvh.touched()). */
   readonly touchedSinceReset = new ContactLog();
+  /** The round's score (rvh.score()); a reset of the humans keeps it. */
+  score: Score = { ...EMPTY_SCORE };
+  /** Each touch that has just begun (the page flashes and plays it). */
+  onTouch: (t: Touch) => void = () => {};
+  /** The VH bodies each running user punch's fist has touched. */
+  private readonly punchTouches = new Map<Punch, Set<Role>>();
+  /** The body pairs touching after the last step (a touch begins when its pair was not). */
+  private touching = new Set<string>();
 
   constructor(
     mj: Mujoco,
@@ -121,6 +130,8 @@ export class SimAlpha implements MindWorld {
   reset(): void {
     this.world.reset();
     this.punches = [];
+    this.punchTouches.clear();
+    this.touching.clear();
     this.touchedSinceReset.clear();
     this.mind?.reset();
   }
@@ -145,13 +156,45 @@ export class SimAlpha implements MindWorld {
   tick(): readonly HumanContact[] {
     const t0 = performance.now();
     const t = this.world.time;
+    for (const p of this.punches) if (t > punchEndS(p)) this.endPunch(p);
     this.punches = this.punches.filter((p) => t <= punchEndS(p));
     const contacts = this.world.step((now) =>
       stepCommands(this.mind ? this.mind.update(this) : [], this.handPlans(now), now),
     );
     this.touchedSinceReset.record(t, contacts);
+    this.scoreContacts(contacts);
     this.stepMicros.push((performance.now() - t0) * 1000);
     return contacts;
+  }
+
+  /** Touches that begin this step, and the VH bodies each running punch's fist met. */
+  private scoreContacts(contacts: readonly HumanContact[]): void {
+    const now = new Set<string>();
+    for (const c of contacts) {
+      const key = `${c.vhRole}|${c.avatarRole}`;
+      now.add(key);
+      const side = userFistOf(c);
+      const punch = side && this.punches.find((p) => p.hand === side);
+      if (punch) this.punchTouches.get(punch)?.add(c.vhRole);
+      const touch = this.touching.has(key) ? undefined : touchOf(c);
+      if (!touch) continue;
+      if (touch.kind === 'on you') this.score.landedOnYou++;
+      this.onTouch(touch);
+    }
+    this.touching = now;
+  }
+
+  /** A punch that ends (or is replaced) counts as landed, blocked or dodged. */
+  private endPunch(p: Punch): void {
+    const touched = this.punchTouches.get(p);
+    if (!touched) return;
+    this.punchTouches.delete(p);
+    const outcome = punchOutcome(touched);
+    this.score[outcome]++;
+  }
+
+  resetScore(): void {
+    this.score = { ...EMPTY_SCORE };
   }
 
   /** The user's hand: the target the avatar's hand follows (MindWorld.userHand). */
@@ -210,7 +253,9 @@ export class SimAlpha implements MindWorld {
 
   /** Run a punch already built (e.g. from the bench's punch library), replacing one of the same hand. */
   throwPunch(p: Punch): void {
+    for (const q of this.punches) if (q.hand === p.hand) this.endPunch(q);
     this.punches = [...this.punches.filter((q) => q.hand !== p.hand), p];
+    this.punchTouches.set(p, new Set());
   }
 
   /** Every body's pose and velocity, the contacts of the last step and the mind's state (rvh.state()). */

@@ -23,6 +23,10 @@ export interface PickedPoint {
   dir: [number, number, number];
 }
 
+/** How long a hit body glows, ms, and in what colour. */
+const FLASH_MS = 400;
+const FLASH_COLOUR = 0xff2010;
+
 export class View {
   readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
@@ -185,6 +189,36 @@ export class View {
     );
   }
 
+  /**
+   * Flash a body's meshes (a punch that landed on it) for FLASH_MS and at least two drawn frames, so a page
+   * drawing a few frames a second still shows it.
+   */
+  flash(human: HumanId, role: Role): void {
+    for (const { mesh } of this.meshes) {
+      const d = mesh.userData as { human?: HumanId; role?: Role };
+      if (d.human !== human || d.role !== role) continue;
+      const m = mesh.material as THREE.MeshStandardMaterial;
+      const colour = this.flashing.get(m)?.colour ?? m.color.getHex();
+      m.color.setHex(FLASH_COLOUR);
+      this.flashing.set(m, { untilMs: performance.now() + FLASH_MS, frames: 0, colour });
+    }
+  }
+  /** Glowing materials: until when, frames drawn so far, and their own colour to go back to. */
+  private readonly flashing = new Map<
+    THREE.MeshStandardMaterial,
+    { untilMs: number; frames: number; colour: number }
+  >();
+
+  private fadeFlashes(): void {
+    const now = performance.now();
+    for (const [m, f] of this.flashing) {
+      if (++f.frames > 2 && now > f.untilMs) {
+        m.color.setHex(f.colour);
+        this.flashing.delete(m);
+      }
+    }
+  }
+
   /** How many meshes of a human would be drawn. */
   visibleMeshes(human: HumanId): number {
     return this.meshes.filter(({ mesh }) => mesh.visible && (mesh.userData as { human?: HumanId }).human === human)
@@ -252,6 +286,7 @@ export class View {
 
   render(): void {
     this.resize();
+    this.fadeFlashes();
     this.renderer.render(this.scene, this.camera);
   }
 

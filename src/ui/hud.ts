@@ -11,6 +11,7 @@ export interface HudFigures {
   /** Wall time Sim α held for late predictions, s, over this many holds. */
   heldS: number;
   holds: number;
+  score: { landed: number; landedOnYou: number; blocked: number; dodged: number };
   clock: 'real time' | 'paused' | 'manual';
   simTimeS: number;
   input: string;
@@ -22,6 +23,7 @@ export function formatHud(f: HudFigures): string {
     `Sim α step ${f.stepMeanUs.toFixed(0)} µs mean, ${f.stepP99Us.toFixed(0)} µs p99`,
     `real-time factor ${f.realTimeFactor.toFixed(2)}   dropped ${f.droppedS.toFixed(2)} s   held for Sim β ${f.heldS.toFixed(2)} s (${f.holds}×)`,
     `input ${f.input}`,
+    `score: you landed ${f.score.landed}   VH landed ${f.score.landedOnYou}   blocked ${f.score.blocked}   dodged ${f.score.dodged}`,
   ].join('\n');
 }
 

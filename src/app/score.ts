@@ -1,0 +1,47 @@
+// The round's score and the touches the page shows and plays: a user punch ends landed (its fist touched the VH's
+// head or chest), blocked (it touched only the VH's arms) or dodged (it touched nothing); a VH fist on the
+// avatar's head or chest lands on you.
+import type { Role, Side } from '../body/roles';
+import type { HumanContact } from '../physics/sim';
+
+export type PunchOutcome = 'landed' | 'blocked' | 'dodged';
+
+export interface Score {
+  landed: number;
+  landedOnYou: number;
+  blocked: number;
+  dodged: number;
+}
+
+export const EMPTY_SCORE: Readonly<Score> = { landed: 0, landedOnYou: 0, blocked: 0, dodged: 0 };
+
+/** A new touch the page shows: where, and what it means. */
+export interface Touch {
+  kind: 'landed' | 'blocked' | 'on you';
+  vhRole: Role;
+  avatarRole: Role;
+  pos: [number, number, number];
+}
+
+const isTarget = (r: Role) => r === 'head' || r === 'chest';
+const isFist = (r: Role) => r === 'left_hand' || r === 'right_hand';
+const isArm = (r: Role) => r.endsWith('_hand') || r.endsWith('_forearm') || r.endsWith('_upper_arm');
+
+/** A user punch's outcome from the VH bodies its fist touched. */
+export function punchOutcome(touched: ReadonlySet<Role>): PunchOutcome {
+  if ([...touched].some(isTarget)) return 'landed';
+  return touched.size ? 'blocked' : 'dodged';
+}
+
+/** What a contact that has just begun means, if anything: a fist on a head or chest, or on a guarding arm. */
+export function touchOf(c: HumanContact): Touch | undefined {
+  const at = { vhRole: c.vhRole, avatarRole: c.avatarRole, pos: c.pos };
+  if (isFist(c.avatarRole) && isTarget(c.vhRole)) return { kind: 'landed', ...at };
+  if (isFist(c.vhRole) && isTarget(c.avatarRole)) return { kind: 'on you', ...at };
+  if (isFist(c.avatarRole) && isArm(c.vhRole)) return { kind: 'blocked', ...at };
+  return undefined;
+}
+
+/** Which of the avatar's fists a contact is of, if any. */
+export const userFistOf = (c: HumanContact): Side | undefined =>
+  c.avatarRole === 'left_hand' ? 'left' : c.avatarRole === 'right_hand' ? 'right' : undefined;
