@@ -68,3 +68,19 @@ test('a landed punch counts in the score and fires the hit feedback; a reset of 
   await page.click('#reset-score');
   expect((await page.evaluate(() => window.rvh.score())).landed).toBe(0);
 });
+
+test('on a phone the HUD and the panel do not overlap, collapsed or open', async ({ page }) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  await openApp(page, 'clock=manual&seed=7');
+  const apart = async () => {
+    const hud = (await page.locator('#hud').boundingBox())!;
+    const panel = (await page.locator('#panel').boundingBox())!;
+    expect(hud.y + hud.height, 'the HUD ends above the panel').toBeLessThanOrEqual(panel.y);
+    expect(panel.y + panel.height).toBeLessThanOrEqual(844 + 1);
+  };
+  await expect(page.locator('#switch-hand')).toBeHidden();
+  await apart();
+  await page.click('#panel-toggle');
+  await expect(page.locator('#switch-hand')).toBeVisible();
+  await apart();
+});

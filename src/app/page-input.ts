@@ -82,6 +82,14 @@ export function wirePageInput(p: PageInputParts): void {
   on('reset', reset);
   on('pause', pause);
   on('reset-score', () => p.alpha().resetScore());
+  const panel = document.getElementById('panel');
+  const toggle = document.getElementById('panel-toggle');
+  // The phone layout's bottom sheet (the button is hidden on wider screens, where the panel always shows).
+  panel?.classList.add('collapsed');
+  on('panel-toggle', () => {
+    const open = panel?.classList.toggle('collapsed') === false;
+    toggle?.setAttribute('aria-expanded', String(open));
+  });
   on('fullscreen', requestFullscreen);
   on('present', () => setPresenting(true));
   on('help-open', () => toggleHelp(true));
