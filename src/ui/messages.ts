@@ -1,15 +1,32 @@
-// On-page messages: transient notices, and the blocking error box for a failure the app cannot run past.
-export type Level = 'info' | 'error';
+// On-page messages: transient notices (a repeat merged into one line with a count), and the blocking error box
+// for a failure the app cannot run past.
+import { lineOf, MessageBoard, type Level, type Shown } from './message-board';
+
+const board = new MessageBoard();
+const lines = new Map<Shown, HTMLElement>();
 
 export function notify(text: string, level: Level = 'info', ms = 6000): void {
   const box = document.getElementById('messages');
   if (!box) return;
-  const el = document.createElement('div');
-  el.className = `msg ${level}`;
-  el.textContent = text;
-  box.appendChild(el);
-  setTimeout(() => el.remove(), ms);
-  (level === 'error' ? console.warn : console.info)(`[rvh] ${text}`);
+  const entry = board.add(text, level, performance.now(), ms);
+  let el = lines.get(entry);
+  if (!el) {
+    el = document.createElement('div');
+    el.className = `msg ${level}`;
+    box.appendChild(el);
+    lines.set(entry, el);
+    // The console hears a message once, not at every repeat.
+    (level === 'error' ? console.warn : console.info)(`[rvh] ${text}`);
+  }
+  el.textContent = lineOf(entry);
+  setTimeout(() => {
+    const left = new Set(board.expire(performance.now()));
+    for (const [e, line] of lines) {
+      if (left.has(e)) continue;
+      line.remove();
+      lines.delete(e);
+    }
+  }, ms + 10);
 }
 
 export function showFatal(text: string): void {
