@@ -19,6 +19,7 @@ import { benchShapedExtrapolation, formatExtrapolationTables } from './extrapola
 import { landingTables, type LibraryOutcome } from './landing-bench';
 import { mouseClickPunches } from './mouse-bench';
 import { benchLegibility, legibilityTables } from './legibility-bench';
+import { benchRender } from './render-bench';
 import { withChromium } from './chromium';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -147,6 +148,20 @@ async function main(): Promise<void> {
     JSON.stringify({ date: new Date().toISOString(), ...legibility }, null, 2),
   );
   console.log(`\nwrote bench/results/legibility.json`);
+  console.log('\n== Drawing against Sim α: headless Chromium (SwiftShader), real time ==');
+  const render = await benchRender();
+  console.log(
+    table(
+      ['viewport', 'adaptive quality', 'real-time factor', 'fps'],
+      render.map((r) => [
+        `${r.width}×${r.height}`,
+        r.adaptive ? 'on' : 'off',
+        r.realTimeFactor.toFixed(2),
+        r.fps.toFixed(1),
+      ]),
+    ),
+  );
+  writeFileSync(join(dir, 'render.json'), JSON.stringify({ date: new Date().toISOString(), render }, null, 2));
   console.log('\n== SPIDAR-H ==\n');
   buildNativeCore();
   await runSpidarBench();

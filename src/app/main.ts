@@ -39,9 +39,13 @@ import {
 import type { SimAlpha } from './sim-alpha';
 import { parseUrlOptions, type UrlOptions } from './url-options';
 import { avatarEye } from '../render/eye';
+import { AdaptiveQuality } from '../render/adaptive-quality';
+import { RollingStats } from '../math/rolling-stats';
 import { playTouch } from '../ui/sound';
 import type { Touch } from './score';
 
+/** The sharpest the view draws: the screen's own pixel ratio, at most 2. */
+const MAX_PIXEL_RATIO = Math.min(window.devicePixelRatio, 2);
 /** How long the screen's edge flashes when the VH's fist lands on you, ms. */
 const EDGE_FLASH_MS = 250;
 
@@ -195,6 +199,9 @@ class App {
   }
   /** Feedback fired so far (rvh.score()). */
   feedbackCount = 0;
+  /** Draw time per frame, µs, apart from Sim α's step time; and the quality it sets. */
+  private readonly drawMs = new RollingStats(240);
+  private readonly quality = new AdaptiveQuality(MAX_PIXEL_RATIO, true);
 
   private avatarEye(): [number, number, number] {
     return avatarEye(this.alpha.bodyPos('avatar', 'head'), this.settings.camera);
@@ -252,7 +259,13 @@ class App {
       this.settings.overlay && mind ? (mind.fan.length ? mind.fan : [mind.handPath]) : [],
       this.settings.overlay ? mind?.decision?.pos : undefined,
     );
-    this.view.render();
+    const drawMs = this.view.render();
+    this.drawMs.push(drawMs * 1000);
+    this.view.setQuality(
+      this.settings.adaptiveQuality
+        ? this.quality.frame(elapsedS * 1000, this.settings.frameBudgetMs)
+        : { pixelRatio: MAX_PIXEL_RATIO, shadows: true },
+    );
     this.drawHud();
     requestAnimationFrame((t) => this.frame(t));
   }
@@ -270,6 +283,8 @@ class App {
       fps: this.fps.rate(),
       stepMeanUs: st.mean,
       stepP99Us: st.p99,
+      drawMeanMs: this.drawMs.summary().mean / 1000,
+      pixelRatio: this.view.pixelRatio,
       realTimeFactor: manual ? 0 : this.loop.simRate.rate(),
       droppedS: this.loop.droppedS,
       heldS: this.loop.heldS,

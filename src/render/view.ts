@@ -3,6 +3,7 @@ import * as THREE from 'three';
 import type { HumanId, Role } from '../body/roles';
 import type { Sim } from '../physics/sim';
 import { fromThree, mujocoFrameGroup, toThree } from './frames';
+import type { Quality } from './adaptive-quality';
 import { offAxisFrustum, type ProjectionScreen } from './projection';
 
 export interface ViewOptions {
@@ -284,10 +285,30 @@ export class View {
     this.camera.projectionMatrixInverse.copy(this.camera.projectionMatrix).invert();
   }
 
-  render(): void {
+  /** Draw a frame; its wall time, ms (adaptive quality reads it). */
+  render(): number {
+    const t0 = performance.now();
     this.resize();
     this.fadeFlashes();
     this.renderer.render(this.scene, this.camera);
+    return performance.now() - t0;
+  }
+
+  /** The drawing quality: the pixel ratio, and shadows (only where the settings want them). */
+  setQuality(q: Quality): void {
+    if (q.pixelRatio !== this.renderer.getPixelRatio()) this.renderer.setPixelRatio(q.pixelRatio);
+    const shadows = q.shadows && this.opts.shadows;
+    if (shadows !== this.sun.castShadow) {
+      this.renderer.shadowMap.enabled = shadows;
+      this.sun.castShadow = shadows;
+      this.scene.traverse((o) => {
+        if (o instanceof THREE.Mesh) (o.material as THREE.Material).needsUpdate = true;
+      });
+    }
+  }
+
+  get pixelRatio(): number {
+    return this.renderer.getPixelRatio();
   }
 
   /** The pointer's ray in MuJoCo world coordinates (ndc in [-1, 1]²). */

@@ -97,6 +97,8 @@ const PRE_SCHEMA_DEFAULTS = {
   screenBottomM: 0.5,
   screenDistanceM: 1.2,
   shadows: true,
+  adaptiveQuality: true,
+  frameBudgetMs: 25,
   overlay: true,
   spidarBaudRate: 921600,
   spidarUsbFilters: '',

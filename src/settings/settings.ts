@@ -210,6 +210,25 @@ const BODY_SPECS = [
   }),
   bool({
     ...view,
+    key: 'adaptiveQuality',
+    default: true,
+    unit: '',
+    label: { en: 'Adaptive quality', ja: '描画品質の自動調整' },
+    source: 'ours: the pixel ratio (then the shadows) goes down while frames come further apart than frameBudgetMs',
+  }),
+  num({
+    ...view,
+    key: 'frameBudgetMs',
+    default: 25,
+    unit: 'ms',
+    range: [5, 200],
+    step: 1,
+    label: { en: 'Frame time budget', ja: '1 フレームの時間の目安' },
+    source:
+      'ours: 40 fps; the time between frames, not the draw call, since WebGL draws in another process (measured: draw() returned in a few ms while frames came 140 ms apart)',
+  }),
+  bool({
+    ...view,
     key: 'overlay',
     default: true,
     unit: '',

@@ -6,6 +6,9 @@ export interface HudFigures {
   fps: number;
   stepMeanUs: number;
   stepP99Us: number;
+  /** Mean wall time to draw a frame, ms, and the pixel ratio drawn at. */
+  drawMeanMs: number;
+  pixelRatio: number;
   realTimeFactor: number;
   droppedS: number;
   /** Wall time Sim α held for late predictions, s, over this many holds. */
@@ -20,7 +23,7 @@ export interface HudFigures {
 export function formatHud(f: HudFigures): string {
   return [
     `fps ${f.fps.toFixed(0)}   clock ${f.clock}   t ${f.simTimeS.toFixed(2)} s`,
-    `Sim α step ${f.stepMeanUs.toFixed(0)} µs mean, ${f.stepP99Us.toFixed(0)} µs p99`,
+    `Sim α step ${f.stepMeanUs.toFixed(0)} µs mean, ${f.stepP99Us.toFixed(0)} µs p99   draw ${f.drawMeanMs.toFixed(1)} ms (pixel ratio ${f.pixelRatio.toFixed(2)})`,
     `real-time factor ${f.realTimeFactor.toFixed(2)}   dropped ${f.droppedS.toFixed(2)} s   held for Sim β ${f.heldS.toFixed(2)} s (${f.holds}×)`,
     `input ${f.input}`,
     `score: you landed ${f.score.landed}   VH landed ${f.score.landedOnYou}   blocked ${f.score.blocked}   dodged ${f.score.dodged}`,
