@@ -14,6 +14,7 @@ import { LocalPredictor, type Predictor } from '../src/mind/predictor';
 import { seededRandom } from '../src/math/random';
 import { runRollout } from '../src/mind/sim-beta';
 import { World } from '../src/world/world';
+import { regionPoint } from '../src/study/record';
 import { eventLoopYielder } from './yield';
 
 export const ATTACKS = (['head', 'chest'] as const).flatMap((region) =>
@@ -21,11 +22,9 @@ export const ATTACKS = (['head', 'chest'] as const).flatMap((region) =>
 );
 export type Attack = (typeof ATTACKS)[number];
 
-/** The point of a region the punch aims at (as in e2e/mind.spec.ts), jittered by ±jitter per axis. */
+/** The point of a region the punch aims at (the study's, as in e2e/mind.spec.ts), jittered by ±jitter per axis. */
 export function attackPoint(w: SimAlpha, a: Attack, jitter: () => number): Vec3 {
-  const c = w.bodyPos('vh', a.region);
-  const dy = (a.side === 'left' ? 1 : -1) * (a.region === 'head' ? 0.04 : 0.06);
-  return [c[0] + 0.05 + jitter(), c[1] + dy + jitter(), c[2] + (a.region === 'head' ? 0 : -0.03) + jitter()];
+  return regionPoint(w, a.region, a.side, jitter);
 }
 
 const SETTLE_STEPS = 300;
