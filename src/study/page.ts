@@ -10,7 +10,15 @@ import { fetchWithProgress, loadMujocoFromBytes, type Mujoco } from '../physics/
 import { avatarEye } from '../render/eye';
 import { View } from '../render/view';
 import { loadingDone, loadingProgress } from '../ui/messages';
-import { PAPER_DESIGN, trialList, validateDesign, type Condition, type StudyDesign, type Trial } from './design';
+import {
+  OCCLUSION_CHOICES,
+  PAPER_DESIGN,
+  trialList,
+  validateDesign,
+  type Condition,
+  type StudyDesign,
+  type Trial,
+} from './design';
 import { clipId as recordingId, shownUntilS } from './clip';
 import { leaveOneOut, OBSERVER_WINDOWS, type ObserverWindow } from './observer';
 import { PAPER_RESULTS } from './paper-results';
@@ -27,6 +35,7 @@ import {
   studyExport,
   toCsv,
   toJson,
+  CONFIDENCE_LEVELS,
   type Answer,
 } from './results';
 import { StudyStore } from './store';
@@ -37,6 +46,8 @@ const CLIP_FORMAT = 'clip-v2';
 /** The design the set-up screen shows first (the last one started, else the paper's). */
 const DESIGN_KEY = 'rvh-study-design';
 
+/** The set-up checkbox of a share of the punch shown (study.html: occ-60, occ-80, occ-100). */
+const occlusionId = (share: number) => `occ-${Math.round(share * 100)}`;
 const el = (id: string): HTMLElement => document.getElementById(id) as HTMLElement;
 const input = (id: string) => el(id) as HTMLInputElement;
 
@@ -95,7 +106,7 @@ class StudyPage {
     input('clips').value = String(d.clipsPerCondition);
     input('cond-reaction').checked = d.conditions.includes('reaction');
     input('cond-none').checked = d.conditions.includes('none');
-    for (const o of [60, 80, 100]) input(`occ-${o}`).checked = d.occlusions.includes(o / 100);
+    for (const o of OCCLUSION_CHOICES) input(occlusionId(o)).checked = d.occlusions.includes(o);
     input('confidence').checked = d.confidence;
     input('training').value = String(d.training);
     (el('lang') as HTMLSelectElement).onchange = () => {
@@ -120,7 +131,7 @@ class StudyPage {
       seed: num('seed'),
       clipsPerCondition: num('clips'),
       conditions: (['reaction', 'none'] as Condition[]).filter((c) => checked(`cond-${c}`)),
-      occlusions: [60, 80, 100].filter((o) => checked(`occ-${o}`)).map((o) => o / 100),
+      occlusions: OCCLUSION_CHOICES.filter((o) => checked(occlusionId(o))),
       confidence: checked('confidence'),
       training: num('training'),
     };
@@ -257,7 +268,7 @@ class StudyPage {
     if (design.confidence) {
       el('confidence-row').hidden = false;
       const levels = this.confidenceButtons();
-      confidence = Number(await this.choose(levels, ['1', '2', '3', '4', '5'])) + 1;
+      confidence = CONFIDENCE_LEVELS[Number(await this.choose(levels, CONFIDENCE_LEVELS.map(String)))];
     }
     const region = REGIONS[Number(answer)];
     if (trial.training) {
@@ -304,7 +315,7 @@ class StudyPage {
   private confidenceButtons(): HTMLButtonElement[] {
     const box = el('confidence-buttons');
     box.replaceChildren(
-      ...[1, 2, 3, 4, 5].map((level) => {
+      ...CONFIDENCE_LEVELS.map((level) => {
         const b = document.createElement('button');
         b.type = 'button';
         b.append(textSpan(this.text(`confidence.${level}` as StringKey)), keyHint(String(level)));
@@ -380,7 +391,7 @@ class StudyPage {
         tr.append(td);
       }
     });
-    block.append(paragraph(title, 'b'), table, paragraph(this.text('results.accuracy', { value: acc.toFixed(3) })));
+    block.append(paragraph(title, 'bold'), table, paragraph(this.text('results.accuracy', { value: acc.toFixed(3) })));
     return block;
   }
 
@@ -412,7 +423,7 @@ class StudyPage {
   /** Leave-one-out over the clips recorded in this browser session, per condition, both windows. */
   private runObserver(): void {
     const box = el('observer');
-    box.replaceChildren(paragraph(this.text('observer.title'), 'b'));
+    box.replaceChildren(paragraph(this.text('observer.title'), 'bold'));
     const clips = [...this.clips.values()];
     box.append(paragraph(this.text('observer.method', { clips: clips.length })));
     const label: Record<ObserverWindow, StringKey> = {
@@ -452,9 +463,10 @@ function textSpan(text: string): HTMLElement {
   s.textContent = text;
   return s;
 }
-function paragraph(text: string, tag: 'p' | 'b' = 'p'): HTMLElement {
-  const p = document.createElement(tag === 'b' ? 'p' : 'p');
-  if (tag === 'b') p.style.fontWeight = '600';
+/** A paragraph of text; bold for a heading. */
+function paragraph(text: string, style: 'plain' | 'bold' = 'plain'): HTMLElement {
+  const p = document.createElement('p');
+  if (style === 'bold') p.style.fontWeight = '600';
   p.textContent = text;
   return p;
 }
