@@ -14,7 +14,8 @@ import { MouseSource, type MouseGeometry } from '../input/mouse-source';
 import { RateMeter } from '../math/rate-meter';
 import { toVec3, type Vec3 } from '../math/vec';
 import type { WorkerPool } from '../mind/worker-pool';
-import { fetchWithProgress, loadMujocoFromBytes, type Mujoco } from '../physics/load-mujoco';
+import type { Mujoco } from '../physics/load-mujoco';
+import { loadEngineWithProgress } from '../ui/load-engine';
 import { ModelError } from '../physics/sim';
 import { toThree } from '../render/frames';
 import { View } from '../render/view';
@@ -316,15 +317,7 @@ async function boot(): Promise<App> {
   for (const e of url.errors) notify(e, 'error');
   const stored = loadSettings(localStorage);
   if (stored.warning) notify(stored.warning, 'error');
-  loadingProgress('Loading the MuJoCo physics engine…', 0);
-  const bytes = await fetchWithProgress(wasmUrl, (loaded, total) =>
-    loadingProgress(
-      `Loading the MuJoCo physics engine… ${(loaded / 1e6).toFixed(1)}${total ? ` / ${(total / 1e6).toFixed(1)}` : ''} MB`,
-      total ? loaded / total : undefined,
-    ),
-  );
-  loadingProgress('Compiling the physics engine…');
-  const mj = await loadMujocoFromBytes(bytes);
+  const mj = await loadEngineWithProgress(wasmUrl);
   const emulator =
     url.device === 'emulated'
       ? await SpidarEmulator.create(await fetchSpidarCore(), {

@@ -6,7 +6,8 @@ import { SimAlpha } from '../app/sim-alpha';
 import { DEFAULT_SCENE } from '../body/mjcf';
 import { DEFAULT_MIND_PARAMS } from '../mind/params';
 import { LocalPredictor } from '../mind/predictor';
-import { fetchWithProgress, loadMujocoFromBytes, type Mujoco } from '../physics/load-mujoco';
+import type { Mujoco } from '../physics/load-mujoco';
+import { loadEngineWithProgress } from '../ui/load-engine';
 import { avatarEye } from '../render/eye';
 import { View } from '../render/view';
 import { loadingDone, loadingProgress } from '../ui/messages';
@@ -525,14 +526,7 @@ declare global {
 
 let page: StudyPage | undefined;
 const ready = (async () => {
-  loadingProgress('Loading the MuJoCo physics engine…', 0);
-  const bytes = await fetchWithProgress(wasmUrl, (loaded, total) =>
-    loadingProgress(
-      `Loading the MuJoCo physics engine… ${(loaded / 1e6).toFixed(1)} MB`,
-      total ? loaded / total : undefined,
-    ),
-  );
-  const mj = await loadMujocoFromBytes(bytes);
+  const mj = await loadEngineWithProgress(wasmUrl);
   const store = await StudyStore.open();
   page = new StudyPage(mj, store);
   loadingDone();
