@@ -201,7 +201,7 @@ class App {
   /** Feedback fired so far (rvh.score()). */
   feedbackCount = 0;
   /** Draw time per frame, µs, apart from Sim α's step time; and the quality it sets. */
-  private readonly drawMs = new RollingStats(240);
+  private readonly drawMicros = new RollingStats(240);
   private readonly quality = new AdaptiveQuality(MAX_PIXEL_RATIO, true);
 
   private avatarEye(): [number, number, number] {
@@ -261,7 +261,7 @@ class App {
       this.settings.overlay ? mind?.decision?.pos : undefined,
     );
     const drawMs = this.view.render();
-    this.drawMs.push(drawMs * 1000);
+    this.drawMicros.push(drawMs * 1000);
     this.view.setQuality(
       this.settings.adaptiveQuality
         ? this.quality.frame(elapsedS * 1000, this.settings.frameBudgetMs)
@@ -284,7 +284,7 @@ class App {
       fps: this.fps.rate(),
       stepMeanUs: st.mean,
       stepP99Us: st.p99,
-      drawMeanMs: this.drawMs.summary().mean / 1000,
+      drawMeanMs: this.drawMicros.summary().mean / 1000,
       pixelRatio: this.view.pixelRatio,
       realTimeFactor: manual ? 0 : this.loop.simRate.rate(),
       droppedS: this.loop.droppedS,
