@@ -1,19 +1,22 @@
 /// <reference types="vitest/config" />
 import { defineConfig } from 'vite';
+// '.js' names tools/headers.ts (TypeScript's resolution), as Vite's coming native config loader needs an extension.
+import { securityHeaders } from './tools/headers.js';
 
-// Cross-origin isolation lets the page use SharedArrayBuffer (MuJoCo's /mt build, precise timers);
-// every asset is served by the project itself, so the lab PC works offline.
-const isolation = { 'Cross-Origin-Opener-Policy': 'same-origin', 'Cross-Origin-Embedder-Policy': 'require-corp' };
-
+// Every asset is served by the project itself, so the lab PC works offline; the headers (CSP, hardening,
+// cross-origin isolation) are defined once in tools/headers.ts.
 export default defineConfig({
-  server: { headers: isolation, strictPort: true },
-  preview: { headers: isolation },
+  // The e2e tests give their servers a cache dir of their own (RVH_VITE_CACHE_DIR): Vite keeps its dependency
+  // cache and its one-server-per-project lock there, so `npm test` runs while `npm start` does.
+  cacheDir: process.env.RVH_VITE_CACHE_DIR ?? 'node_modules/.vite',
+  server: { headers: securityHeaders('dev'), strictPort: true },
+  preview: { headers: securityHeaders('build') },
   optimizeDeps: { exclude: ['@mujoco/mujoco'] },
   // The app and the legibility study are pages of their own.
   build: { target: 'es2022', rolldownOptions: { input: { main: 'index.html', study: 'study.html' } } },
   worker: { format: 'es' },
   test: {
-    include: ['src/**/*.test.ts', 'models/**/*.test.ts'],
+    include: ['src/**/*.test.ts', 'models/**/*.test.ts', 'tools/**/*.test.ts'],
     testTimeout: 60_000,
     pool: 'forks',
   },

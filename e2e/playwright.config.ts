@@ -1,13 +1,12 @@
 import { existsSync } from 'node:fs';
-import { fileURLToPath } from 'node:url';
 import { defineConfig } from '@playwright/test';
+import { E2E_PORT, ROOT, testCacheDir } from './servers';
 
 // Never download a browser: RVH_CHROMIUM (or CHROMIUM_PATH), else Debian's /usr/bin/chromium, else a
 // Playwright browser the user installed themselves.
 const chromium = [process.env.RVH_CHROMIUM, process.env.CHROMIUM_PATH, '/usr/bin/chromium'].find(
   (p) => p && existsSync(p),
 );
-const PORT = Number(process.env.RVH_E2E_PORT ?? 5174);
 
 export default defineConfig({
   testDir: '.',
@@ -16,7 +15,7 @@ export default defineConfig({
   workers: 1,
   reporter: [['list']],
   use: {
-    baseURL: `http://127.0.0.1:${PORT}`,
+    baseURL: `http://127.0.0.1:${E2E_PORT}`,
     viewport: { width: 1280, height: 720 },
     launchOptions: {
       executablePath: chromium,
@@ -32,9 +31,11 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: `npx vite --host 127.0.0.1 --port ${PORT} --strictPort`,
-    cwd: fileURLToPath(new URL('..', import.meta.url)),
-    url: `http://127.0.0.1:${PORT}`,
+    command: `npx vite --host 127.0.0.1 --port ${E2E_PORT} --strictPort`,
+    // Its own cache dir, so it runs beside `npm start` (e2e/servers.ts).
+    env: { RVH_VITE_CACHE_DIR: testCacheDir(E2E_PORT) },
+    cwd: ROOT,
+    url: `http://127.0.0.1:${E2E_PORT}`,
     reuseExistingServer: !process.env.CI,
     timeout: 120_000,
   },
