@@ -161,13 +161,18 @@ export async function runLive(w: SimAlpha, steps: number, yieldNow: () => Promis
     maxPredictionHoldMs: () => DEFAULT_SETTINGS.maxPredictionHoldMs,
     nextFrame: yieldNow,
     notify: (m) => console.error(m),
+    diverged: (e) => {
+      console.error(e.message);
+      w.reset();
+    },
+    ranWell: () => {},
   });
   const endS = w.time + steps * w.timestep - 1e-9;
   let last = performance.now();
   while (w.time < endS) {
     await yieldNow();
     const now = performance.now();
-    loop.frame(now, (now - last) / 1000);
+    loop.advance(now, (now - last) / 1000);
     last = now;
   }
   return { heldS: loop.heldS };

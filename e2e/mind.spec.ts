@@ -92,6 +92,8 @@ test('with predict=off the same 8 punches land', async ({ page }) => {
 test('the HUD shows the mind and rvh.state() carries it', async ({ page }) => {
   await openApp(page, 'clock=manual&seed=11');
   const s = await page.evaluate(async () => {
+    // The developer HUD names the states and the decision contact as rvh.state() does.
+    window.rvh.settings.hud = 'developer';
     window.rvh.settings.spontaneousAttacks = false;
     window.rvh.reset();
     await window.rvh.step(300);
@@ -127,28 +129,78 @@ test('the VH attacks on its own, with one arm at a time', async ({ page }) => {
   expect(out.bothAttacking).toBe(false);
 });
 
-test('a dead Sim β worker is reported, the app runs on, and the next prediction restarts it', async ({ page }) => {
-  await openApp(page, 'clock=manual&seed=11');
+/** Reset, then a left straight at the head under the manual clock: the mind's event kinds. */
+const punchHead = (page: Page) =>
+  page.evaluate(async () => {
+    window.rvh.reset();
+    await window.rvh.step(300);
+    const h = window.rvh.state().vh.head.pos;
+    window.rvh.punch({ hand: 'left', target: [h[0] + 0.05, h[1] + 0.04, h[2]], duration: 0.3 });
+    await window.rvh.step(600);
+    return window.rvh.events().map((e) => e.kind);
+  });
+
+/** The ways a Sim β worker was seen to fail, injected into the page's worker. */
+const WORKER_FAULTS = {
+  close: () => self.close(),
+  hang: () => {
+    setTimeout(() => {
+      for (;;);
+    });
+  },
+  // The worker posts through self.postMessage: its results now carry a NaN look-ahead.
+  nan: () => {
+    const post = self.postMessage.bind(self);
+    self.postMessage = (m: { type: string; result?: object }) =>
+      post(m.type === 'result' ? { ...m, result: { ...m.result, lookAheadS: NaN } } : m);
+  },
+} as const;
+
+for (const [fault, message] of [
+  ['close', 'silent'],
+  ['hang', 'silent'],
+  ['nan', 'invalid result'],
+] as const) {
+  test(`a Sim β worker that fails (${fault}) is found, replaced at once, and the next prediction works`, async ({
+    page,
+  }) => {
+    // Each message shown is also logged once: the console keeps it after the message expires.
+    const shown: string[] = [];
+    page.on('console', (m) => shown.push(m.text()));
+    await openApp(page, 'clock=manual&seed=11');
+    await page.evaluate(() => {
+      window.rvh.settings.spontaneousAttacks = false;
+    });
+    expect(page.workers().length).toBe(1);
+    await page.workers()[0].evaluate(WORKER_FAULTS[fault]);
+    const first = await punchHead(page);
+    expect(first).toContain('error');
+    expect(shown.filter((t) => t.startsWith('[rvh]') && t.includes(message))).toHaveLength(1);
+    const second = await punchHead(page);
+    expect(second).toContain('decision');
+    expect(second).not.toContain('error');
+  });
+}
+
+test('in real time a silent Sim β worker is replaced and the VH answers again', async ({ page }) => {
+  await openApp(page, 'seed=11');
   await page.evaluate(() => {
     window.rvh.settings.spontaneousAttacks = false;
   });
-  expect(page.workers().length).toBe(1);
-  await page.workers()[0].evaluate(() => self.close());
-  const punchHead = () =>
-    page.evaluate(async () => {
-      window.rvh.reset();
-      await window.rvh.step(300);
+  await page.workers()[0].evaluate(WORKER_FAULTS.hang);
+  const punch = () =>
+    page.evaluate(() => {
       const h = window.rvh.state().vh.head.pos;
       window.rvh.punch({ hand: 'left', target: [h[0] + 0.05, h[1] + 0.04, h[2]], duration: 0.3 });
-      await window.rvh.step(600);
-      return window.rvh.events().map((e) => e.kind);
     });
-  const first = await punchHead();
-  expect(first).toContain('error');
-  await expect(page.locator('#messages')).toContainText('Sim β did not answer', { timeout: 5000 });
-  const second = await punchHead();
-  expect(second).toContain('decision');
-  expect(second).not.toContain('error');
+  await punch();
+  await expect(page.locator('#messages')).toContainText('silent');
+  await page.waitForFunction(() => window.rvh.events().some((e) => e.kind === 'error'));
+  const results = () => page.evaluate(() => window.rvh.events().filter((e) => e.kind === 'result').length);
+  const before = await results();
+  await page.waitForTimeout(1500);
+  await punch();
+  await expect.poll(results, { timeout: 30_000 }).toBeGreaterThan(before);
 });
 
 test('the Sim β worker reproduces Sim α’s own trajectory under the same controls', async ({ page }) => {

@@ -5,6 +5,8 @@ import type { SpidarApi } from '../devices/spidar/api';
 import type { Settings } from '../settings/settings';
 import type { PunchRequest, SimAlphaSnapshot } from './sim-alpha';
 import type { MindEvent } from '../mind/events';
+import { fill } from '../i18n/catalog';
+import { APP_TEXT, refusal } from './app-text';
 import { checkPunch } from './punch-check';
 import type { Score } from './score';
 
@@ -38,6 +40,14 @@ export interface RvhApi {
   compareSimBeta(steps: number): Promise<{ steps: number; maxDifferenceM: number; betaTimestepS: number }>;
   /** The SPIDAR-H link and, with device=emulated, the emulated device (docs/automation.md). */
   readonly spidar: SpidarApi;
+  /** Replay the last exchange (the L key): start it (the frames it has), hold and draw frame i, stop. */
+  readonly replay: RvhReplay;
+}
+
+export interface RvhReplay {
+  start(): number;
+  stop(): void;
+  show(i: number): { t: number; bodies: Record<'vh' | 'avatar', Record<string, Vec3>>; drawnErrorM: number };
 }
 
 export interface AutomationHost {
@@ -55,6 +65,7 @@ export interface AutomationHost {
   screenPoint(p: Vec3): { x: number; y: number };
   compareSimBeta(steps: number): Promise<{ steps: number; maxDifferenceM: number; betaTimestepS: number }>;
   spidar(): SpidarApi;
+  replay: RvhReplay;
 }
 
 export function installAutomation(host: AutomationHost, ready: Promise<void>): RvhApi {
@@ -78,9 +89,7 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
     manualClock: host.manualClock,
     step: (n) => {
       if (!Number.isInteger(n) || n < 0 || n > MAX_STEPS_PER_CALL)
-        return Promise.reject(
-          new Error(`rvh.step(n) needs a whole number of steps from 0 to ${MAX_STEPS_PER_CALL}, got ${String(n)}`),
-        );
+        return Promise.reject(refusal(fill(APP_TEXT.stepCount, { max: MAX_STEPS_PER_CALL, got: String(n) })));
       return host.step(n);
     },
     touched: () => host.touched(),
@@ -103,6 +112,7 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
     get spidar() {
       return host.spidar();
     },
+    replay: host.replay,
   };
   (window as unknown as { rvh: RvhApi }).rvh = api;
   return api;

@@ -28,7 +28,7 @@ export function viewOptionsOf(s: Settings): ViewOptions {
     bottomM: s.screenBottomM,
     distanceM: s.screenDistanceM,
   };
-  return { shadows: s.shadows, camera: s.camera, screen };
+  return { shadows: s.shadows, camera: s.camera, screen, display: s.display };
 }
 
 export function buildSimAlpha(mj: Mujoco, s: Settings): SimAlpha {
@@ -43,6 +43,8 @@ export class PredictorCache {
   constructor(
     private readonly wasmUrl: string,
     private readonly onCrash: (message: string) => void,
+    /** How long a worker may be silent while a prediction is due, ms (worker-predictor.ts: WORKER_SILENCE_MS). */
+    private readonly silenceMs: number,
   ) {}
 
   for(s: Settings): WorkerPool {
@@ -51,7 +53,8 @@ export class PredictorCache {
     const key = JSON.stringify({ scene, gains });
     if (this.predictor && key === this.key) return this.predictor;
     this.predictor?.dispose();
-    this.predictor = new WorkerPool(scene, gains, this.wasmUrl, this.onCrash, poolSize(navigator.hardwareConcurrency));
+    const size = poolSize(navigator.hardwareConcurrency);
+    this.predictor = new WorkerPool(scene, gains, this.wasmUrl, this.onCrash, size, this.silenceMs);
     this.key = key;
     return this.predictor;
   }

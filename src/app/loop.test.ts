@@ -1,4 +1,5 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
+import { DivergenceError } from '../physics/sim';
 import { Loop } from './loop';
 import type { SimAlpha } from './sim-alpha';
 
@@ -36,6 +37,8 @@ function loopFor(alpha: unknown, maxHoldMs: number): Loop {
     maxPredictionHoldMs: () => maxHoldMs,
     nextFrame: () => Promise.resolve(),
     notify: () => {},
+    diverged: () => {},
+    ranWell: () => {},
   });
 }
 
@@ -46,9 +49,9 @@ describe('the real-time loop and a late prediction', () => {
   it('holds Sim α where the prediction is due and runs the owed steps when it arrives', async () => {
     const { alpha, arrive } = fakeWorld(0.01);
     const loop = loopFor(alpha, 250);
-    loop.frame(0, 0.03);
+    loop.advance(0, 0.03);
     expect(alpha.time).toBeCloseTo(0.01, 12);
-    loop.frame(16, 0.016);
+    loop.advance(16, 0.016);
     expect(alpha.time).toBeCloseTo(0.01, 12);
     arrive();
     await vi.advanceTimersByTimeAsync(0);
@@ -59,11 +62,11 @@ describe('the real-time loop and a late prediction', () => {
   it('gives up holding after maxPredictionHoldMs and does not hold again for the same prediction', async () => {
     const { alpha } = fakeWorld(0.005);
     const loop = loopFor(alpha, 100);
-    loop.frame(0, 0.02);
+    loop.advance(0, 0.02);
     expect(alpha.time).toBeCloseTo(0.005, 12);
     await vi.advanceTimersByTimeAsync(100);
     expect(alpha.time).toBeCloseTo(0.02, 12);
-    loop.frame(116, 0.01);
+    loop.advance(116, 0.01);
     expect(alpha.time).toBeCloseTo(0.03, 12);
     expect(loop.holds).toBe(1);
   });
@@ -71,8 +74,58 @@ describe('the real-time loop and a late prediction', () => {
   it('never holds with maxPredictionHoldMs = 0', () => {
     const { alpha } = fakeWorld(0.005);
     const loop = loopFor(alpha, 0);
-    loop.frame(0, 0.02);
+    loop.advance(0, 0.02);
     expect(alpha.time).toBeCloseTo(0.02, 12);
     expect(loop.holds).toBe(0);
+  });
+});
+
+describe('a divergence', () => {
+  /** A Sim α stand-in that diverges at each of the given times (s), and counts its resets. */
+  function divergingWorld(atS: number[]) {
+    return {
+      time: 0,
+      timestep: 0.001,
+      resets: 0,
+      run(n: number) {
+        for (let i = 0; i < n; i++) {
+          const t = this.time;
+          this.time += 0.001;
+          if (atS.some((a) => Math.abs(a - t) < 1e-9)) throw new DivergenceError(t);
+        }
+        return [];
+      },
+      reset() {
+        this.resets++;
+      },
+    };
+  }
+
+  function loopWith(alpha: unknown, seen: { early: boolean; t: number }[], ranWell: () => void): Loop {
+    return new Loop({
+      alpha: () => alpha as SimAlpha,
+      spidar: { engaged: false, afterStep: () => {} },
+      emulator: undefined,
+      manualClock: false,
+      maxLagPerFrameMs: () => 50,
+      timeScale: () => 1,
+      maxPredictionHoldMs: () => 0,
+      nextFrame: () => Promise.resolve(),
+      notify: () => {},
+      diverged: (e, early) => seen.push({ early, t: e.timeS }),
+      ranWell,
+    });
+  }
+
+  it('within the first 0.1 s of a world is early (the page reverts its settings); later it is not', () => {
+    const seen: { early: boolean; t: number }[] = [];
+    let good = 0;
+    const loop = loopWith(divergingWorld([0.05, 1.5]), seen, () => good++);
+    for (let i = 0; i < 100; i++) loop.advance(i * 20, 0.02);
+    expect(seen.map((s) => s.early)).toEqual([true, false]);
+    expect(seen[0].t).toBeCloseTo(0.05, 9);
+    expect(good).toBe(1);
+    loop.restart();
+    expect(good).toBe(1);
   });
 });

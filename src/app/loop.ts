@@ -1,15 +1,19 @@
-// The loop: the one stepping policy of the page. Real time: an accumulator turns each frame's wall time into
-// Sim α steps (capped per frame; the excess is dropped and reported); a prediction's result is used when it
+// The loop: the one stepping policy of the page. Real time: an accumulator turns each tick's wall time into
+// Sim α steps (the ticks come from ticker.ts, apart from drawing; capped per tick, the excess is dropped and reported); a prediction's result is used when it
 // arrives, and one older than predictionLatencyS holds Sim α until it does (at most maxPredictionHoldMs of wall
 // time, then Sim α goes on without it): the steps owed meanwhile run as soon as it arrives. Manual clock (rvh.step): a due prediction is awaited, so runs are deterministic. With a SPIDAR-H
 // attached (or emulated) Sim α steps one at a time and feeds the FORCE stream after each step; a manual-clock
 // emulated device ticks in lockstep.
+import { fill } from '../i18n/catalog';
+import type { Label } from '../i18n/lang';
+import { APP_TEXT } from './app-text';
 import type { SpidarHost } from '../devices/spidar/host';
 import type { SpidarEmulator } from '../devices/spidar/emulator/emulator';
 import { RateMeter } from '../math/rate-meter';
 import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import { DivergenceError } from '../physics/sim';
 import { advanceAccumulator } from './clock';
+import { EARLY_DIVERGENCE_S, LAST_GOOD_AFTER_S } from './divergence';
 import type { SimAlpha } from './sim-alpha';
 
 export interface LoopParts {
@@ -24,7 +28,14 @@ export interface LoopParts {
   maxPredictionHoldMs: () => number;
   /** Resolves once the page has had a chance to draw (rvh.step's yield). */
   nextFrame: () => Promise<void>;
-  notify: (text: string, level: 'info' | 'error') => void;
+  notify: (text: Label, level: 'info' | 'error') => void;
+  /**
+   * Sim α diverged (MuJoCo reset it): the page resets the humans, or, when it happened within
+   * EARLY_DIVERGENCE_S of this world's start, goes back to settings that ran.
+   */
+  diverged: (e: DivergenceError, early: boolean) => void;
+  /** This world has run LAST_GOOD_AFTER_S without diverging: its settings are good to go back to. */
+  ranWell: () => void;
 }
 
 /** One frame of a 60 Hz display: what a single step while paused advances, s. */
@@ -51,20 +62,30 @@ export class Loop {
 
   constructor(private readonly p: LoopParts) {}
 
+  /** Sim α time this world has run (a divergence does not restart it; a new world does), s. */
+  private worldS = 0;
+
   /** Forget the time owed (a new world starts from its own time). */
   restart(): void {
     this.accumulatorS = 0;
     this.owedSteps = 0;
+    this.worldS = 0;
+  }
+
+  private countWorldTime(steps: number): void {
+    const before = this.worldS;
+    this.worldS += steps * this.p.alpha().timestep;
+    if (before < LAST_GOOD_AFTER_S && this.worldS >= LAST_GOOD_AFTER_S) this.p.ranWell();
   }
 
   /** Real time: while paused, Sim α stands still (singleStep moves it one frame). */
   paused = false;
 
   /**
-   * Real time: run the steps this frame's wall time pays for, slowed by timeScale (at most a frame's lag of them
+   * Real time: run the steps this tick's wall time pays for, slowed by timeScale (at most maxLagPerFrameMs of them
    * owed at once).
    */
-  frame(nowMs: number, elapsedS: number): void {
+  advance(nowMs: number, elapsedS: number): void {
     if (this.p.manualClock || this.paused) return;
     const dt = this.p.alpha().timestep;
     const maxLagS = this.p.maxLagPerFrameMs() / 1000;
@@ -101,10 +122,12 @@ export class Loop {
           this.runNow(1);
           this.owedSteps--;
           ran++;
+          this.countWorldTime(1);
         }
       });
     } catch (e) {
-      if (!(e instanceof DivergenceError)) this.p.notify(`simulation error: ${(e as Error).message}`, 'error');
+      if (!(e instanceof DivergenceError))
+        this.p.notify(fill(APP_TEXT.simulationError, { error: (e as Error).message }), 'error');
       this.owedSteps = 0;
     }
     this.simRate.add(nowMs, ran * alpha.timestep);
@@ -146,6 +169,7 @@ export class Loop {
         const chunk = oneByOne ? 1 : Math.min(STEP_CHUNK, n - done);
         await alpha.runAwaitingMind(chunk, log);
         done += chunk;
+        this.countWorldTime(chunk);
         if (!oneByOne) continue;
         this.afterSpidarStep();
         if (emulator?.clock === 'manual') await emulator.advance(alpha.timestep * 1000);
@@ -174,13 +198,10 @@ export class Loop {
     this.p.spidar.afterStep(dtMs, this.p.alpha().contacts);
   }
 
-  /** A divergence is reported, both humans are reset, and the app runs on; the error still reaches the caller. */
+  /** A divergence goes to the page (which resets or reverts), and the app runs on; the error still reaches the caller. */
   private guarded<T>(run: () => T): T {
     const onError = (e: unknown): never => {
-      if (e instanceof DivergenceError) {
-        this.p.notify(`${e.message}; both humans were reset to guard.`, 'error');
-        this.p.alpha().reset();
-      }
+      if (e instanceof DivergenceError) this.p.diverged(e, this.worldS < EARLY_DIVERGENCE_S);
       throw e;
     };
     try {

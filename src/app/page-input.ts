@@ -1,6 +1,8 @@
 // The page's input: the pointer drives the mouse source (move) and throws click-punches at the point under the
-// cursor, the wheel moves the hand plane, keys and buttons switch hands, cycle the cameras, reset, pause and
-// single-step, go fullscreen, present (HUD and panels hidden) and show the help.
+// cursor (on a touch screen: drag moves the hand, a tap punches), the wheel moves the hand plane, keys and buttons
+// switch hands, cycle the cameras, reset, pause and single-step, replay the last exchange, go fullscreen, present
+// (HUD and panels hidden) and show the help.
+import { activeHandText } from '../ui/page-text';
 import type { MouseSource } from '../input/mouse-source';
 import { add, scale } from '../math/vec';
 import type { View } from '../render/view';
@@ -12,6 +14,9 @@ import type { SimAlpha } from './sim-alpha';
 const PUNCH_FOLLOW_THROUGH_M = 0.05;
 /** One wheel notch moves the hand plane this far, m. */
 const WHEEL_DEPTH_STEP_M = 0.02;
+/** A touch is a tap (a punch) when it lifts within this long and this near where it began; else it was a drag. */
+const TAP_MAX_MS = 300;
+const TAP_MAX_PX = 12;
 /** The V key's cycle of cameras. */
 const NEXT_CAMERA: Record<Settings['camera'], Settings['camera']> = {
   user: 'side',
@@ -26,6 +31,9 @@ export interface PageInputParts {
   settings: () => Settings;
   applySettings: (patch: Partial<Settings>) => void;
   loop: Loop;
+  /** Play the last exchange (L, the button); Esc ends it. */
+  replay: () => void;
+  stopReplay: () => void;
 }
 
 /** Presentation: the HUD, the panel and the messages hidden (a class on <body>); Esc ends it. */
@@ -50,13 +58,13 @@ export function wirePageInput(p: PageInputParts): void {
     const r = canvas.getBoundingClientRect();
     return [((ev.clientX - r.left) / r.width) * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1];
   };
-  canvas.addEventListener('pointermove', (ev) => {
+  const moveHand = (ev: PointerEvent) => {
     const ray = view.pointerRay(...ndc(ev));
     mouse.pointerMoved(ray.origin, ray.dir);
-  });
+  };
+  canvas.addEventListener('pointermove', moveHand);
   canvas.addEventListener('pointerleave', () => mouse.release());
-  canvas.addEventListener('pointerdown', (ev) => {
-    if (ev.button !== 0) return;
+  const punchAt = (ev: PointerEvent) => {
     const [x, y] = ndc(ev);
     const picked = view.pickVh(x, y);
     const ray = view.pointerRay(x, y);
@@ -65,6 +73,22 @@ export function wirePageInput(p: PageInputParts): void {
       : mouse.planePoint(ray.origin, ray.dir);
     if (!target) return;
     p.alpha().punch({ hand: mouse.activeHand, target, peakSpeedMps: p.settings().punchPeakSpeedMps });
+  };
+  // A touch has no hover: where the finger goes down, the hand goes; it punches only if the touch was a tap.
+  let touchDown: { ms: number; x: number; y: number } | undefined;
+  canvas.addEventListener('pointerdown', (ev) => {
+    if (ev.pointerType === 'touch') {
+      touchDown = { ms: ev.timeStamp, x: ev.clientX, y: ev.clientY };
+      moveHand(ev);
+    } else if (ev.button === 0) punchAt(ev);
+  });
+  canvas.addEventListener('pointerup', (ev) => {
+    if (ev.pointerType !== 'touch' || !touchDown) return;
+    const tap =
+      ev.timeStamp - touchDown.ms <= TAP_MAX_MS &&
+      Math.hypot(ev.clientX - touchDown.x, ev.clientY - touchDown.y) <= TAP_MAX_PX;
+    touchDown = undefined;
+    if (tap) punchAt(ev);
   });
   canvas.addEventListener(
     'wheel',
@@ -94,6 +118,7 @@ export function wirePageInput(p: PageInputParts): void {
   on('present', () => setPresenting(true));
   on('help-open', () => toggleHelp(true));
   on('help-close', () => toggleHelp(false));
+  on('replay', p.replay);
   window.addEventListener('keydown', (ev) => {
     if (ev.target instanceof HTMLInputElement || ev.target instanceof HTMLSelectElement) return;
     const key = ev.key.toLowerCase();
@@ -107,7 +132,9 @@ export function wirePageInput(p: PageInputParts): void {
     else if (key === 'f') requestFullscreen();
     else if (key === 'p') setPresenting(!document.body.classList.contains('presenting'));
     else if (key === '?') toggleHelp();
+    else if (key === 'l') p.replay();
     else if (key === 'escape') {
+      p.stopReplay();
       setPresenting(false);
       toggleHelp(false);
     }
@@ -117,5 +144,5 @@ export function wirePageInput(p: PageInputParts): void {
 /** The hand button's label. */
 export function showActiveHand(mouse: MouseSource): void {
   const b = document.getElementById('switch-hand');
-  if (b) b.textContent = `Active hand: ${mouse.activeHand}`;
+  if (b) b.textContent = activeHandText(mouse.activeHand);
 }

@@ -75,6 +75,8 @@ export class SimAlpha implements MindWorld {
   score: Score = { ...EMPTY_SCORE };
   /** Each touch that has just begun (the page flashes and plays it). */
   onTouch: (t: Touch) => void = () => {};
+  /** After every step (the page records frames for its replay). */
+  onStep: () => void = () => {};
   /** The VH bodies each running user punch's fist has touched. */
   private readonly punchTouches = new Map<Punch, Set<Role>>();
   /** The body pairs touching after the last step (a touch begins when its pair was not). */
@@ -164,6 +166,7 @@ export class SimAlpha implements MindWorld {
     this.touchedSinceReset.record(t, contacts);
     this.scoreContacts(contacts);
     this.stepMicros.push((performance.now() - t0) * 1000);
+    this.onStep();
     return contacts;
   }
 

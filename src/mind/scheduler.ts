@@ -19,6 +19,10 @@ import type { MindWorld } from './world-view';
 
 interface Pending {
   id: number;
+  /** The hand whose threat it predicts. */
+  hand: Side;
+  /** It replaced a pending prediction of the other hand (and so is not replaced in turn). */
+  superseded?: boolean;
   /** The result is used at this Sim α time at the earliest. */
   dueS: number;
   /** Sim α waits for the result from this time on (waitFor). */
@@ -125,7 +129,11 @@ export class PredictionScheduler {
    * it (a feint that stopped short), so the reaction can end.
    */
   maybePredict(w: MindWorld, vhReaches: Reach[]): ThreatNews {
-    if (this.pending || w.time + 1e-12 < this.lastRequestS + this.params.repredictIntervalS) return 'none';
+    if (w.time + 1e-12 < this.lastRequestS + this.params.repredictIntervalS) return 'none';
+    if (this.pending) {
+      this.maybeSupersede(w, vhReaches);
+      return 'none';
+    }
     const order: Side[] = this.threatHand === 'right' ? ['right', 'left'] : [...SIDES];
     for (const side of order) {
       const found = this.assess(w, side);
@@ -143,6 +151,25 @@ export class PredictionScheduler {
       return 'over';
     }
     return 'none';
+  }
+
+  /**
+   * A threat from the other hand than the running prediction's is new: it does not wait for that prediction, which
+   * it makes stale (the worker drops it for the newer request). A result already in is used as it is, and the
+   * replacement is not replaced in turn (two hands would take turns for ever).
+   */
+  private maybeSupersede(w: MindWorld, vhReaches: Reach[]): void {
+    const p = this.pending;
+    if (!p || p.result || p.superseded) return;
+    const side: Side = p.hand === 'left' ? 'right' : 'left';
+    const found = this.assess(w, side);
+    if (!found) return;
+    this.pending = undefined;
+    p.arrived?.();
+    this.onsetWallMs = performance.now();
+    this.onsetS = w.time;
+    this.threatHand = this.params.triggerMode === 'approach' ? side : undefined;
+    this.request(w, side, found.plan, vhReaches, found.trigger, true);
   }
 
   /** The trigger for one hand, with the plan to send; undefined when it does not fire. */
@@ -179,7 +206,14 @@ export class PredictionScheduler {
     return firstWithinReach(path, w.time, targets, touching, undefined, THREAT_SAMPLE_S) !== undefined;
   }
 
-  private request(w: MindWorld, side: Side, plan: HandPlan, vhReaches: Reach[], trig: TriggerResult): void {
+  private request(
+    w: MindWorld,
+    side: Side,
+    plan: HandPlan,
+    vhReaches: Reach[],
+    trig: TriggerResult,
+    superseded = false,
+  ): void {
     const id = this.nextId++;
     const t = w.time;
     const p = this.params;
@@ -196,7 +230,8 @@ export class PredictionScheduler {
       mediumWindowS: p.mediumWindowS,
     };
     const holdS = t + p.predictionLatencyS + p.reactionDelayS;
-    const pending: Pending = { id, dueS: this.manualClock ? holdS : t + p.reactionDelayS, holdS, found: 0 };
+    const dueS = this.manualClock ? holdS : t + p.reactionDelayS;
+    const pending: Pending = { id, hand: side, superseded, dueS, holdS, found: 0 };
     this.pending = pending;
     this.lastRequestS = t;
     this.log({ t, kind: 'prediction', id, hand: side, speedMps: trig.speedMps, timeToContactS: trig.timeToContactS });

@@ -50,8 +50,12 @@ export class WorkerPool implements Predictor {
     wasmUrl: string,
     onCrash: (message: string) => void,
     size: number,
+    silenceMs?: number,
   ) {
-    this.workers = Array.from({ length: Math.max(1, size) }, () => new WorkerPredictor(scene, gains, wasmUrl, onCrash));
+    this.workers = Array.from(
+      { length: Math.max(1, size) },
+      () => new WorkerPredictor(scene, gains, wasmUrl, onCrash, silenceMs),
+    );
   }
 
   get size(): number {

@@ -1,5 +1,6 @@
 // Sim β in a real Web Worker. Results stream back; a request made while another runs makes that one stale.
-// A crashed worker, or one that sends an invalid result, is reported and replaced on the next request.
+// A crashed worker, one that sends an invalid result, and one that goes silent while a prediction is due (it
+// reports progress after every chunk of ROLLOUT_CHUNK_STEPS steps) is reported, terminated and replaced at once.
 import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
 import type { FromWorker, ToWorker } from './worker-protocol';
@@ -11,8 +12,22 @@ import { predictionSpeed, type PredictionRequest } from './sim-beta';
  * worker first loads MuJoCo), ms. */
 export const PREDICTION_TIMEOUT_MS = 15000;
 
+/**
+ * A ready worker silent this long while a prediction is due is dead (a busy loop, a closed worker, a lost handler),
+ * ms of wall time. Under the manual clock a false verdict would change a deterministic run, so it waits longer.
+ */
+export const WORKER_SILENCE_MS = { realTime: 250, manualClock: 1000 } as const;
+/** How often silence is checked, ms; a check this much later than asked means the page's own thread was busy (the
+ * worker's messages may be waiting behind it), so that check gives no verdict. */
+const SILENCE_CHECK_MS = 50;
+const CHECK_LATE_MS = 100;
+
 export class WorkerPredictor implements Predictor {
   private timer: ReturnType<typeof setTimeout> | undefined;
+  private silenceCheck: ReturnType<typeof setInterval> | undefined;
+  private lastHeardMs = 0;
+  private lastCheckMs = 0;
+  private isReady = false;
   private worker: Worker | undefined;
   private ready: Promise<void> | undefined;
   private pending:
@@ -23,6 +38,7 @@ export class WorkerPredictor implements Predictor {
     private readonly gains: ControlGains,
     private readonly wasmUrl: string,
     private readonly onCrash: (message: string) => void,
+    private readonly silenceMs: number = WORKER_SILENCE_MS.realTime,
   ) {
     this.start();
   }
@@ -35,10 +51,16 @@ export class WorkerPredictor implements Predictor {
   private start(): void {
     const worker = new Worker(new URL('../workers/sim-beta.worker.ts', import.meta.url), { type: 'module' });
     this.worker = worker;
+    this.isReady = false;
     this.ready = new Promise<void>((resolve, reject) => {
       worker.onmessage = (ev: MessageEvent<FromWorker>) => {
+        if (worker !== this.worker) return;
+        this.lastHeardMs = performance.now();
         const m = ev.data;
-        if (m.type === 'ready') resolve();
+        if (m.type === 'ready') {
+          this.isReady = true;
+          resolve();
+        } else if (m.type === 'progress') return;
         else if (m.type === 'contact') {
           if (this.pending?.id === m.id) this.pending.onContact?.(m.contact);
         } else if (m.type === 'result') {
@@ -47,13 +69,11 @@ export class WorkerPredictor implements Predictor {
             const problem = resultProblem(p.req, m.result);
             if (problem) {
               // A faulty worker: its result is dropped, and a fresh worker takes the next request.
-              this.fail(`Sim β sent an invalid result (${problem}); the worker was restarted`);
-              this.worker?.terminate();
-              this.worker = undefined;
+              this.replace(`Sim β sent an invalid result (${problem}); the worker was restarted`);
               return;
             }
             this.pending = undefined;
-            clearTimeout(this.timer);
+            this.stopTimers();
             p.onResult(m.result, { wallMs: m.wallMs, speed: predictionSpeed(m.result.lookAheadS, m.wallMs) });
           }
         } else {
@@ -66,8 +86,8 @@ export class WorkerPredictor implements Predictor {
         const message = `the Sim β worker crashed: ${ev.message || 'unknown error'}`;
         reject(new Error(message));
         this.fail(message);
-        this.worker?.terminate();
-        this.worker = undefined;
+        worker.terminate();
+        if (worker === this.worker) this.worker = undefined;
       };
     });
     this.ready.catch(() => undefined);
@@ -79,8 +99,32 @@ export class WorkerPredictor implements Predictor {
     } satisfies ToWorker);
   }
 
-  private fail(message: string): void {
+  /** Terminate the worker, fail what it had, and start a fresh one at once (it loads MuJoCo meanwhile). */
+  private replace(message: string): void {
+    this.worker?.terminate();
+    this.worker = undefined;
+    this.fail(message);
+    this.start();
+  }
+
+  private stopTimers(): void {
     clearTimeout(this.timer);
+    clearInterval(this.silenceCheck);
+    this.silenceCheck = undefined;
+  }
+
+  /** While a prediction is due: a ready worker that has said nothing for silenceMs is dead. */
+  private checkSilence(): void {
+    const now = performance.now();
+    const late = now - this.lastCheckMs > SILENCE_CHECK_MS + CHECK_LATE_MS;
+    this.lastCheckMs = now;
+    if (late || !this.isReady || !this.pending) return;
+    if (now - this.lastHeardMs > this.silenceMs)
+      this.replace(`Sim β was silent for ${Math.round(now - this.lastHeardMs)} ms; the worker was restarted`);
+  }
+
+  private fail(message: string): void {
+    this.stopTimers();
     const p = this.pending;
     this.pending = undefined;
     p?.onError(message);
@@ -90,17 +134,18 @@ export class WorkerPredictor implements Predictor {
   request(req: PredictionRequest, cb: PredictionCallbacks): void {
     if (!this.worker) this.start();
     this.pending = { id: req.id, req: { id: req.id, realTimeS: req.realTimeS, horizonS: req.horizonS }, ...cb };
-    clearTimeout(this.timer);
-    this.timer = setTimeout(() => {
-      this.worker?.terminate();
-      this.worker = undefined;
-      this.fail(`Sim β did not answer within ${PREDICTION_TIMEOUT_MS / 1000} s`);
-    }, PREDICTION_TIMEOUT_MS);
+    this.stopTimers();
+    this.timer = setTimeout(
+      () => this.replace(`Sim β did not answer within ${PREDICTION_TIMEOUT_MS / 1000} s`),
+      PREDICTION_TIMEOUT_MS,
+    );
+    this.lastHeardMs = this.lastCheckMs = performance.now();
+    this.silenceCheck = setInterval(() => this.checkSilence(), SILENCE_CHECK_MS);
     this.worker!.postMessage({ type: 'predict', req } satisfies ToWorker, [req.state.buffer]);
   }
 
   dispose(): void {
-    clearTimeout(this.timer);
+    this.stopTimers();
     this.worker?.terminate();
     this.worker = undefined;
     this.pending = undefined;

@@ -11,5 +11,7 @@ export type ToWorker =
 export type FromWorker =
   | { type: 'ready' }
   | { type: 'contact'; id: number; contact: PredictedContact }
+  /** After every chunk of a rollout (ROLLOUT_CHUNK_STEPS): the worker is alive. */
+  | { type: 'progress'; id: number }
   | { type: 'result'; result: PredictionResult; wallMs: number }
   | { type: 'error'; id?: number; message: string };

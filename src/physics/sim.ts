@@ -26,7 +26,12 @@ export interface BodyRef {
 export class ModelError extends Error {}
 
 /** Thrown when the state stops being finite (e.g. a controller gain too high for the time step). */
-export class DivergenceError extends Error {}
+/** MuJoCo reset a diverging state (bad accelerations, positions or velocities) at Sim time timeS. */
+export class DivergenceError extends Error {
+  constructor(readonly timeS: number) {
+    super(`the simulation diverged at t=${timeS.toFixed(3)} s; MuJoCo reset it`);
+  }
+}
 
 export class Sim implements BodyView {
   private readonly model: MjModel;
@@ -212,19 +217,20 @@ export class Sim implements BodyView {
    * fresh positions; they then write xfrc_applied and ctrl, and endStep() integrates.
    */
   beginStep(): void {
+    this.stepStartS = this.data.time;
     this.mj.mj_step1(this.model, this.data);
   }
+  /** The time before this step's mj_step1: a reset there (bad positions or velocities) also takes time back. */
+  private stepStartS = 0;
 
   /**
-   * Second half (mj_step2). MuJoCo resets the data when accelerations blow up (mjWARN_BADQACC); time then
-   * jumps back, which is how we notice without copying the warning vector every step.
+   * Second half (mj_step2). MuJoCo resets the data when positions, velocities (in mj_step1) or accelerations (in
+   * mj_step2) blow up; time then goes back, which is how we notice without copying the warning vector every step.
    */
   endStep(): void {
-    const before = this.data.time;
+    const before = this.stepStartS;
     this.mj.mj_step2(this.model, this.data);
-    if (this.data.time <= before) {
-      throw new DivergenceError(`the simulation diverged at t=${before.toFixed(3)} s; MuJoCo reset it`);
-    }
+    if (this.data.time <= before) throw new DivergenceError(before);
     this.readContacts();
   }
 

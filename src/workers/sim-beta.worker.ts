@@ -35,6 +35,7 @@ async function run(): Promise<void> {
           break;
         }
         for (const contact of next.value) post({ type: 'contact', id: req.id, contact });
+        post({ type: 'progress', id: req.id });
         await yieldToMessages();
         if (latest) break;
       }
