@@ -1,6 +1,6 @@
 import { expect, test, type Page } from '@playwright/test';
 import type { Calibration } from '../src/devices/spidar/calibration';
-import { distance, openApp } from './helpers';
+import { distance, openApp as openPage } from './helpers';
 
 // The emulated SPIDAR-H (the C core in WASM behind a fake navigator.serial) under the manual clock: its
 // device clock ticks in lockstep with Sim α, so every step is one millisecond for the device too, and no
@@ -14,6 +14,15 @@ test.beforeEach(async ({ page }) => {
     if (!sessionStorage.getItem('keep-settings')) localStorage.clear();
   });
 });
+
+/** The app with the developer HUD, which shows the SPIDAR-H link (the visitor HUD, the default, does not). */
+async function openApp(page: Page, query: string): Promise<string[]> {
+  const errors = await openPage(page, query);
+  await page.evaluate(() => {
+    window.rvh.settings.hud = 'developer';
+  });
+  return errors;
+}
 
 const status = (page: Page) => page.evaluate(() => window.rvh.spidar.status());
 const step = (page: Page, n: number) => page.evaluate((k) => window.rvh.step(k), n);
@@ -285,4 +294,156 @@ test('under the real-time clock the emulated device streams on its own clock, an
     .poll(async () => distance(await page.evaluate(() => window.rvh.spidar.emulator!.grip('right')), aim.home))
     .toBeGreaterThan(0.05);
   expect(errors).toEqual([]);
+});
+
+test('20 back-to-back unplug/replug: the link ends armed, never failed, with no "in use" message', async ({ page }) => {
+  const errors = await openApp(page, EMULATED);
+  await connect(page);
+  await step(page, 50);
+  const links = await page.evaluate(async () => {
+    const rvh = window.rvh;
+    const emu = rvh.spidar.emulator!;
+    for (let i = 0; i < 20; i++) {
+      emu.unplug();
+      emu.replug();
+    }
+    const seen: string[] = [];
+    for (let ms = 0; ms < 50; ms++) {
+      await rvh.step(1);
+      seen.push(rvh.spidar.status().link);
+    }
+    return seen;
+  });
+  expect(links).not.toContain('failed');
+  expect(await status(page)).toMatchObject({ link: 'armed', live: true, armed: true });
+  await expect(page.locator('#hud')).toContainText('SPIDAR-H armed');
+  await expect(page.locator('#hud')).toContainText('input SPIDAR-H');
+  await expect(page.locator('#messages')).not.toContainText('another program');
+  await expect(page.locator('#messages')).not.toContainText('could not be opened');
+  // The storm cost one open, not twenty.
+  expect(await page.evaluate(() => window.rvh.spidar.emulator!.openCount)).toBe(2);
+  expect(errors).toEqual([]);
+});
+
+test('a port another program holds: retried after 0.25, 0.5, 1, 2 s with one message; connects once it is free; Disconnect stops it', async ({
+  page,
+}) => {
+  await openApp(page, EMULATED);
+  // The page logs each message once when it first shows it (repeats merge on the page).
+  const logged: string[] = [];
+  page.on('console', (m) => logged.push(m.text()));
+  await page.evaluate(() => window.rvh.spidar.emulator!.setPortBusy(true));
+  await page.click('#spidar-connect');
+  await expect.poll(async () => (await status(page)).link).toBe('retrying');
+  await expect(page.locator('#messages .msg', { hasText: 'could not be opened' })).toHaveText(
+    'The serial port could not be opened (Failed to open serial port.); another program or tab may be using it. ' +
+      'Trying again while the SPIDAR-H stays plugged in (Disconnect stops it).',
+  );
+  await expect(page.locator('#hud')).toContainText('SPIDAR-H retrying');
+  await expect(page.locator('#spidar-connect')).toHaveText('Disconnect SPIDAR-H');
+  /** Simulated ms after the first try at which the page opened the port again. */
+  const tries = await page.evaluate(async () => {
+    const rvh = window.rvh;
+    const emu = rvh.spidar.emulator!;
+    const at: number[] = [];
+    let seen = emu.openCount;
+    for (let ms = 1; ms <= 1800; ms++) {
+      await rvh.step(1);
+      if (emu.openCount !== seen) at.push(ms);
+      seen = emu.openCount;
+    }
+    return at;
+  });
+  expect(tries).toEqual([250, 750, 1750]);
+  // One message for the four failed opens, not one each.
+  expect(logged.filter((t) => t.includes('could not be opened'))).toHaveLength(1);
+  await page.evaluate(() => window.rvh.spidar.emulator!.setPortBusy(false));
+  // The next try, 2 s after the last, finds it free.
+  await step(page, 1940);
+  expect((await status(page)).link).toBe('retrying');
+  await step(page, 70);
+  expect(await status(page)).toMatchObject({ link: 'armed', live: true });
+
+  // Held again after an unplug: Disconnect ends the retries.
+  await page.evaluate(() => {
+    const emu = window.rvh.spidar.emulator!;
+    emu.unplug();
+    emu.setPortBusy(true);
+    emu.replug();
+  });
+  await expect.poll(async () => (await status(page)).link).toBe('retrying');
+  await page.click('#spidar-connect');
+  expect((await status(page)).link).toBe('disconnected');
+  await expect(page.locator('#spidar-connect')).toHaveText('Connect SPIDAR-H');
+  const opens = await page.evaluate(() => window.rvh.spidar.emulator!.openCount);
+  await page.evaluate(() => window.rvh.spidar.emulator!.setPortBusy(false));
+  await step(page, 5000);
+  expect(await page.evaluate(() => window.rvh.spidar.emulator!.openCount)).toBe(opens);
+});
+
+test('after a watchdog trip the HUD shows disarmed with the device’s next STATE, not armed for 500 ms', async ({
+  page,
+}) => {
+  await openApp(page, EMULATED);
+  await connect(page);
+  await step(page, 20);
+  // The page stalls past the watchdog twice within 500 ms: the first trip re-arms at once, the second must wait.
+  const stall = () => page.evaluate(() => window.rvh.spidar.emulator!.advance(150));
+  await stall();
+  await step(page, 10);
+  expect(await status(page)).toMatchObject({ link: 'armed', armed: true });
+  await stall();
+  expect(await page.evaluate(() => window.rvh.spidar.emulator!.flags()?.armed)).toBe(false);
+  await step(page, 2);
+  expect(await status(page)).toMatchObject({ link: 'disarmed', armed: false });
+  await expect(page.locator('#hud')).toContainText('SPIDAR-H disarmed');
+  await expect(page.locator('#hud')).toContainText('watchdog trips 2');
+  await step(page, 500);
+  expect(await status(page)).toMatchObject({ link: 'armed', armed: true });
+  await expect(page.locator('#hud')).toContainText('SPIDAR-H armed');
+  const forces = await page.evaluate(() => window.rvh.spidar.emulator!.forces());
+  const norm = (v: number[]) => Math.hypot(v[0], v[1], v[2]);
+  for (const f of forces)
+    for (const v of [f.right, f.left]) expect(v.every(Number.isFinite) && norm(v) <= MAX_FORCE_N + 1e-4).toBe(true);
+});
+
+test('a calibration import out of range, or one the browser cannot save, changes nothing and says why', async ({
+  page,
+}) => {
+  await openApp(page, EMULATED);
+  await connect(page);
+  await step(page, 20);
+  const before = (await page.evaluate(() => window.rvh.spidar.calibration()))!;
+  const upload = (name: string, cal: unknown) =>
+    page.setInputFiles('#spidar-import', {
+      name,
+      mimeType: 'application/json',
+      buffer: Buffer.from(JSON.stringify(cal)),
+    });
+  await upload('huge.json', { ...before, geometry: { ...before.geometry, metresPerCount: 1e300 } });
+  await expect(page.locator('#messages')).toContainText(
+    'The calibration in huge.json was not used: geometry.metresPerCount must be from 3.9e-7 to 3.9e-4 m per count ' +
+      '(a 5–50 mm pulley, 400–40000 counts a turn); got 1e+300.',
+  );
+  expect(await page.evaluate(() => window.rvh.spidar.calibration())).toEqual(before);
+  const targets = (await status(page)).targets!;
+  expect(distance(targets.right!, [0, 0, 0])).toBeLessThan(5);
+
+  const moved = {
+    ...before,
+    homeDevice: [[0.2, 0.3, 0.1], before.homeDevice[1]],
+    calibratedAt: '2026-01-01T00:00:00Z',
+  };
+  const stored = await page.evaluate(() => localStorage.getItem('rvh.spidar.calibrations.v1'));
+  await page.evaluate(() => {
+    Storage.prototype.setItem = () => {
+      throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+    };
+  });
+  await upload('full.json', moved);
+  await expect(page.locator('#messages')).toContainText(
+    'The calibration in full.json was not used: it could not be saved in this browser (The quota has been exceeded.), so it was not applied.',
+  );
+  expect(await page.evaluate(() => window.rvh.spidar.calibration())).toEqual(before);
+  expect(await page.evaluate(() => localStorage.getItem('rvh.spidar.calibrations.v1'))).toBe(stored);
 });

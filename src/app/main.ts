@@ -15,6 +15,7 @@ import { RateMeter } from '../math/rate-meter';
 import { toVec3, type Vec3 } from '../math/vec';
 import type { WorkerPool } from '../mind/worker-pool';
 import type { Mujoco } from '../physics/load-mujoco';
+import type { Label } from '../schema/param';
 import { loadEngineWithProgress } from '../ui/load-engine';
 import { ModelError } from '../physics/sim';
 import { toThree } from '../render/frames';
@@ -154,14 +155,9 @@ class App {
   }
 
   /** The avatar's hands follow the grips while the link is live, else the mouse (within a step of losing it). */
-  private spidarLive(live: boolean, why: string): void {
+  private spidarLive(live: boolean, message: Label): void {
     this.alpha.input = live ? this.spidar.source : this.mouse;
-    notify(
-      live
-        ? 'SPIDAR-H: the avatar’s hands follow the grips.'
-        : `SPIDAR-H: ${why}; the mouse drives the avatar’s hands.`,
-      live ? 'info' : 'error',
-    );
+    notify(message, live ? 'info' : 'error');
     this.refreshSpidar();
   }
 

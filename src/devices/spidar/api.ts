@@ -12,6 +12,8 @@ export type SpidarEmulatorApi = Pick<
   | 'home'
   | 'unplug'
   | 'replug'
+  | 'setPortBusy'
+  | 'openCount'
   | 'injectGarbage'
   | 'setFirmwareVersion'
   | 'received'

@@ -6,6 +6,8 @@
 import { mulMat3, mulMat3T, type Mat3 } from '../../math/mat3';
 import { add, dot, scale, sub, type Vec3 } from '../../math/vec';
 import type { MessageFields } from './codec';
+import type { Label } from '../../schema/param';
+import { LabelledError, labelOf, shownValue } from './labels';
 import { HANDS, WIRES_PER_HAND } from './protocol';
 
 /** Rows of the rotation device → world for a user facing the VH through the avatar's eyes. */
@@ -49,7 +51,21 @@ export const CALIBRATION_SAMPLES = 50;
 const ROTATION_TOLERANCE = 1e-3;
 const SCALE_RANGE = [0.25, 4] as const;
 
-export class CalibrationError extends Error {}
+/** A SPIDAR-H frame is about 1–3 m wide (§4.1's default is a 2 m cube), centred on the device origin, m. */
+export const FRAME_WIDTH_RANGE_M = [1, 3] as const;
+/** Wire pulleys from 5 to 50 mm across (§4.1: 20 mm), m. */
+const PULLEY_DIAMETER_RANGE_M = [0.005, 0.05] as const;
+/** Encoder counts per pulley turn: 100 to 10,000 lines in ×4 quadrature (§4.1: 500 lines, 2000 counts). */
+const COUNTS_PER_TURN_RANGE = [400, 40_000] as const;
+/** Wire paid out per encoder count, π × pulley diameter / counts per turn over those ranges: 3.9e-7 … 3.9e-4 m. */
+export const METRES_PER_COUNT_RANGE = [
+  (Math.PI * PULLEY_DIAMETER_RANGE_M[0]) / COUNTS_PER_TURN_RANGE[1],
+  (Math.PI * PULLEY_DIAMETER_RANGE_M[1]) / COUNTS_PER_TURN_RANGE[0],
+] as const;
+/** A grip's radius, from a point to a 10 cm ball held in the hand (§4.1: 3 cm), m. */
+export const GRIP_RADIUS_RANGE_M = [0, 0.1] as const;
+
+export class CalibrationError extends LabelledError {}
 
 export function geometryFromInfo(info: MessageFields['INFO']): DeviceGeometry {
   return {
@@ -99,94 +115,190 @@ export function forceToDevice(cal: Calibration, fWorld: Vec3): Vec3 {
   return mulMat3T(cal.deviceToWorld, fWorld);
 }
 
+const SIDE_EN = ['right', 'left'] as const;
+const SIDE_JA = ['右', '左'] as const;
+
 /** The guided step: the grips held still at home; samples[hand] are recent grip centres, device frame. */
 export function calibrateHome(cal: Calibration, samples: readonly (readonly Vec3[])[], now: Date): Calibration {
   const homeDevice = samples.map((list, hand) => {
     if (list.length < CALIBRATION_SAMPLES)
-      throw new CalibrationError(
-        `only ${list.length} positions of the ${hand === 0 ? 'right' : 'left'} grip were readable; hold both grips inside the frame`,
-      );
+      throw new CalibrationError({
+        en: `only ${list.length} positions of the ${SIDE_EN[hand]} grip were readable; hold both grips inside the frame`,
+        ja: `${SIDE_JA[hand]}グリップの位置が ${list.length} 回しか読めませんでした。両方のグリップをフレームの内側で持ってください`,
+      });
     const mean = scale(
       list.reduce<Vec3>((s, p) => add(s, p), [0, 0, 0]),
       1 / list.length,
     );
     const spread = Math.max(...list.map((p) => Math.hypot(...sub(p, mean))));
     if (spread > CALIBRATION_MAX_SPREAD_M)
-      throw new CalibrationError(
-        `the ${hand === 0 ? 'right' : 'left'} grip moved ${(spread * 1000).toFixed(0)} mm while calibrating; ` +
+      throw new CalibrationError({
+        en:
+          `the ${SIDE_EN[hand]} grip moved ${(spread * 1000).toFixed(0)} mm while calibrating; ` +
           'hold both grips still at home and press Calibrate again',
-      );
+        ja:
+          `キャリブレーション中に${SIDE_JA[hand]}グリップが ${(spread * 1000).toFixed(0)} mm 動きました。` +
+          '両方のグリップをホームで静止させて、もう一度「キャリブレーション」を押してください',
+      });
     return mean;
   });
-  return { ...cal, homeDevice, calibratedAt: now.toISOString() };
+  const out = { ...cal, homeDevice, calibratedAt: now.toISOString() };
+  checkHomes(out.homeDevice, 'homeDevice', out.geometry);
+  return out;
 }
 
-// ---- JSON (export, import, localStorage) ----
+// ---- Ranges and JSON (export, import, localStorage) ----
 
 const isNum = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
 const isVec3 = (v: unknown): v is Vec3 => Array.isArray(v) && v.length === 3 && v.every(isNum);
+function fail(en: string, ja: string): never {
+  throw new CalibrationError({ en, ja });
+}
+const AXES = ['x', 'y', 'z'] as const;
+
+/** A field outside its range: the one message names the field, the range and what it got. */
+function outOfRange(field: string, rangeEn: string, rangeJa: string, got: unknown): never {
+  const v = shownValue(got);
+  return fail(`${field} must be ${rangeEn}; got ${v}`, `${field} は${rangeJa}でなければなりません（値: ${v}）`);
+}
+
+/** Each hand's anchors within the frame: every coordinate within its half-width, spanning 1–3 m along each axis. */
+function checkAnchors(anchors: readonly (readonly Vec3[])[]): void {
+  const [minW, maxW] = FRAME_WIDTH_RANGE_M;
+  const half = maxW / 2;
+  anchors.forEach((hand, h) => {
+    hand.forEach((a, w) => {
+      if (a.some((c) => Math.abs(c) > half))
+        outOfRange(
+          `geometry.anchors[${h}][${w}]`,
+          `within ±${half} m of the frame's centre on each axis (a SPIDAR-H frame is ${minW}–${maxW} m wide)`,
+          `各軸でフレーム中心から ±${half} m 以内（SPIDAR-H のフレームは幅 ${minW}〜${maxW} m）`,
+          a,
+        );
+    });
+    AXES.forEach((axis, i) => {
+      const span = Math.max(...hand.map((a) => a[i])) - Math.min(...hand.map((a) => a[i]));
+      if (span < minW)
+        outOfRange(
+          `geometry.anchors[${h}] (the ${SIDE_EN[h]} hand's ${axis} extent)`,
+          `${minW}–${maxW} m (the frame's width)`,
+          `${minW}〜${maxW} m（フレームの幅）`,
+          Number(span.toPrecision(3)),
+        );
+    });
+  });
+}
+
+/** Grip centres inside their hand's workspace: the anchors' bounding box shrunk by the grip radius (§4.3). */
+function checkHomes(homes: readonly Vec3[], field: string, g: DeviceGeometry): void {
+  homes.forEach((p, h) => {
+    const lo = AXES.map((_, i) => Math.min(...g.anchors[h].map((a) => a[i])) + g.gripRadiusM);
+    const hi = AXES.map((_, i) => Math.max(...g.anchors[h].map((a) => a[i])) - g.gripRadiusM);
+    if (p.some((c, i) => c < lo[i] || c > hi[i])) {
+      const box = AXES.map((a, i) => `${a} ${lo[i].toFixed(2)}…${hi[i].toFixed(2)}`).join(', ');
+      outOfRange(
+        `${field}[${h}] (the ${SIDE_EN[h]} grip)`,
+        `inside the frame (${box} m)`,
+        `フレームの内側（${box} m）`,
+        p,
+      );
+    }
+  });
+}
 
 function checkRotation(m: unknown): Mat3 {
   if (!Array.isArray(m) || m.length !== 3 || !m.every(isVec3))
-    throw new CalibrationError('deviceToWorld must be 3 rows of 3 numbers');
+    fail('deviceToWorld must be 3 rows of 3 numbers', 'deviceToWorld は 3 つの数からなる行を 3 行並べたものです');
   const r = m as Mat3;
   for (let i = 0; i < 3; i++)
     for (let j = 0; j < 3; j++)
       if (Math.abs(dot(r[i], r[j]) - (i === j ? 1 : 0)) > ROTATION_TOLERANCE)
-        throw new CalibrationError('deviceToWorld must be a rotation (orthonormal rows)');
+        fail(
+          'deviceToWorld must be a rotation (orthonormal rows)',
+          'deviceToWorld は回転（正規直交な行）でなければなりません',
+        );
   const det = dot(r[0], [
     r[1][1] * r[2][2] - r[1][2] * r[2][1],
     r[1][2] * r[2][0] - r[1][0] * r[2][2],
     r[1][0] * r[2][1] - r[1][1] * r[2][0],
   ]);
   if (det < 0)
-    throw new CalibrationError('deviceToWorld must be a rotation, not a mirror (both frames are right-handed)');
+    fail(
+      'deviceToWorld must be a rotation, not a mirror (both frames are right-handed)',
+      'deviceToWorld は鏡映ではなく回転でなければなりません（どちらの座標系も右手系です）',
+    );
   return r.map((row) => [...row] as Vec3) as Mat3;
 }
 
-function checkGeometry(g: unknown): DeviceGeometry {
+/** A device geometry (a calibration file's, or INFO's) checked field by field, with physical ranges. */
+export function checkGeometry(g: unknown): DeviceGeometry {
   const o = g as Partial<DeviceGeometry> | null;
-  if (!o || typeof o !== 'object') throw new CalibrationError('geometry is missing');
+  if (!o || typeof o !== 'object') fail('geometry is missing', 'geometry がありません');
   if (
     !Array.isArray(o.anchors) ||
     o.anchors.length !== HANDS ||
     !o.anchors.every((h) => Array.isArray(h) && h.length === WIRES_PER_HAND && h.every(isVec3))
   )
-    throw new CalibrationError(`geometry.anchors must be ${HANDS} hands × ${WIRES_PER_HAND} wires × xyz`);
+    fail(
+      `geometry.anchors must be ${HANDS} hands × ${WIRES_PER_HAND} wires × xyz`,
+      `geometry.anchors は ${HANDS} 手 × ${WIRES_PER_HAND} 本のワイヤ × xyz の数です`,
+    );
   if (!Array.isArray(o.home) || o.home.length !== HANDS || !o.home.every(isVec3))
-    throw new CalibrationError(`geometry.home must be ${HANDS} points`);
-  if (!isNum(o.metresPerCount) || o.metresPerCount <= 0)
-    throw new CalibrationError('geometry.metresPerCount must be a positive number');
-  if (!isNum(o.gripRadiusM) || o.gripRadiusM < 0)
-    throw new CalibrationError('geometry.gripRadiusM must be a number ≥ 0');
-  return {
+    fail(`geometry.home must be ${HANDS} points`, `geometry.home は ${HANDS} 点です`);
+  const [minC, maxC] = METRES_PER_COUNT_RANGE;
+  if (!isNum(o.metresPerCount) || o.metresPerCount < minC || o.metresPerCount > maxC)
+    outOfRange(
+      'geometry.metresPerCount',
+      `from ${minC.toExponential(1)} to ${maxC.toExponential(1)} m per count (a ${PULLEY_DIAMETER_RANGE_M[0] * 1000}–${PULLEY_DIAMETER_RANGE_M[1] * 1000} mm pulley, ${COUNTS_PER_TURN_RANGE[0]}–${COUNTS_PER_TURN_RANGE[1]} counts a turn)`,
+      `1 カウントあたり ${minC.toExponential(1)}〜${maxC.toExponential(1)} m（プーリー径 ${PULLEY_DIAMETER_RANGE_M[0] * 1000}〜${PULLEY_DIAMETER_RANGE_M[1] * 1000} mm、1 回転 ${COUNTS_PER_TURN_RANGE[0]}〜${COUNTS_PER_TURN_RANGE[1]} カウント）`,
+      o.metresPerCount,
+    );
+  const [minR, maxR] = GRIP_RADIUS_RANGE_M;
+  if (!isNum(o.gripRadiusM) || o.gripRadiusM < minR || o.gripRadiusM > maxR)
+    outOfRange('geometry.gripRadiusM', `from ${minR} to ${maxR} m`, `${minR}〜${maxR} m`, o.gripRadiusM);
+  const out: DeviceGeometry = {
     anchors: o.anchors.map((h) => h.map((a) => [...a] as Vec3)),
     home: o.home.map((h) => [...h] as Vec3),
     metresPerCount: o.metresPerCount,
     gripRadiusM: o.gripRadiusM,
   };
+  checkAnchors(out.anchors);
+  checkHomes(out.home, 'geometry.home', out);
+  return out;
 }
 
-/** A calibration from JSON (an exported file or localStorage), checked field by field. */
+/** A calibration from JSON (an exported file or localStorage), checked field by field, with physical ranges. */
 export function parseCalibration(json: unknown): Calibration {
-  const o = (typeof json === 'string' ? JSON.parse(json) : json) as Partial<Calibration> | null;
+  let o: Partial<Calibration> | null;
+  try {
+    o = (typeof json === 'string' ? JSON.parse(json) : json) as Partial<Calibration> | null;
+  } catch (e) {
+    const why = labelOf(e);
+    return fail(`the file is not JSON (${why.en})`, `ファイルが JSON ではありません（${why.ja}）`);
+  }
   if (!o || typeof o !== 'object' || o.format !== CALIBRATION_FORMAT)
-    throw new CalibrationError(`not a SPIDAR-H calibration (format must be "${CALIBRATION_FORMAT}")`);
+    fail(
+      `not a SPIDAR-H calibration (format must be "${CALIBRATION_FORMAT}")`,
+      `SPIDAR-H のキャリブレーションではありません（format は "${CALIBRATION_FORMAT}" です）`,
+    );
   if (!Number.isInteger(o.deviceId) || (o.deviceId as number) < 0)
-    throw new CalibrationError('deviceId must be a whole number');
+    fail('deviceId must be a whole number', 'deviceId は 0 以上の整数です');
   if (!isNum(o.scale) || o.scale < SCALE_RANGE[0] || o.scale > SCALE_RANGE[1])
-    throw new CalibrationError(`scale must be from ${SCALE_RANGE[0]} to ${SCALE_RANGE[1]}`);
+    outOfRange('scale', `from ${SCALE_RANGE[0]} to ${SCALE_RANGE[1]}`, `${SCALE_RANGE[0]}〜${SCALE_RANGE[1]}`, o.scale);
   if (!Array.isArray(o.homeDevice) || o.homeDevice.length !== HANDS || !o.homeDevice.every(isVec3))
-    throw new CalibrationError(`homeDevice must be ${HANDS} points`);
+    fail(`homeDevice must be ${HANDS} points`, `homeDevice は ${HANDS} 点です`);
   if (o.calibratedAt !== null && typeof o.calibratedAt !== 'string')
-    throw new CalibrationError('calibratedAt must be a date or null');
+    fail('calibratedAt must be a date or null', 'calibratedAt は日時か null です');
+  const geometry = checkGeometry(o.geometry);
+  const homeDevice = o.homeDevice.map((h) => [...h] as Vec3);
+  checkHomes(homeDevice, 'homeDevice', geometry);
   return {
     format: CALIBRATION_FORMAT,
     deviceId: o.deviceId as number,
-    geometry: checkGeometry(o.geometry),
+    geometry,
     deviceToWorld: checkRotation(o.deviceToWorld),
     scale: o.scale,
-    homeDevice: o.homeDevice.map((h) => [...h] as Vec3),
+    homeDevice,
     calibratedAt: o.calibratedAt ?? null,
   };
 }
@@ -209,17 +321,32 @@ export class CalibrationStore {
   }
 
   /** The stored calibration of a device; a stored one that no longer validates is reported, not used. */
-  load(deviceId: number): { calibration?: Calibration; warning?: string } {
+  load(deviceId: number): { calibration?: Calibration; warning?: Label } {
     const stored = this.all()[String(deviceId)];
     if (stored === undefined) return {};
     try {
       return { calibration: parseCalibration(stored) };
     } catch (e) {
-      return { warning: `the stored SPIDAR-H calibration was ignored: ${(e as Error).message}` };
+      const why = labelOf(e);
+      return {
+        warning: {
+          en: `The stored SPIDAR-H calibration was ignored: ${why.en}.`,
+          ja: `保存されていた SPIDAR-H のキャリブレーションは使いませんでした：${why.ja}。`,
+        },
+      };
     }
   }
 
+  /** Keep a calibration for its device; throws a CalibrationError if the browser will not store it (e.g. quota). */
   save(cal: Calibration): void {
-    this.storage?.setItem(STORAGE_KEY, JSON.stringify({ ...this.all(), [String(cal.deviceId)]: cal }));
+    try {
+      this.storage?.setItem(STORAGE_KEY, JSON.stringify({ ...this.all(), [String(cal.deviceId)]: cal }));
+    } catch (e) {
+      const why = labelOf(e);
+      fail(
+        `it could not be saved in this browser (${why.en}), so it was not applied`,
+        `このブラウザに保存できなかったため、適用しませんでした（${why.ja}）`,
+      );
+    }
   }
 }

@@ -1,76 +1,23 @@
 // The page's host and driver against the emulated SPIDAR-H (the C core in WASM behind a fake Web Serial),
 // in Node, on a manual clock: every "ms" below is one step of host time and one device tick.
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { Side } from '../../body/roles';
 import { add, norm, sub, type Vec3 } from '../../math/vec';
 import { forceToDevice, type Calibration } from './calibration';
-import { SpidarEmulator } from './emulator/emulator';
-import type { ContactForce } from './haptic-force';
-import { SpidarHost, type SpidarHostSettings } from './host';
+import type { SpidarEmulator } from './emulator/emulator';
+import type { SpidarHostSettings } from './host';
 import { nodeSpidarModule } from './node-core';
 import { REPLY_ATTEMPTS, REPLY_TIMEOUT_MS } from './session';
+import { RIG_GUARD, spidarRig } from './test-rig';
 
-const SETTINGS: SpidarHostSettings = {
-  baudRate: 921600,
-  usbFilters: '0483:5740',
-  maxForceN: 4,
-  forceRateHz: 500,
-  tMinN: 0.5,
-  tMaxN: 20,
-  watchdogMs: 100,
-  stateHz: 500,
-};
-const GUARD: Record<Side, Vec3> = { right: [0.45, 0.2, 1.3], left: [0.45, -0.2, 1.3] };
+const GUARD = RIG_GUARD;
 
 let module: WebAssembly.Module;
 beforeAll(async () => {
   module = await nodeSpidarModule();
 });
 
-function memoryStorage(): Storage {
-  const m = new Map<string, string>();
-  return {
-    getItem: (k) => m.get(k) ?? null,
-    setItem: (k, v) => void m.set(k, v),
-    removeItem: (k) => void m.delete(k),
-    clear: () => m.clear(),
-    key: (i) => [...m.keys()][i] ?? null,
-    get length() {
-      return m.size;
-    },
-  };
-}
-
-async function rig(settings: Partial<SpidarHostSettings> = {}, firmwareVersion?: number) {
-  const emu = await SpidarEmulator.create(module, { clock: 'manual', seed: 3 });
-  if (firmwareVersion !== undefined) emu.setFirmwareVersion(firmwareVersion);
-  let now = 0;
-  const messages: string[] = [];
-  const live: { live: boolean; why: string; at: number }[] = [];
-  const storage = memoryStorage();
-  const s = { ...SETTINGS, ...settings };
-  const host = new SpidarHost({
-    serial: emu.serial,
-    module: () => Promise.resolve(module),
-    clock: () => now,
-    settings: () => s,
-    storage,
-    guardHands: () => GUARD,
-    notify: (text) => messages.push(text),
-    live: (l, why) => live.push({ live: l, why, at: now }),
-    changed: () => undefined,
-  });
-  host.start();
-  /** ms steps: host time, the after-step hook with these contacts, one device tick. */
-  const run = async (ms: number, contacts: readonly ContactForce[] = []) => {
-    for (let i = 0; i < ms; i++) {
-      now += 1;
-      host.afterStep(1, contacts);
-      await emu.advance(1);
-    }
-  };
-  return { emu, host, run, messages, live, storage, settings: s, now: () => now, setNow: (t: number) => (now = t) };
-}
+const rig = (settings: Partial<SpidarHostSettings> = {}, firmwareVersion?: number) =>
+  spidarRig(module, settings, firmwareVersion);
 
 const names = (emu: SpidarEmulator) => emu.received().map((f) => f.name);
 /** The session's control frames, without the FORCE and PING streams. */
@@ -221,7 +168,7 @@ describe('safety and recovery', () => {
     await run(10);
     setNow(now() + 60);
     host.afterStep(1, []);
-    expect(live.at(-1)).toMatchObject({ live: false, why: 'no STATE from the SPIDAR-H' });
+    expect(live.at(-1)?.message.en).toBe('SPIDAR-H: no STATE from the SPIDAR-H; the mouse drives the avatar’s hands.');
     const hellos = names(emu).filter((n) => n === 'HELLO').length;
     setNow(now() + 1000);
     host.afterStep(1, []);

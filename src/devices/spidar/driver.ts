@@ -5,6 +5,7 @@ import type { Side } from '../../body/roles';
 import { norm, scale, sub, type Vec3 } from '../../math/vec';
 import type { HandTarget } from '../../input/source';
 import { RateMeter } from '../../math/rate-meter';
+import type { Label } from '../../schema/param';
 import {
   CALIBRATION_SAMPLES,
   CalibrationError,
@@ -58,10 +59,17 @@ interface HandSample {
 
 export interface DriverEvents {
   /** The avatar's hands can (true) or can no longer (false) follow the grips. */
-  live(live: boolean, why: string): void;
-  message(text: string, level: 'info' | 'error'): void;
+  live(live: boolean, why: Label): void;
+  message(text: Label, level: 'info' | 'error'): void;
   changed(): void;
 }
+
+const WHY = {
+  streaming: { en: 'STATE streaming', ja: 'STATE を受信中' },
+  silent: { en: 'no STATE from the SPIDAR-H', ja: 'SPIDAR-H から STATE が届きません' },
+  unplugged: { en: 'the SPIDAR-H was unplugged', ja: 'SPIDAR-H が抜かれました' },
+  disconnected: { en: 'disconnected', ja: '切断しました' },
+} satisfies Record<string, Label>;
 
 export interface HandStatus {
   /** Position status of the last STATE (§4.3). */
@@ -132,6 +140,7 @@ export class SpidarDriver {
   private settings: DriverSettings;
   private collecting:
     { samples: Vec3[][]; untilMs: number; resolve(c: Calibration): void; reject(e: Error): void } | undefined;
+  private closed: Promise<void> | undefined;
 
   constructor(
     private readonly core: SpidarCore,
@@ -144,9 +153,12 @@ export class SpidarDriver {
     this.settings = { ...settings };
   }
 
-  /** Open the port and start the session (HELLO); throws a sentence if the port cannot be opened. */
+  /**
+   * Open the port and start the session (HELLO); throws an OpenError if the port cannot be opened. A port that
+   * went away while it opened leaves the driver lost, its link released.
+   */
   async connect(): Promise<void> {
-    this.serial = await SerialLink.open(
+    const serial = await SerialLink.open(
       this.port,
       { baudRate: this.settings.baudRate, bufferSize: SERIAL_BUFFER_BYTES },
       {
@@ -154,7 +166,12 @@ export class SpidarDriver {
         lost: (why) => this.lost(why),
       },
     );
-    const serial = this.serial;
+    this.serial = serial;
+    if (this.link === 'lost' || this.link === 'closed') {
+      this.closed = serial.close();
+      await this.closed;
+      return;
+    }
     this.session = new SpidarSession(
       this.core,
       (bytes, droppable) => serial.write(bytes, droppable),
@@ -179,7 +196,7 @@ export class SpidarDriver {
     return this.clock() - s.lastStateMs <= staleMs && this.hands.some((h) => h.posDevice);
   }
 
-  private updateLive(why: string): void {
+  private updateLive(why: Label): void {
     const live = this.live;
     if (live === this.wasLive) return;
     this.wasLive = live;
@@ -190,22 +207,29 @@ export class SpidarDriver {
     this.link = s;
     if (s === 'failed') void this.close();
     this.events.changed();
-    this.updateLive(this.session?.failure ?? s);
+    this.updateLive(this.session?.failure ?? { en: s, ja: s });
   }
 
   /** navigator.serial says the port went away (its read loop may not have noticed yet). */
   portDisconnected(): void {
-    this.lost('the SPIDAR-H was unplugged');
+    this.lost(WHY.unplugged);
   }
 
-  private lost(why: string): void {
+  private lost(why: Label): void {
     if (this.link === 'lost' || this.link === 'closed') return;
     this.link = 'lost';
-    this.collecting?.reject(new CalibrationError(`calibration stopped: ${why}`));
+    this.collecting?.reject(
+      new CalibrationError({ en: `calibration stopped: ${why.en}`, ja: `キャリブレーションを中止しました：${why.ja}` }),
+    );
     this.collecting = undefined;
     this.updateLive(why);
     this.events.changed();
-    void this.serial?.close();
+    void this.release();
+  }
+
+  private release(): Promise<void> {
+    this.closed ??= this.serial?.close() ?? Promise.resolve();
+    return this.closed;
   }
 
   private onInfo(info: MessageFields['INFO']): void {
@@ -214,7 +238,10 @@ export class SpidarDriver {
     this.calibration = stored.calibration ?? defaultCalibration(info.device_id, geometryFromInfo(info));
     if (!stored.calibration)
       this.events.message(
-        'SPIDAR-H connected. Hold both grips at your guard position (home) and press Calibrate.',
+        {
+          en: 'SPIDAR-H connected. Hold both grips at your guard position (home) and press Calibrate.',
+          ja: 'SPIDAR-H を接続しました。両方のグリップをガードの位置（ホーム）で持ち、「キャリブレーション」を押してください。',
+        },
         'info',
       );
   }
@@ -249,7 +276,7 @@ export class SpidarDriver {
       this.collecting?.samples[hand].push(r.pos);
     }
     this.collectCalibration(now);
-    this.updateLive('STATE streaming');
+    this.updateLive(WHY.streaming);
   }
 
   /** The world hand target of a side from the latest readable grip position; undefined before the first. */
@@ -272,7 +299,7 @@ export class SpidarDriver {
     const session = this.session;
     if (!session || this.link === 'lost' || this.link === 'closed') return;
     session.poll();
-    this.updateLive('no STATE from the SPIDAR-H');
+    this.updateLive(WHY.silent);
     this.stepMs += dtMs;
     if (this.stepMs < this.nextForceMs || !this.calibration) return;
     // The FORCE stream follows simulated time, so its rate holds whatever the frame rate.
@@ -309,8 +336,13 @@ export class SpidarDriver {
 
   /** The guided step: collect the next samples with the grips held at home; resolves with the saved calibration. */
   calibrate(): Promise<Calibration> {
-    if (!this.calibration || !this.live) return Promise.reject(new CalibrationError('connect the SPIDAR-H first'));
-    this.collecting?.reject(new CalibrationError('calibration restarted'));
+    if (!this.calibration || !this.live)
+      return Promise.reject(
+        new CalibrationError({ en: 'connect the SPIDAR-H first', ja: '先に SPIDAR-H を接続してください' }),
+      );
+    this.collecting?.reject(
+      new CalibrationError({ en: 'calibration restarted', ja: 'キャリブレーションをやり直しました' }),
+    );
     return new Promise((resolve, reject) => {
       this.collecting = { samples: [[], []], untilMs: this.clock() + CALIBRATION_TIMEOUT_MS, resolve, reject };
     });
@@ -335,10 +367,13 @@ export class SpidarDriver {
     }
   }
 
-  /** Adopt a calibration (calibrated here or imported) and keep it for the next session. */
+  /**
+   * Keep a calibration (calibrated here or imported, already validated) for the next session, then adopt it; if
+   * it cannot be saved the CalibrationError says why and the current one stays.
+   */
   setCalibration(cal: Calibration): void {
-    this.calibration = cal;
     this.store.save(cal);
+    this.calibration = cal;
     this.events.changed();
   }
 
@@ -368,7 +403,7 @@ export class SpidarDriver {
     return {
       link: this.link,
       live: this.live,
-      failure: s?.failure,
+      failure: s?.failure?.en,
       deviceId: s?.info?.device_id,
       protocolVersion: s?.info?.version,
       armed: st ? (st.flags & FLAG.ARMED) !== 0 : false,
@@ -392,14 +427,16 @@ export class SpidarDriver {
     };
   }
 
-  /** DISARM, then release the port. */
+  /** DISARM, then release the port (resolves once it is released, however often it is called). */
   async close(): Promise<void> {
     if (this.link !== 'lost' && this.link !== 'failed') this.link = 'closed';
     this.session?.close();
-    this.collecting?.reject(new CalibrationError('the SPIDAR-H was disconnected'));
+    this.collecting?.reject(
+      new CalibrationError({ en: 'the SPIDAR-H was disconnected', ja: 'SPIDAR-H の接続が切れました' }),
+    );
     this.collecting = undefined;
-    this.updateLive('disconnected');
+    this.updateLive(WHY.disconnected);
     this.events.changed();
-    await this.serial?.close();
+    await this.release();
   }
 }

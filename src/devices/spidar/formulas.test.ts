@@ -5,6 +5,8 @@ import {
   CALIBRATION_SAMPLES,
   CalibrationError,
   CalibrationStore,
+  FRAME_WIDTH_RANGE_M,
+  METRES_PER_COUNT_RANGE,
   calibrateHome,
   calibrationJson,
   defaultCalibration,
@@ -156,9 +158,101 @@ describe('calibration: JSON and localStorage', () => {
     expect(store.load(8).calibration?.deviceId).toBe(8);
     const [key] = [...storage.map.keys()];
     storage.setItem(key, JSON.stringify({ 7: { ...cal, scale: 'big' } }));
-    expect(store.load(7).warning).toMatch(/ignored: scale/);
+    expect(store.load(7).warning?.en).toMatch(/ignored: scale/);
     storage.setItem(key, '{not json');
     expect(store.load(7)).toEqual({});
+  });
+});
+
+describe('calibration: physical ranges', () => {
+  const cal = defaultCalibration(7, GEOMETRY);
+  /** The one message a bad value gets, both languages. */
+  const refusal = (bad: unknown): { en: string; ja: string } => {
+    try {
+      parseCalibration(bad);
+    } catch (e) {
+      expect(e).toBeInstanceOf(CalibrationError);
+      return (e as CalibrationError).label;
+    }
+    throw new Error('accepted');
+  };
+  it('derives metres per count from the pulley and the encoder, around the default 20 mm pulley and 2000 counts', () => {
+    const [lo, hi] = METRES_PER_COUNT_RANGE;
+    expect(lo).toBeCloseTo((Math.PI * 0.005) / 40_000, 12);
+    expect(hi).toBeCloseTo((Math.PI * 0.05) / 400, 12);
+    expect(GEOMETRY.metresPerCount).toBeGreaterThan(lo);
+    expect(GEOMETRY.metresPerCount).toBeLessThan(hi);
+    expect(FRAME_WIDTH_RANGE_M).toEqual([1, 3]);
+  });
+  it('accepts the default geometry and refuses each field outside its range, naming it, the range and the value', () => {
+    expect(parseCalibration(cal)).toEqual(cal);
+    const metres = refusal({ ...cal, geometry: { ...GEOMETRY, metresPerCount: 1e300 } });
+    expect(metres.en).toBe(
+      'geometry.metresPerCount must be from 3.9e-7 to 3.9e-4 m per count (a 5–50 mm pulley, 400–40000 counts a turn); got 1e+300',
+    );
+    expect(metres.ja).toMatch(/^geometry\.metresPerCount は.*（値: 1e\+300）$/);
+    const far = GEOMETRY.anchors.map((h) => h.map((a) => [...a])) as Vec3[][];
+    far[1][2] = [1e300, -1, 1];
+    expect(refusal({ ...cal, geometry: { ...GEOMETRY, anchors: far } }).en).toBe(
+      "geometry.anchors[1][2] must be within ±1.5 m of the frame's centre on each axis (a SPIDAR-H frame is 1–3 m wide); got [1e+300, -1, 1]",
+    );
+    const small = GEOMETRY.anchors.map((h) => h.map((a) => a.map((c) => c * 0.2))) as Vec3[][];
+    expect(
+      refusal({
+        ...cal,
+        geometry: {
+          ...GEOMETRY,
+          anchors: small,
+          home: [
+            [0, 0, 0],
+            [0, 0, 0],
+          ],
+        },
+      }).en,
+    ).toBe("geometry.anchors[0] (the right hand's x extent) must be 1–3 m (the frame's width); got 0.4");
+    expect(
+      refusal({
+        ...cal,
+        homeDevice: [
+          [0.2, 0.3, 0.1],
+          [-0.2, 1e300, 0.1],
+        ],
+      }).en,
+    ).toBe(
+      'homeDevice[1] (the left grip) must be inside the frame (x -0.97…0.97, y -0.97…0.97, z -0.97…0.97 m); got [-0.2, 1e+300, 0.1]',
+    );
+    expect(
+      refusal({
+        ...cal,
+        geometry: {
+          ...GEOMETRY,
+          home: [
+            [0, 0, 2],
+            [0, 0, 0],
+          ],
+        },
+      }).en,
+    ).toMatch(/^geometry\.home\[0\] \(the right grip\) must be inside the frame .*; got \[0, 0, 2\]$/);
+    expect(refusal({ ...cal, geometry: { ...GEOMETRY, gripRadiusM: 5 } }).en).toBe(
+      'geometry.gripRadiusM must be from 0 to 0.1 m; got 5',
+    );
+    // An object handed to rvh.spidar.importCalibration may hold NaN: it is named, not shown as null.
+    expect(refusal({ ...cal, scale: Number.NaN }).en).toBe('scale must be from 0.25 to 4; got NaN');
+  });
+  it('the guided step refuses a home outside the frame', () => {
+    const samples = [0, 1].map(() => Array.from({ length: CALIBRATION_SAMPLES }, (): Vec3 => [0, 0, 0.99]));
+    expect(() => calibrateHome(cal, samples, new Date())).toThrow(/^homeDevice\[0\] \(the right grip\) must be inside/);
+  });
+  it('a save the browser refuses throws a CalibrationError that says so', () => {
+    const store = new CalibrationStore({
+      getItem: () => null,
+      setItem: () => {
+        throw new DOMException('The quota has been exceeded.', 'QuotaExceededError');
+      },
+    });
+    expect(() => store.save(cal)).toThrow(
+      'it could not be saved in this browser (The quota has been exceeded.), so it was not applied',
+    );
   });
 });
 

@@ -1,7 +1,9 @@
 // The page's SPIDAR-H controls: the Connect/Disconnect button (its click is the user gesture Web Serial's
 // chooser needs), the guided Calibrate step, calibration export (a JSON download) and import (a file),
 // and DISARM whenever the page is hidden or left.
+import type { Label } from '../../schema/param';
 import type { SpidarHost } from './host';
+import { labelOf } from './labels';
 
 export interface SpidarControls {
   connect: HTMLButtonElement;
@@ -16,9 +18,9 @@ export function wireSpidarControls(
   host: SpidarHost,
   ui: SpidarControls,
   doc: Document,
-  notify: (text: string, level: 'info' | 'error') => void,
+  notify: (text: Label, level: 'info' | 'error') => void,
 ): () => void {
-  ui.connect.addEventListener('click', () => void (host.engaged ? host.disconnect() : host.requestConnect()));
+  ui.connect.addEventListener('click', () => void (host.active ? host.disconnect() : host.requestConnect()));
   ui.calibrate.addEventListener('click', () => void host.calibrate().catch(() => undefined));
   ui.exportButton.addEventListener('click', () => {
     const json = host.exportCalibration();
@@ -37,9 +39,22 @@ export function wireSpidarControls(
     if (!file) return;
     try {
       host.importCalibration(await file.text());
-      notify(`SPIDAR-H calibration imported from ${file.name}.`, 'info');
+      notify(
+        {
+          en: `SPIDAR-H calibration imported from ${file.name} and saved in this browser.`,
+          ja: `SPIDAR-H のキャリブレーションを ${file.name} から読み込み、このブラウザに保存しました。`,
+        },
+        'info',
+      );
     } catch (e) {
-      notify(`The calibration in ${file.name} was not used: ${(e as Error).message}`, 'error');
+      const why = labelOf(e);
+      notify(
+        {
+          en: `The calibration in ${file.name} was not used: ${why.en}.`,
+          ja: `${file.name} のキャリブレーションは使いませんでした：${why.ja}。`,
+        },
+        'error',
+      );
     }
   };
   ui.importInput.addEventListener('change', () => void importFile());
@@ -50,7 +65,7 @@ export function wireSpidarControls(
   return () => {
     const s = host.status();
     // Left enabled without Web Serial: a click says why nothing can connect.
-    ui.connect.textContent = host.engaged ? 'Disconnect SPIDAR-H' : 'Connect SPIDAR-H';
+    ui.connect.textContent = host.active ? 'Disconnect SPIDAR-H' : 'Connect SPIDAR-H';
     ui.calibration.hidden = !s.live;
   };
 }

@@ -61,15 +61,15 @@ export const FLAG = {
   SESSION_OPEN: 1 << 6,
 } as const;
 
-/** NAK reasons (§2.9), with the sentence the page shows. */
-export const NAK_REASON: Record<number, string> = {
-  1: 'no session (HELLO first)',
-  2: 'wrong payload length',
-  3: 'a value is outside the device’s valid range',
-  4: 'the device is armed (DISARM first)',
-  5: 'no CONFIG accepted yet',
-  6: 'unknown message type',
-  7: 'protocol version mismatch',
+/** NAK reasons (§2.9), with the words the page shows. */
+export const NAK_REASON: Record<number, { en: string; ja: string }> = {
+  1: { en: 'no session (HELLO first)', ja: 'セッションがありません（先に HELLO）' },
+  2: { en: 'wrong payload length', ja: 'ペイロードの長さが違います' },
+  3: { en: 'a value is outside the device’s valid range', ja: '値がデバイスの有効範囲外です' },
+  4: { en: 'the device is armed (DISARM first)', ja: 'デバイスが有効のままです（先に DISARM）' },
+  5: { en: 'no CONFIG accepted yet', ja: 'まだ CONFIG が受け付けられていません' },
+  6: { en: 'unknown message type', ja: '不明なメッセージ種別です' },
+  7: { en: 'protocol version mismatch', ja: 'プロトコル バージョンが一致しません' },
 };
 
 export const FAULT_CODE = { BAD_FORCE: 1, WATCHDOG: 2, POSITION: 3 } as const;

@@ -1,12 +1,55 @@
 // One open Web Serial port: the read loop (Web Serial's pattern: a non-fatal error such as a framing or
 // parity error hands out a new readable, a NetworkError means the device is gone), writes with the FORCE
 // stream coalesced under back-pressure (only the newest FORCE is worth sending), and an orderly close.
+import type { Label } from '../../schema/param';
+import { LabelledError } from './labels';
 import { isNetworkError, type SerialOptions, type SerialPortLike } from './web-serial';
 
 export interface LinkHandlers {
   data(bytes: Uint8Array): void;
   /** The port is gone (unplugged, or closed under us); called once. */
-  lost(why: string): void;
+  lost(why: Label): void;
+}
+
+/** A port that would not open; `retryable` unless the options themselves were refused (trying again cannot help). */
+export class OpenError extends LabelledError {
+  constructor(
+    label: Label,
+    readonly retryable: boolean,
+  ) {
+    super(label);
+  }
+}
+
+const UNPLUGGED: Label = { en: 'the SPIDAR-H was unplugged or lost', ja: 'SPIDAR-H が抜かれたか、見失われました' };
+
+/** Why an open failed, in words that do not guess wrong: "in use" only for what can mean that. */
+function openError(e: unknown): OpenError {
+  const name = e instanceof DOMException || e instanceof Error ? e.name : '';
+  const why = e instanceof Error ? e.message : String(e);
+  if (name === 'TypeError')
+    return new OpenError(
+      {
+        en: `The serial port refused its settings (${why}).`,
+        ja: `シリアルポートが設定を受け付けませんでした（${why}）。`,
+      },
+      false,
+    );
+  if (name === 'InvalidStateError')
+    return new OpenError(
+      {
+        en: `The serial port is still open from the last connection (${why}).`,
+        ja: `シリアルポートが前回の接続で開いたままです（${why}）。`,
+      },
+      true,
+    );
+  return new OpenError(
+    {
+      en: `The serial port could not be opened (${why}); another program or tab may be using it.`,
+      ja: `シリアルポートを開けませんでした（${why}）。別のプログラムかタブが使っているかもしれません。`,
+    },
+    true,
+  );
 }
 
 export class SerialLink {
@@ -15,6 +58,7 @@ export class SerialLink {
   /** Non-fatal read errors (framing, parity, overrun, break). */
   readErrors = 0;
   private closing = false;
+  private closed: Promise<void> | undefined;
   private gone = false;
   private reader: ReadableStreamDefaultReader<Uint8Array> | undefined;
   private readonly readDone: Promise<void>;
@@ -28,19 +72,22 @@ export class SerialLink {
     this.readDone = this.readLoop();
   }
 
-  /** Open the port; a failure is thrown as a sentence the page can show. */
+  /** Open the port; a failure is thrown as an OpenError, a sentence the page can show. */
   static async open(port: SerialPortLike, options: SerialOptions, handlers: LinkHandlers): Promise<SerialLink> {
     try {
       await port.open(options);
     } catch (e) {
-      const why = (e as Error).message;
-      throw new Error(`The serial port could not be opened (${why}). Is another program or tab using it?`);
+      throw openError(e);
     }
-    if (!port.writable || !port.readable) throw new Error('The serial port opened without streams.');
+    if (!port.writable || !port.readable)
+      throw new OpenError(
+        { en: 'The serial port opened without streams.', ja: 'シリアルポートは開きましたが、ストリームがありません。' },
+        true,
+      );
     return new SerialLink(port, port.writable.getWriter(), handlers);
   }
 
-  private reportLost(why: string): void {
+  private reportLost(why: Label): void {
     if (this.gone || this.closing) return;
     this.gone = true;
     this.handlers.lost(why);
@@ -50,7 +97,8 @@ export class SerialLink {
     let failed: ReadableStream<Uint8Array> | undefined;
     while (!this.closing && !this.gone && this.port.readable) {
       // After a non-fatal error Web Serial hands out a fresh readable; the same one again would spin.
-      if (this.port.readable === failed) return this.reportLost('the serial port keeps failing');
+      if (this.port.readable === failed)
+        return this.reportLost({ en: 'the serial port keeps failing', ja: 'シリアルポートがエラーを繰り返しています' });
       const stream = this.port.readable;
       const reader = stream.getReader();
       this.reader = reader;
@@ -61,7 +109,7 @@ export class SerialLink {
           if (value?.length) this.handlers.data(value);
         }
       } catch (e) {
-        if (isNetworkError(e)) this.reportLost('the SPIDAR-H was unplugged or lost');
+        if (isNetworkError(e)) this.reportLost(UNPLUGGED);
         else {
           this.readErrors++;
           failed = stream;
@@ -71,7 +119,7 @@ export class SerialLink {
         this.reader = undefined;
       }
     }
-    this.reportLost('the serial port closed');
+    this.reportLost({ en: 'the serial port closed', ja: 'シリアルポートが閉じられました' });
   }
 
   /** Send a frame. A droppable one (FORCE, PING) waits while the port is busy and is replaced by a newer one. */
@@ -99,17 +147,21 @@ export class SerialLink {
   }
 
   private put(bytes: Uint8Array): void {
-    this.writer
-      .write(bytes)
-      .catch((e: unknown) =>
-        this.reportLost(
-          isNetworkError(e) ? 'the SPIDAR-H was unplugged or lost' : `writing failed: ${(e as Error).message}`,
-        ),
+    this.writer.write(bytes).catch((e: unknown) => {
+      const why = e instanceof Error ? e.message : String(e);
+      this.reportLost(
+        isNetworkError(e) ? UNPLUGGED : { en: `writing failed: ${why}`, ja: `書き込みに失敗しました：${why}` },
       );
+    });
   }
 
-  /** Flush what was written (e.g. the last DISARM), then release the streams and close the port. */
-  async close(): Promise<void> {
+  /** Flush what was written (e.g. the last DISARM), then release the streams and close the port; once. */
+  close(): Promise<void> {
+    this.closed ??= this.closeNow();
+    return this.closed;
+  }
+
+  private async closeNow(): Promise<void> {
     this.closing = true;
     this.newest = undefined;
     await this.reader?.cancel().catch(() => undefined);

@@ -1,11 +1,14 @@
 // The host side of a protocol v1 session (docs/spidar-protocol.md §2–3), independent of the transport and
 // of the clock: HELLO → INFO (version check) → CONFIG → ARM, the FORCE stream (only while armed, only
 // safe values), PING/PONG round trips, replies matched by seq, retries, re-ARM after a watchdog trip,
-// a new session when STATE stops (the device restarted), and DISARM whenever the page asks. Bytes come in
-// through receive() and go out through the transmit callback.
+// a new session when STATE stops (the device restarted), DISARM whenever the page asks, and the state shown
+// following the device's own ARMED flag. Bytes come in through receive() and go out through the transmit callback.
 import { norm, type Vec3 } from '../../math/vec';
+import type { Label } from '../../schema/param';
+import { checkGeometry, geometryFromInfo } from './calibration';
 import { decodeFrame, encodeMessage, type MessageFields } from './codec';
 import type { CodecCounters, SpidarCore } from './core';
+import { labelOf } from './labels';
 import {
   FAULT_CODE,
   FLAG,
@@ -35,7 +38,7 @@ export type SessionState =
   | 'configuring'
   | 'arming'
   | 'armed'
-  /** Session open, forces off (the page is hidden, or DISARM was asked for). */
+  /** Session open, forces off: the page is hidden, DISARM was asked for, or the device disarmed itself (a watchdog trip). */
   | 'disarmed'
   /** Refused or unanswered; `failure` says why. The link stays open but nothing more is sent. */
   | 'failed';
@@ -46,7 +49,7 @@ export interface SessionEvents {
   /** INFO of a matching version arrived; the session goes on to CONFIG. */
   info(fields: MessageFields['INFO']): void;
   /** Something the user should know (a refusal, a trip, a fault). */
-  message(text: string, level: 'info' | 'error'): void;
+  message(text: Label, level: 'info' | 'error'): void;
   changed(state: SessionState): void;
 }
 
@@ -56,7 +59,7 @@ export const REPLY_TIMEOUT_MS = 250;
 export const REPLY_ATTEMPTS = 4;
 /** Round-trip probe interval, ms. */
 export const PING_INTERVAL_MS = 200;
-/** After a watchdog trip the session re-arms, but not more often than this, ms. */
+/** After a watchdog trip the session re-arms (at once the first time), but not more often than this, ms. */
 export const REARM_INTERVAL_MS = 500;
 /** An open session without STATE for this long (or 4 STATE periods) starts again from HELLO (the device restarted or hung), ms. */
 export const SILENT_RESTART_MS = 1000;
@@ -90,7 +93,7 @@ export class SpidarSession {
   info: MessageFields['INFO'] | undefined;
   lastState: MessageFields['STATE'] | undefined;
   lastStateMs = -Infinity;
-  failure: string | undefined;
+  failure: Label | undefined;
   rttMs: number | undefined;
   /** Host time from sending a FORCE to the first STATE that names it as accepted, ms. */
   forceAcceptMs: number | undefined;
@@ -148,7 +151,7 @@ export class SpidarSession {
     this.events.changed(s);
   }
 
-  private fail(why: string): void {
+  private fail(why: Label): void {
     if (this.open) this.send('DISARM', {});
     this.failure = why;
     this.pending = undefined;
@@ -177,17 +180,28 @@ export class SpidarSession {
   private onInfo(info: MessageFields['INFO']): void {
     if (this.pending?.name !== 'HELLO') return;
     if (info.version !== PROTOCOL_VERSION)
-      return this.fail(
-        `The SPIDAR-H speaks protocol version ${info.version}; this page speaks version ${PROTOCOL_VERSION}. ` +
+      return this.fail({
+        en:
+          `The SPIDAR-H speaks protocol version ${info.version}; this page speaks version ${PROTOCOL_VERSION}. ` +
           "Update the device's firmware or the page so that both speak the same version.",
-      );
+        ja:
+          `SPIDAR-H はプロトコル バージョン ${info.version}、このページはバージョン ${PROTOCOL_VERSION} です。` +
+          'デバイスのファームウェアかページを更新して、バージョンをそろえてください。',
+      });
     if (info.hands !== HANDS || info.wires_per_hand !== WIRES_PER_HAND)
-      return this.fail(
-        `The device reports ${info.hands} hands × ${info.wires_per_hand} wires; a SPIDAR-H has ${HANDS} × ${WIRES_PER_HAND}.`,
-      );
-    const geometry = [info.metres_per_count, info.grip_radius, ...info.anchors.flat(2), ...info.home.flat()];
-    if (!geometry.every(Number.isFinite) || !(info.metres_per_count > 0))
-      return this.fail('The device reports a geometry with invalid numbers in INFO.');
+      return this.fail({
+        en: `The device reports ${info.hands} hands × ${info.wires_per_hand} wires; a SPIDAR-H has ${HANDS} × ${WIRES_PER_HAND}.`,
+        ja: `デバイスは ${info.hands} 手 × ${info.wires_per_hand} 本のワイヤと報告しています。SPIDAR-H は ${HANDS} × ${WIRES_PER_HAND} です。`,
+      });
+    try {
+      checkGeometry(geometryFromInfo(info));
+    } catch (e) {
+      const why = labelOf(e);
+      return this.fail({
+        en: `The SPIDAR-H reports an impossible geometry in INFO: ${why.en}.`,
+        ja: `SPIDAR-H が INFO であり得ない形状を報告しています：${why.ja}。`,
+      });
+    }
     const range = this.configProblem(info);
     if (range) return this.fail(range);
     this.info = info;
@@ -198,22 +212,30 @@ export class SpidarSession {
   }
 
   /** Why the configuration does not suit this device (its tension floor and ceiling), if it does not. */
-  private configProblem(info = this.info): string | undefined {
+  private configProblem(info = this.info): Label | undefined {
     const c = this.config;
     if (!info) return undefined;
+    const floor = info.tension_floor.toFixed(2);
+    const ceiling = info.tension_ceiling.toFixed(1);
     if (c.tMinN < info.tension_floor || c.tMaxN > info.tension_ceiling || c.tMinN > c.tMaxN)
-      return (
-        `The SPIDAR-H allows wire tensions from ${info.tension_floor.toFixed(2)} to ` +
-        `${info.tension_ceiling.toFixed(1)} N; the settings ask for t_min ${c.tMinN} N and t_max ${c.tMaxN} N. ` +
-        'Change them in Settings.'
-      );
+      return {
+        en:
+          `The SPIDAR-H allows wire tensions from ${floor} to ${ceiling} N; ` +
+          `the settings ask for t_min ${c.tMinN} N and t_max ${c.tMaxN} N. Change them in Settings.`,
+        ja:
+          `SPIDAR-H のワイヤ張力は ${floor}〜${ceiling} N ですが、設定は t_min ${c.tMinN} N、t_max ${c.tMaxN} N です。` +
+          '設定で変更してください。',
+      };
     if (
       c.watchdogMs < WATCHDOG_RANGE_MS[0] ||
       c.watchdogMs > WATCHDOG_RANGE_MS[1] ||
       c.stateHz < STREAM_RANGE_HZ[0] ||
       c.stateHz > STREAM_RANGE_HZ[1]
     )
-      return `watchdog ${c.watchdogMs} ms or STATE rate ${c.stateHz} Hz is outside the protocol's ranges.`;
+      return {
+        en: `The watchdog of ${c.watchdogMs} ms or the STATE rate of ${c.stateHz} Hz is outside the protocol's ranges.`,
+        ja: `ウォッチドッグ ${c.watchdogMs} ms または STATE 周波数 ${c.stateHz} Hz がプロトコルの範囲外です。`,
+      };
     return undefined;
   }
 
@@ -229,12 +251,20 @@ export class SpidarSession {
 
   private onNak(n: MessageFields['NAK']): void {
     this.counts.naks++;
-    const reason = NAK_REASON[n.reason] ?? `reason ${n.reason}`;
+    const reason = NAK_REASON[n.reason] ?? { en: `reason ${n.reason}`, ja: `理由 ${n.reason}` };
     const p = this.pending;
     // (A HELLO of another version is answered INFO first, so onInfo has already failed with the versions.)
-    if (p && n.seq === p.seq && n.type === MSG[p.name]) return this.fail(`The SPIDAR-H refused ${p.name}: ${reason}.`);
+    if (p && n.seq === p.seq && n.type === MSG[p.name])
+      return this.fail({
+        en: `The SPIDAR-H refused ${p.name}: ${reason.en}.`,
+        ja: `SPIDAR-H が ${p.name} を拒否しました：${reason.ja}。`,
+      });
+    const frame = `type 0x${n.type.toString(16)}, seq ${n.seq}`;
     this.events.message(
-      `The SPIDAR-H refused a frame (type 0x${n.type.toString(16)}, seq ${n.seq}): ${reason}.`,
+      {
+        en: `The SPIDAR-H refused a frame (${frame}): ${reason.en}.`,
+        ja: `SPIDAR-H がフレームを拒否しました（${frame}）：${reason.ja}。`,
+      },
       'error',
     );
   }
@@ -251,19 +281,31 @@ export class SpidarSession {
     if (f.code === FAULT_CODE.WATCHDOG) {
       this.counts.watchdogTrips++;
       this.events.message(
-        `SPIDAR-H watchdog: no FORCE for ${f.detail} ms, forces off (wires at t_min)${this.wantArmed ? '; re-arming' : ''}.`,
+        {
+          en: `SPIDAR-H watchdog: no FORCE for ${f.detail} ms, forces off (wires at t_min)${this.wantArmed ? '; re-arming' : ''}.`,
+          ja: `SPIDAR-H のウォッチドッグ：${f.detail} ms の間 FORCE がなく、力を切りました（ワイヤは t_min）${this.wantArmed ? '。再び有効にします' : ''}。`,
+        },
         'error',
       );
     } else if (f.code === FAULT_CODE.BAD_FORCE)
       this.events.message(
-        `The SPIDAR-H rejected FORCE seq ${f.detail}; wires at t_min until the next valid one.`,
+        {
+          en: `The SPIDAR-H rejected FORCE seq ${f.detail}; wires at t_min until the next valid one.`,
+          ja: `SPIDAR-H が FORCE（seq ${f.detail}）を拒否しました。次の正しい FORCE までワイヤは t_min です。`,
+        },
         'error',
       );
-    else if (f.code === FAULT_CODE.POSITION)
+    else if (f.code === FAULT_CODE.POSITION) {
+      const right = f.detail >> 8 === 0;
+      const status = positionStatusName(f.detail & 0xff);
       this.events.message(
-        `SPIDAR-H ${f.detail >> 8 === 0 ? 'right' : 'left'} grip: position ${positionStatusName(f.detail & 0xff)}; that hand's wires at t_min.`,
+        {
+          en: `SPIDAR-H ${right ? 'right' : 'left'} grip: position ${status}; that hand's wires at t_min.`,
+          ja: `SPIDAR-H の${right ? '右' : '左'}グリップ：位置が ${status} です。その手のワイヤは t_min です。`,
+        },
         'error',
       );
+    }
   }
 
   private onState(s: MessageFields['STATE']): void {
@@ -276,12 +318,9 @@ export class SpidarSession {
       if (Number.isFinite(sent)) this.forceAcceptMs = now - sent;
       this.forceSentMs[s.last_force_seq] = NaN;
     }
-    if (
-      this.state === 'armed' &&
-      (s.flags & FLAG.ARMED) === 0 &&
-      this.wantArmed &&
-      now - this.lastRearmMs >= REARM_INTERVAL_MS
-    ) {
+    // The device's ARMED flag is the truth: a trip (or a restart) shows as disarmed with the first STATE that says so.
+    if (this.state === 'armed' && (s.flags & FLAG.ARMED) === 0) this.setState('disarmed');
+    if (this.state === 'disarmed' && this.wantArmed && now - this.lastRearmMs >= REARM_INTERVAL_MS) {
       this.lastRearmMs = now;
       this.arm();
     }
@@ -304,7 +343,14 @@ export class SpidarSession {
     const now = this.clock();
     const silentMs = Math.max(SILENT_RESTART_MS, 4000 / this.config.stateHz);
     if (this.open && now - this.lastStateMs > silentMs) {
-      this.events.message(`No STATE from the SPIDAR-H for ${silentMs.toFixed(0)} ms; opening a new session.`, 'error');
+      const ms = silentMs.toFixed(0);
+      this.events.message(
+        {
+          en: `No STATE from the SPIDAR-H for ${ms} ms; opening a new session.`,
+          ja: `SPIDAR-H から ${ms} ms の間 STATE が届きません。新しいセッションを開きます。`,
+        },
+        'error',
+      );
       this.restart();
     }
     const p = this.pending;
@@ -312,8 +358,14 @@ export class SpidarSession {
       if (p.attempts >= REPLY_ATTEMPTS)
         return this.fail(
           p.name === 'HELLO'
-            ? `No answer to HELLO after ${REPLY_ATTEMPTS} tries: is this a SPIDAR-H (protocol v${PROTOCOL_VERSION}), and is the baud rate right?`
-            : `The SPIDAR-H did not answer ${p.name} after ${REPLY_ATTEMPTS} tries.`,
+            ? {
+                en: `No answer to HELLO after ${REPLY_ATTEMPTS} tries: is this a SPIDAR-H (protocol v${PROTOCOL_VERSION}), and is the baud rate right?`,
+                ja: `HELLO を ${REPLY_ATTEMPTS} 回送っても応答がありません。SPIDAR-H（プロトコル v${PROTOCOL_VERSION}）か、ボーレートが正しいか確かめてください。`,
+              }
+            : {
+                en: `The SPIDAR-H did not answer ${p.name} after ${REPLY_ATTEMPTS} tries.`,
+                ja: `SPIDAR-H が ${p.name} に ${REPLY_ATTEMPTS} 回とも応答しませんでした。`,
+              },
         );
       this.request(
         p.name,

@@ -1,5 +1,6 @@
 // The part of the Web Serial API (WICG) the driver uses; TypeScript's DOM library does not declare it. The
 // browser's navigator.serial and the emulator's fake both satisfy these shapes.
+import { LabelledError } from './labels';
 
 export interface SerialPortInfo {
   usbVendorId?: number;
@@ -58,7 +59,11 @@ export function parseUsbFilters(text: string): SerialPortFilter[] {
     .filter(Boolean);
   return entries.map((e) => {
     const m = /^(?:0x)?([0-9a-f]{1,4})(?::(?:0x)?([0-9a-f]{1,4}))?$/i.exec(e);
-    if (!m) throw new Error(`"${e}" is not a USB filter (hex vendor id, optionally :product id, e.g. 0483:5740)`);
+    if (!m)
+      throw new LabelledError({
+        en: `"${e}" is not a USB filter (hex vendor id, optionally :product id, e.g. 0483:5740)`,
+        ja: `"${e}" は USB フィルタではありません（16 進のベンダー ID、必要ならコロンと製品 ID。例 0483:5740）`,
+      });
     return m[2] === undefined
       ? { usbVendorId: parseInt(m[1], 16) }
       : { usbVendorId: parseInt(m[1], 16), usbProductId: parseInt(m[2], 16) };

@@ -135,6 +135,16 @@ export class SpidarEmulator {
     this.port.replug();
   }
 
+  /** Another program holds the port (true): the page's open fails until it lets go (false). */
+  setPortBusy(busy: boolean): void {
+    this.port.busy = busy;
+  }
+
+  /** How often the page tried to open the port. */
+  get openCount(): number {
+    return this.port.opens;
+  }
+
   injectGarbage(bytes: number, direction: 'to-host' | 'to-device' = 'to-host'): void {
     this.device.injectGarbage(bytes, direction);
   }

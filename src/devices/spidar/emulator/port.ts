@@ -1,7 +1,8 @@
 // An emulated USB CDC-ACM serial port with Web Serial's semantics: open/close with option checks, one
 // readable and one writable that lock to a single reader/writer, bytes delivered in arbitrarily split
 // chunks (at most bufferSize each), a buffer overrun as a non-fatal error with a fresh readable, and
-// unplug: the streams fail with a NetworkError, `connected` goes false and `disconnect` is fired.
+// unplug: the streams fail with a NetworkError, `connected` goes false and `disconnect` is fired. A port another
+// program holds (`busy`) refuses to open as Chromium's does, with a NetworkError.
 // As on a real CDC device the baud rate is checked but does not limit the throughput.
 import type { SerialOptions, SerialPortInfo, SerialPortLike } from '../web-serial';
 import type { EmulatedSpidar } from './device';
@@ -12,6 +13,10 @@ const DEFAULT_BUFFER_BYTES = 255;
 
 export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
   plugged = true;
+  /** Another program has the port open: open() fails. */
+  busy = false;
+  /** Calls of open(), failed ones included. */
+  opens = 0;
   private opened = false;
   private bufferBytes = DEFAULT_BUFFER_BYTES;
   private readableStream: ReadableStream<Uint8Array> | null = null;
@@ -49,6 +54,7 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
     // As in Web Serial every failure is a rejection: the executor runs at once, as an async body would, and a throw
     // in it rejects the promise.
     return new Promise((resolve) => {
+      this.opens++;
       this.openNow(options);
       resolve();
     });
@@ -64,7 +70,7 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
     if (options.bufferSize !== undefined && !(options.bufferSize > 0))
       throw new TypeError('Requested buffer size must be greater than zero.');
     if (this.opened) throw new DOMException('The port is already open.', 'InvalidStateError');
-    if (!this.plugged) throw new DOMException('Failed to open serial port.', 'NetworkError');
+    if (!this.plugged || this.busy) throw new DOMException('Failed to open serial port.', 'NetworkError');
     this.opened = true;
     this.bufferBytes = options.bufferSize ?? DEFAULT_BUFFER_BYTES;
     this.makeReadable();
