@@ -23,6 +23,7 @@ import { View } from '../render/view';
 import { formatHud, formatMindHud, formatSpidarHud } from '../ui/hud';
 import { loadingDone, loadingProgress, notify, showFatal } from '../ui/messages';
 import { buildSettingsForm } from '../ui/settings-form';
+import { buildProjectorSetup } from '../ui/projector-setup';
 import { installAutomation } from './automation';
 import { buildMind, buildSimAlpha, PredictorCache, viewOptionsOf } from './builder';
 import { compareSimBeta, type FidelityFigure } from './fidelity';
@@ -64,6 +65,7 @@ class App {
   private readonly fps = new RateMeter();
   private lastFrameMs = performance.now();
   private refreshForm: () => void = () => {};
+  private refreshProjectorSetup: () => void = () => {};
   private refreshSpidar: () => void = () => {};
 
   constructor(
@@ -117,6 +119,11 @@ class App {
       apply: (p) => this.applySettings(p),
       replaceAll: (s) => this.applySettings(s),
       lang: document.documentElement.lang === 'ja' ? 'ja' : 'en',
+    });
+    this.refreshProjectorSetup = buildProjectorSetup(document, {
+      get: () => this.settings,
+      apply: (p) => this.applySettings(p),
+      storage: localStorage,
     });
     this.spidar.start();
     requestAnimationFrame((t) => this.frame(t));
@@ -242,6 +249,7 @@ class App {
     saveSettings(localStorage, next);
     if (Object.keys(patch).some((k) => SPIDAR_KEYS.has(k))) this.spidar.settingsChanged();
     this.refreshForm();
+    this.refreshProjectorSetup();
     showActiveHand(this.mouse);
   }
 
