@@ -38,6 +38,10 @@ test('pause stops Sim α time, and a single step advances it by one frame', asyn
   await openApp(page, 'seed=7');
   await page.waitForFunction(() => window.rvh.state().time > 0.05);
   await page.keyboard.press(' ');
+  await expect(page.locator('#hud')).toContainText('Paused');
+  await page.evaluate(() => {
+    window.rvh.settings.hud = 'developer';
+  });
   await expect(page.locator('#hud')).toContainText('clock paused');
   const t1 = await page.evaluate(() => window.rvh.state().time);
   await page.waitForTimeout(300);
@@ -72,15 +76,21 @@ test('a landed punch counts in the score and fires the hit feedback; a reset of 
 test('on a phone the HUD and the panel do not overlap, collapsed or open', async ({ page }) => {
   await page.setViewportSize({ width: 390, height: 844 });
   await openApp(page, 'clock=manual&seed=7');
-  const apart = async () => {
+  const apart = async (legendShown: boolean) => {
     const hud = (await page.locator('#hud').boundingBox())!;
     const panel = (await page.locator('#panel').boundingBox())!;
     expect(hud.y + hud.height, 'the HUD ends above the panel').toBeLessThanOrEqual(panel.y);
     expect(panel.y + panel.height).toBeLessThanOrEqual(844 + 1);
+    // The legend sits between them while the sheet is collapsed; the open sheet takes its place.
+    await expect(page.locator('#legend')).toBeVisible({ visible: legendShown });
+    if (!legendShown) return;
+    const legend = (await page.locator('#legend').boundingBox())!;
+    expect(hud.y + hud.height, 'the legend is below the HUD').toBeLessThanOrEqual(legend.y);
+    expect(legend.y + legend.height, 'and above the panel').toBeLessThanOrEqual(panel.y);
   };
   await expect(page.locator('#switch-hand')).toBeHidden();
-  await apart();
+  await apart(true);
   await page.click('#panel-toggle');
   await expect(page.locator('#switch-hand')).toBeVisible();
-  await apart();
+  await apart(false);
 });

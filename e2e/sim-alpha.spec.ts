@@ -10,6 +10,10 @@ test.beforeEach(async ({ page }) => {
 test('loads with no console errors and draws the scene', async ({ page }) => {
   const errors = await openApp(page);
   const pairs = await page.evaluate(() => window.rvh.step(10));
+  await expect(page.locator('#hud')).toContainText('VH: ready');
+  await page.evaluate(() => {
+    window.rvh.settings.hud = 'developer';
+  });
   await expect(page.locator('#hud')).toContainText('VH body wait');
   expect(pairs).toEqual([]);
   const s = await page.evaluate(() => window.rvh.state());
@@ -146,6 +150,9 @@ test('settings are validated, regenerate the model and persist across a reload',
 
 test('under the real-time clock Sim α follows the wall clock and the HUD reports it', async ({ page }) => {
   const errors = await openApp(page, 'seed=7');
+  await page.evaluate(() => {
+    window.rvh.settings.hud = 'developer';
+  });
   await expect.poll(() => page.evaluate(() => window.rvh.state().time), { timeout: 60_000 }).toBeGreaterThan(0.3);
   await expect(page.locator('#hud')).toContainText('clock real time');
   await expect(page.locator('#hud')).toContainText('real-time factor');

@@ -7,6 +7,7 @@ import ts from 'typescript';
 
 /** Lowest first. A folder may import itself and any folder of a lower rank; folders of one rank are peers that do not import each other. */
 export const LAYERS: readonly (readonly string[])[] = [
+  ['i18n'],
   ['math', 'schema'],
   ['body'],
   ['physics'],

@@ -58,7 +58,10 @@ export function settingsDocs(): string {
     '',
     '| keys | constraint |',
     '|---|---|',
-    ...SETTINGS_CHECKS.map((c) => `| ${c.keys.map((k) => `\`${k}\``).join(', ')} | ${cell(c.message)} |`),
+    ...SETTINGS_CHECKS.map(
+      (c) =>
+        `| ${c.keys.map((k) => `\`${k}\``).join(', ')} | ${cell(typeof c.message === 'string' ? c.message : c.message.en)} |`,
+    ),
     '',
   ].join('\n');
 }

@@ -1,6 +1,8 @@
 // Sim β fidelity (rvh.compareSimBeta): the worker predicts `steps` of its steps from Sim α's current state under
 // Sim α's own controls; Sim α then takes the same time; the largest difference of any body's position. Needs
 // the VH's mind off (its reactions would change the controls) and, for a bit-exact answer, Δt1 = Δt0.
+import { fill } from '../i18n/catalog';
+import { APP_TEXT, refusal } from './app-text';
 import { HUMANS, humanRoles } from '../body/roles';
 import type { Predictor } from '../mind/predictor';
 import type { PredictionRequest, PredictionResult } from '../mind/sim-beta';
@@ -19,11 +21,11 @@ export async function compareSimBeta(
   steps: number,
 ): Promise<FidelityFigure> {
   if (alpha.mind?.params.predictionEnabled) {
-    throw new Error('compareSimBeta needs the VH mind off (predict=off or predictionEnabled = false)');
+    throw refusal(APP_TEXT.fidelityMindOn);
   }
   const stride = Math.round(betaTimestepS / alpha.timestep);
   if (Math.abs(stride * alpha.timestep - betaTimestepS) > 1e-12) {
-    throw new Error(`Δt1 (${betaTimestepS} s) must be a whole multiple of Δt0 (${alpha.timestep} s)`);
+    throw refusal(fill(APP_TEXT.fidelityTimestep, { beta: betaTimestepS, alpha: alpha.timestep }));
   }
   const record = HUMANS.flatMap((human) => humanRoles(alpha.scene.upperBody).map((role) => ({ human, role })));
   const req: PredictionRequest = {

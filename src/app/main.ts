@@ -3,7 +3,7 @@
 // predictor, mind), loop.ts (the stepping policy), page-input.ts (mouse and keys), fidelity.ts.
 import wasmUrl from '@mujoco/mujoco/mujoco.wasm?url';
 import { layout } from '../body/layout';
-import type { Side } from '../body/roles';
+import { hand, SIDES, type Side } from '../body/roles';
 import { spidarApi, type SpidarApi } from '../devices/spidar/api';
 import { fetchSpidarCore } from '../devices/spidar/core';
 import { SpidarEmulator } from '../devices/spidar/emulator/emulator';
@@ -14,22 +14,41 @@ import { MouseSource, type MouseGeometry } from '../input/mouse-source';
 import { RateMeter } from '../math/rate-meter';
 import { toVec3, type Vec3 } from '../math/vec';
 import type { WorkerPool } from '../mind/worker-pool';
+import { WORKER_SILENCE_MS } from '../mind/worker-predictor';
 import type { Mujoco } from '../physics/load-mujoco';
 import type { Label } from '../schema/param';
 import { loadEngineWithProgress } from '../ui/load-engine';
-import { ModelError } from '../physics/sim';
+import { DivergenceError, ModelError } from '../physics/sim';
 import { toThree } from '../render/frames';
 import { View } from '../render/view';
-import { formatHud, formatMindHud, formatSpidarHud } from '../ui/hud';
+import { gazeTarget } from '../render/figure-gaze';
+import { fillLegend } from '../render/figure-style';
+import {
+  currentMoves,
+  formatHud,
+  formatMindHud,
+  formatSpidarHud,
+  formatVisitorHud,
+  mouseInputLabel,
+  renderHud,
+} from '../ui/hud';
+import { useLanguage, wireLanguageSwitch } from '../ui/page-text';
+import { fill } from '../i18n/catalog';
+import { asLabel, currentLang, onLangChange } from '../i18n/lang';
+import { APP_TEXT, refusal } from './app-text';
 import { loadingDone, loadingProgress, notify, showFatal } from '../ui/messages';
 import { buildSettingsForm } from '../ui/settings-form';
 import { buildProjectorSetup } from '../ui/projector-setup';
 import { installAutomation } from './automation';
 import { buildMind, buildSimAlpha, PredictorCache, viewOptionsOf } from './builder';
 import { compareSimBeta, type FidelityFigure } from './fidelity';
+import { startTicker } from './ticker';
+import { REPLAY_TEXT, ReplayPlayer, ReplayRecorder, type ReplayFrame } from './replay';
+import { divergenceMessage, loadLastGood, revertTarget, saveLastGood } from './divergence';
 import { Loop } from './loop';
 import { showActiveHand, wirePageInput } from './page-input';
 import {
+  DEFAULT_SETTINGS,
   loadSettings,
   MIND_KEYS,
   patchSettings,
@@ -59,10 +78,16 @@ class App {
   spidar!: SpidarHost;
   spidarApi!: SpidarApi;
   readonly loop: Loop;
-  private readonly predictors = new PredictorCache(wasmUrl, (message) =>
-    notify(`${message}; it restarts with the next prediction.`, 'error'),
+  private readonly predictors = new PredictorCache(
+    wasmUrl,
+    (message) => notify(fill(APP_TEXT.workerFailed, { error: asLabel(message) }), 'error'),
+    url.manualClock ? WORKER_SILENCE_MS.manualClock : WORKER_SILENCE_MS.realTime,
   );
   private readonly fps = new RateMeter();
+  /** Sim α's recent frames, and the replay being played (Sim α is paused meanwhile). */
+  private readonly replays = new ReplayRecorder();
+  private replay: ReplayPlayer | undefined;
+  private pausedBeforeReplay = false;
   private lastFrameMs = performance.now();
   private refreshForm: () => void = () => {};
   private refreshProjectorSetup: () => void = () => {};
@@ -94,7 +119,29 @@ class App {
           });
         }),
       notify,
+      diverged: (e, early) => this.diverged(e, early),
+      ranWell: () => saveLastGood(localStorage, this.settings),
     });
+  }
+
+  /**
+   * Sim α diverged: the message names the settings that differ from their defaults; early in a world's life the
+   * settings go back to the last that ran (or the defaults), else both humans are reset.
+   */
+  private diverged(e: DivergenceError, early: boolean): void {
+    const revert = early ? revertTarget(this.settings, this.lastGoodSettings()) : undefined;
+    notify(divergenceMessage(this.settings, e.timeS, revert?.which), 'error');
+    if (revert) this.applySettings(revert.settings);
+    else this.alpha.reset();
+  }
+
+  private lastGoodSettings(): Settings | undefined {
+    const stored = loadLastGood(localStorage);
+    try {
+      return stored && patchSettings(DEFAULT_SETTINGS, stored);
+    } catch {
+      return undefined;
+    }
   }
 
   get predictor(): WorkerPool {
@@ -111,6 +158,8 @@ class App {
       settings: () => this.settings,
       applySettings: (p) => this.applySettings(p),
       loop: this.loop,
+      replay: () => this.startReplay(),
+      stopReplay: () => this.stopReplay(),
     });
     showActiveHand(this.mouse);
     const form = document.getElementById('settings-form') as HTMLFormElement;
@@ -118,14 +167,18 @@ class App {
       get: () => this.settings,
       apply: (p) => this.applySettings(p),
       replaceAll: (s) => this.applySettings(s),
-      lang: document.documentElement.lang === 'ja' ? 'ja' : 'en',
     });
+    wireLanguageSwitch((language) => this.applySettings({ language }));
+    const legend = () => fillLegend(document.getElementById('legend'), currentLang());
+    legend();
+    onLangChange(legend);
     this.refreshProjectorSetup = buildProjectorSetup(document, {
       get: () => this.settings,
       apply: (p) => this.applySettings(p),
       storage: localStorage,
     });
     this.spidar.start();
+    startTicker(() => this.advanceSimAlpha());
     requestAnimationFrame((t) => this.frame(t));
   }
 
@@ -174,6 +227,8 @@ class App {
     // The round's score goes on across a regenerated model.
     if (this.alpha) next.score = this.alpha.score;
     next.onTouch = (t) => this.showTouch(t);
+    this.replays.clear();
+    next.onStep = () => this.replays.sample(next);
     this.alpha?.dispose();
     this.alpha = next;
     const geometry = this.mouseGeometry();
@@ -242,11 +297,12 @@ class App {
     } catch (e) {
       this.settings = previous;
       this.buildWorld();
-      throw e instanceof ModelError ? e : new Error(`settings not applied: ${(e as Error).message}`);
+      throw e instanceof ModelError ? e : refusal(fill(APP_TEXT.notApplied, { error: (e as Error).message }));
     }
     this.mouse.activeHand = next.activeHand;
     this.mouse.depthM = next.mouseDepthM;
     saveSettings(localStorage, next);
+    if (patch.language !== undefined) useLanguage(next.language);
     if (Object.keys(patch).some((k) => SPIDAR_KEYS.has(k))) this.spidar.settingsChanged();
     this.refreshForm();
     this.refreshProjectorSetup();
@@ -257,13 +313,23 @@ class App {
     const elapsedS = (nowMs - this.lastFrameMs) / 1000;
     this.lastFrameMs = nowMs;
     this.fps.add(nowMs, 1);
-    this.loop.frame(nowMs, elapsedS);
-    this.view.update(this.alpha.sim);
-    const mind = this.alpha.mind?.snapshot();
-    this.view.setOverlay(
-      this.settings.overlay && mind ? (mind.fan.length ? mind.fan : [mind.handPath]) : [],
-      this.settings.overlay ? mind?.decision?.pos : undefined,
-    );
+    this.advanceSimAlpha();
+    const replayed = this.replay?.frameAt(nowMs, this.settings.timeScale);
+    if (this.replay && !replayed) this.stopReplay();
+    if (replayed) this.showReplayFrame(replayed);
+    else {
+      const hands = SIDES.map((s) => ({
+        pos: this.alpha.bodyPos('avatar', hand(s)),
+        vel: this.alpha.bodyVel('avatar', hand(s)),
+      }));
+      this.view.setGaze(gazeTarget(this.alpha.bodyPos('vh', 'head'), hands, this.alpha.bodyPos('avatar', 'head')));
+      this.view.update(this.alpha.sim);
+      const mind = this.alpha.mind?.snapshot();
+      this.view.setOverlay(
+        this.settings.overlay && mind ? (mind.fan.length ? mind.fan : [mind.handPath]) : [],
+        this.settings.overlay ? mind?.decision?.pos : undefined,
+      );
+    }
     const drawMs = this.view.render();
     this.drawMicros.push(drawMs * 1000);
     this.view.setQuality(
@@ -275,15 +341,91 @@ class App {
     requestAnimationFrame((t) => this.frame(t));
   }
 
+  /**
+   * Real time: Sim α catches up with the wall clock, from the ticker and before each frame is drawn, whichever
+   * comes first (Chromium may run the ticker's timers late while it draws, or draw late while the GPU process lags).
+   */
+  private advanceSimAlpha(): void {
+    const now = performance.now();
+    this.loop.advance(now, (now - this.lastAdvanceMs) / 1000);
+    this.lastAdvanceMs = now;
+  }
+  private lastAdvanceMs = performance.now();
+
+  /**
+   * Replay the last exchange from the recorded frames (Sim α stands still meanwhile); the number of frames, 0 if
+   * there is nothing to replay.
+   */
+  startReplay(): number {
+    const starts = (this.alpha.mind?.events() ?? []).flatMap((e) => (e.kind === 'prediction' ? [e.t] : []));
+    const frames = this.replays.lastExchange(starts);
+    if (!frames.length) {
+      notify(REPLAY_TEXT.nothing, 'info');
+      return 0;
+    }
+    if (!this.replay) this.pausedBeforeReplay = this.loop.paused;
+    this.loop.paused = true;
+    this.replay = new ReplayPlayer(frames);
+    document.body.classList.add('replaying');
+    return frames.length;
+  }
+
+  stopReplay(): void {
+    if (!this.replay) return;
+    this.replay = undefined;
+    this.loop.paused = this.pausedBeforeReplay;
+    document.body.classList.remove('replaying');
+  }
+
+  /** Pose the view from a recorded frame: every geom, and the prediction overlay of that moment. */
+  private showReplayFrame(f: ReplayFrame): void {
+    this.view.poseGeoms(this.allGeoms(), f.xpos, f.xmat);
+    this.view.setOverlay(this.settings.overlay ? f.paths : [], this.settings.overlay ? f.contact : undefined);
+  }
+  private allGeoms(): number[] {
+    return this.alpha.sim.geoms().map((_g, i) => i);
+  }
+
+  /**
+   * rvh.replay.show: hold the replay at frame i and draw it now; its time, its bodies as recorded, and how far the
+   * drawn geoms are from the recorded ones, m.
+   */
+  showReplay(i: number): { t: number; bodies: ReplayFrame['bodies']; drawnErrorM: number } {
+    if (!this.replay) throw new Error('no replay is playing: call rvh.replay.start() first');
+    const f = this.replay.hold(i);
+    this.showReplayFrame(f);
+    this.view.render();
+    return { t: f.t, bodies: f.bodies, drawnErrorM: this.view.drawnDistance(this.allGeoms(), f.xpos) };
+  }
+
   private drawHud(): void {
     const hud = document.getElementById('hud');
     if (!hud) return;
-    const st = this.alpha.stepMicros.summary();
+    const lang = currentLang();
     const manual = this.url.manualClock;
+    const clock = manual ? 'manual' : this.loop.paused ? 'paused' : 'real time';
+    const mindOn = this.alpha.mind?.params.predictionEnabled ?? false;
+    if (this.settings.hud === 'visitor') {
+      const lines = formatVisitorHud(
+        {
+          mind: this.alpha.mind?.snapshot(),
+          predicting: mindOn,
+          moves: currentMoves(this.alpha.mind?.events() ?? []),
+          simTimeS: this.alpha.time,
+          score: this.alpha.score,
+          clock,
+          timeScale: this.settings.timeScale,
+        },
+        lang,
+      );
+      renderHud(hud, 'visitor', lines);
+      return;
+    }
+    const st = this.alpha.stepMicros.summary();
     const input =
       this.alpha.input === this.mouse
-        ? `${this.mouse.name} (${this.mouse.activeHand} hand, plane ${this.mouse.depthM.toFixed(2)} m)`
-        : this.alpha.input.name;
+        ? mouseInputLabel(this.mouse.activeHand, this.mouse.depthM)
+        : asLabel(this.alpha.input.name);
     const figures = {
       fps: this.fps.rate(),
       stepMeanUs: st.mean,
@@ -295,12 +437,12 @@ class App {
       heldS: this.loop.heldS,
       score: this.alpha.score,
       holds: this.loop.holds,
-      clock: manual ? 'manual' : this.loop.paused ? 'paused' : 'real time',
+      clock,
       simTimeS: this.alpha.time,
       input,
     } as const;
-    const mind = formatMindHud(this.alpha.mind?.snapshot(), this.alpha.mind?.params.predictionEnabled ?? false);
-    hud.textContent = `${formatHud(figures)}\n${mind}\n${formatSpidarHud(this.spidar.status())}`;
+    const mind = formatMindHud(this.alpha.mind?.snapshot(), mindOn, lang);
+    renderHud(hud, 'developer', [formatHud(figures, lang), mind, formatSpidarHud(this.spidar.status(), lang)]);
   }
 
   async compareSimBeta(steps: number): Promise<FidelityFigure> {
@@ -318,8 +460,9 @@ class App {
 const url = parseUrlOptions(location.search);
 
 async function boot(): Promise<App> {
-  for (const e of url.errors) notify(e, 'error');
   const stored = loadSettings(localStorage);
+  useLanguage(stored.settings.language);
+  for (const e of url.errors) notify(e, 'error');
   if (stored.warning) notify(stored.warning, 'error');
   const mj = await loadEngineWithProgress(wasmUrl);
   const emulator =
@@ -330,10 +473,10 @@ async function boot(): Promise<App> {
         })
       : undefined;
   emulator?.installAsNavigatorSerial(navigator);
-  loadingProgress('Building the two humans…');
+  loadingProgress(APP_TEXT.building);
   const app = new App(mj, stored.settings, url, emulator);
   app.start();
-  loadingProgress('Starting Sim β, the prediction worker…');
+  loadingProgress(APP_TEXT.startingBeta);
   await app.predictor.whenReady();
   loadingDone();
   return app;
@@ -346,14 +489,12 @@ const ready = boot().then(
   },
   (e: unknown) => {
     const msg = e instanceof Error ? e.message : String(e);
-    showFatal(
-      `The virtual human could not start.\n\n${msg}\n\nReload the page to try again; if it keeps failing, check that the server is running (npm start).`,
-    );
+    showFatal(fill(APP_TEXT.couldNotStart, { error: msg }));
     throw e;
   },
 );
 const need = (): App => {
-  if (!app) throw new Error('rvh is not ready yet: await rvh.ready');
+  if (!app) throw refusal(APP_TEXT.notReady);
   return app;
 };
 installAutomation(
@@ -375,6 +516,11 @@ installAutomation(
     screenPoint: (p) => need().screenPoint(p),
     compareSimBeta: (steps) => need().compareSimBeta(steps),
     spidar: () => need().spidarApi,
+    replay: {
+      start: () => need().startReplay(),
+      stop: () => need().stopReplay(),
+      show: (i) => need().showReplay(i),
+    },
   },
   ready,
 );

@@ -1,5 +1,8 @@
 // rvh.punch's input check: every field of a scripted punch, with a message that names the field and what it got
 // (a NaN target diverged the simulation; a string duration was joined into the arrival time).
+import { fill } from '../i18n/catalog';
+import { APP_TEXT, refusal } from './app-text';
+
 /** A punch target must lie within this box around the scene's origin (the two humans stand within 1 m), m. */
 const SCENE_HALF_WIDTH_M = 2;
 const SCENE_TOP_M = 2.5;
@@ -11,35 +14,32 @@ const show = (x: unknown): string => (typeof x === 'string' ? `"${x}"` : (JSON.s
 
 function finiteIn(name: string, x: unknown, lo: number, hi: number, loOpen = false): void {
   if (typeof x !== 'number' || !Number.isFinite(x) || x > hi || (loOpen ? x <= lo : x < lo))
-    throw new Error(`rvh.punch: ${name} must be a number in ${loOpen ? '(' : '['}${lo}, ${hi}], got ${show(x)}`);
+    throw refusal(fill(APP_TEXT.punchNumber, { name, interval: `${loOpen ? '(' : '['}${lo}, ${hi}]`, got: show(x) }));
 }
 
 function point(name: string, x: unknown): void {
   if (!Array.isArray(x) || x.length !== 3 || !x.every((v) => typeof v === 'number' && Number.isFinite(v)))
-    throw new Error(`rvh.punch: ${name} must be [x, y, z], three finite numbers in metres, got ${show(x)}`);
+    throw refusal(fill(APP_TEXT.punchPoint, { name, got: show(x) }));
   const [px, py, pz] = x as number[];
   if (Math.abs(px) > SCENE_HALF_WIDTH_M || Math.abs(py) > SCENE_HALF_WIDTH_M || pz < 0 || pz > SCENE_TOP_M)
-    throw new Error(
-      `rvh.punch: ${name} ${show(x)} is outside the scene (|x|, |y| ≤ ${SCENE_HALF_WIDTH_M} m, 0 ≤ z ≤ ${SCENE_TOP_M} m)`,
-    );
+    throw refusal(fill(APP_TEXT.punchOutside, { name, got: show(x), half: SCENE_HALF_WIDTH_M, top: SCENE_TOP_M }));
 }
 
 /** Throws an Error naming the first bad field (callers from JavaScript can pass anything). */
 export function checkPunch(p: unknown): void {
-  if (typeof p !== 'object' || p === null) throw new Error(`rvh.punch needs an object, got ${show(p)}`);
+  if (typeof p !== 'object' || p === null) throw refusal(fill(APP_TEXT.punchObject, { got: show(p) }));
   const r = p as Record<string, unknown>;
-  if (r.hand !== 'left' && r.hand !== 'right')
-    throw new Error(`rvh.punch: hand must be "left" or "right", got ${show(r.hand)}`);
+  if (r.hand !== 'left' && r.hand !== 'right') throw refusal(fill(APP_TEXT.punchHand, { got: show(r.hand) }));
   point('target', r.target);
   if (r.duration !== undefined) finiteIn('duration (s)', r.duration, 0, MAX_PUNCH_DURATION_S, true);
   if (r.peakSpeedMps !== undefined) finiteIn('peakSpeedMps', r.peakSpeedMps, 0, MAX_PUNCH_SPEED_MPS, true);
   if (r.shape !== undefined && !['straight', 'hook', 'uppercut'].includes(r.shape as string))
-    throw new Error(`rvh.punch: shape must be "straight", "hook" or "uppercut", got ${show(r.shape)}`);
+    throw refusal(fill(APP_TEXT.punchShape, { got: show(r.shape) }));
   if (r.bendShare !== undefined) finiteIn('bendShare', r.bendShare, 0, 1);
   if (r.feintShare !== undefined) finiteIn('feintShare', r.feintShare, 0, 1, true);
   if (r.retarget !== undefined) {
     if (typeof r.retarget !== 'object' || r.retarget === null)
-      throw new Error(`rvh.punch: retarget must be { atShare, target }, got ${show(r.retarget)}`);
+      throw refusal(fill(APP_TEXT.punchRetarget, { got: show(r.retarget) }));
     const rt = r.retarget as Record<string, unknown>;
     finiteIn('retarget.atShare', rt.atShare, 0, 1, true);
     point('retarget.target', rt.target);

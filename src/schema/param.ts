@@ -2,11 +2,10 @@
 // rebuilds, and where its value comes from. Value types, defaults, validation, the settings form and the docs
 // table are all derived from these specs, so a parameter is never described in two places.
 
-export type Lang = 'ja' | 'en';
-export interface Label {
-  ja: string;
-  en: string;
-}
+import { defineCatalog, fill } from '../i18n/catalog';
+import type { Label, Lang } from '../i18n/lang';
+
+export type { Label, Lang } from '../i18n/lang';
 
 /** What a change rebuilds: the MuJoCo model (Sim α, Sim β and the mind), the mind, the SPIDAR-H link, the view. */
 export type Rebuilds = 'model' | 'mind' | 'device' | 'view' | 'nothing';
@@ -22,7 +21,7 @@ interface BaseSpec<K extends string, V> {
   /** Where the value comes from: paper (section), original (the 2005 implementation) or ours (and why). */
   source: string;
   /** A check beyond kind and range: `doc` describes it, `reason` says why a value fails (undefined = passes). */
-  check?: { doc: string; reason(v: V): string | undefined };
+  check?: { doc: string | Label; reason(v: V): string | Label | undefined };
 }
 
 export interface NumberSpec<K extends string = string> extends BaseSpec<K, number> {
@@ -81,48 +80,76 @@ export function defaultsOf<const S extends readonly ParamSpec[]>(specs: S): Valu
 export interface CrossCheck<V> {
   keys: readonly (keyof V & string)[];
   check(v: V): boolean;
-  message: string;
+  message: string | Label;
 }
 
 /** One refused value or broken constraint, with the keys it concerns. */
 export interface Issue {
   keys: readonly string[];
-  message: string;
+  message: Label;
 }
 
-/** "Height (身長)": both languages, so a message is understood whatever the page's language. */
-const nameOf = (spec: ParamSpec): string => `${spec.label.en} (${spec.label.ja})`;
+/** The validation messages: a setting is named by its label, its range carries the unit, `got` is what was typed. */
+export const PARAM_TEXT = defineCatalog('schema', {
+  range: { en: '{lo}–{hi}{unit}', ja: '{lo}〜{hi}{unit}' },
+  integer: { en: 'a whole number, {range}', ja: '{range} の整数' },
+  nullable: { en: '{range}, or empty for {nullMeans} (null)', ja: '{range}、または空欄（{nullMeans}）' },
+  boolean: { en: 'true or false', ja: 'true か false' },
+  choice: { en: 'one of {choices}', ja: '{choices} のいずれか' },
+  text: { en: 'text', ja: '文字列' },
+  checkedText: { en: 'text: {doc}', ja: '文字列: {doc}' },
+  refused: {
+    en: '{name} must be {constraint}{gap}; got {got}',
+    ja: '{name}は {constraint}{gap}にしてください（入力: {got}）',
+  },
+  failedCheck: { en: '{name}: {reason}; got {got}', ja: '{name}: {reason}（入力: {got}）' },
+  crossed: { en: '{message}; got {values}', ja: '{message}（入力: {values}）' },
+  value: { en: '{name} = {value}', ja: '{name} = {value}' },
+  empty: { en: 'nothing (an empty field)', ja: '空欄' },
+  notJson: { en: 'an object that is not JSON', ja: 'JSON にできないオブジェクト' },
+  other: { en: 'a {type}', ja: '{type}' },
+} as const);
 
-/** What was typed, as typed: -1, NaN, "tall", null. */
-function shown(v: unknown): string {
-  if (typeof v === 'function' || typeof v === 'symbol') return `a ${typeof v}`;
-  if (v === undefined || typeof v === 'number' || typeof v === 'boolean' || typeof v === 'bigint') return String(v);
+/** Plain text (a name, a message not yet translated) as the same label in both languages. */
+const both = (text: string): Label => ({ en: text, ja: text });
+const labelOf = (text: string | Label): Label => (typeof text === 'string' ? both(text) : text);
+
+/** What was typed, as typed: -1, NaN, "tall", null, nothing. */
+function shown(v: unknown): Label {
+  if (v === '') return PARAM_TEXT.empty;
+  if (typeof v === 'function' || typeof v === 'symbol') return fill(PARAM_TEXT.other, { type: typeof v });
+  if (v === undefined || typeof v === 'number' || typeof v === 'boolean' || typeof v === 'bigint')
+    return both(String(v));
   try {
-    return JSON.stringify(v);
+    return both(JSON.stringify(v));
   } catch {
-    return 'an object that is not JSON';
+    return PARAM_TEXT.notJson;
   }
 }
 
-const withUnit = (x: number, unit: string): string => (unit ? `${x} ${unit}` : String(x));
+const rangeOf = (spec: NumberSpec | NullableNumberSpec): Label =>
+  fill(PARAM_TEXT.range, { lo: spec.range[0], hi: spec.range[1], unit: spec.unit ? ` ${spec.unit}` : '' });
 
-/** The range or choices in words: "from 1.2 to 2.2 m", "one of user, side, projector". */
-export function constraintOf(spec: ParamSpec): string {
+/** The range or choices in words: "1.2–2.2 m", "one of user, side, projector". */
+export function constraintLabel(spec: ParamSpec): Label {
   switch (spec.kind) {
     case 'number':
-      return `from ${spec.range[0]} to ${withUnit(spec.range[1], spec.unit)}`;
+      return rangeOf(spec);
     case 'integer':
-      return `a whole number from ${spec.range[0]} to ${withUnit(spec.range[1], spec.unit)}`;
+      return fill(PARAM_TEXT.integer, { range: rangeOf(spec) });
     case 'nullable number':
-      return `from ${spec.range[0]} to ${withUnit(spec.range[1], spec.unit)}, or null (${spec.nullMeans.en})`;
+      return fill(PARAM_TEXT.nullable, { range: rangeOf(spec), nullMeans: spec.nullMeans });
     case 'boolean':
-      return 'true or false';
+      return PARAM_TEXT.boolean;
     case 'choice':
-      return `one of ${spec.choices.join(', ')}`;
+      return fill(PARAM_TEXT.choice, { choices: spec.choices.join(', ') });
     case 'text':
-      return spec.check ? `text: ${spec.check.doc}` : 'text';
+      return spec.check ? fill(PARAM_TEXT.checkedText, { doc: labelOf(spec.check.doc) }) : PARAM_TEXT.text;
   }
 }
+
+/** The constraint in one language (English for the docs table). */
+export const constraintOf = (spec: ParamSpec, lang: Lang = 'en'): string => constraintLabel(spec)[lang];
 
 function kindFits(spec: ParamSpec, v: unknown): boolean {
   switch (spec.kind) {
@@ -141,18 +168,31 @@ function kindFits(spec: ParamSpec, v: unknown): boolean {
   }
 }
 
-/** Why a value is refused (naming the label, the unit and what was typed), or undefined if it is valid. */
-export function validateValue(spec: ParamSpec, v: unknown): string | undefined {
+/** Why a value is refused (naming the label, the range with its unit, and what was typed), or undefined if valid. */
+export function validateValue(spec: ParamSpec, v: unknown): Label | undefined {
   // NaN fails every comparison, so the range test refuses it too.
-  if (!kindFits(spec, v)) return `${nameOf(spec)} must be ${constraintOf(spec)}; got ${shown(v)}`;
-  const reason = (spec.check as { reason(x: unknown): string | undefined } | undefined)?.reason(v);
-  return reason === undefined ? undefined : `${nameOf(spec)}: ${reason}; got ${shown(v)}`;
+  if (!kindFits(spec, v)) {
+    const constraint = constraintLabel(spec);
+    // Japanese spaces a number or unit off the particle, not a Japanese word.
+    const gap = { en: '', ja: /[\x21-\x7e]$/.test(constraint.ja) ? ' ' : '' };
+    return fill(PARAM_TEXT.refused, { name: spec.label, constraint, gap, got: shown(v) });
+  }
+  const reason = (spec.check as { reason(x: unknown): string | Label | undefined } | undefined)?.reason(v);
+  return reason === undefined
+    ? undefined
+    : fill(PARAM_TEXT.failedCheck, { name: spec.label, reason: labelOf(reason), got: shown(v) });
 }
 
-/** A broken cross check, with the values of the keys it ties together. */
-export function crossIssues<V>(checks: readonly CrossCheck<V>[], values: V): Issue[] {
-  const got = (c: CrossCheck<V>): string => c.keys.map((k) => `${k} = ${shown(values[k])}`).join(', ');
-  return checks.filter((c) => !c.check(values)).map((c) => ({ keys: c.keys, message: `${c.message}; got ${got(c)}` }));
+/** A broken cross check, with the values of the keys it ties together (named by their labels where known). */
+export function crossIssues<V>(checks: readonly CrossCheck<V>[], values: V, specs: readonly ParamSpec[] = []): Issue[] {
+  const nameOf = (k: string): Label => specs.find((s) => s.key === k)?.label ?? both(k);
+  const got = (c: CrossCheck<V>): Label => {
+    const parts = c.keys.map((k) => fill(PARAM_TEXT.value, { name: nameOf(k), value: shown(values[k]) }));
+    return { en: parts.map((p) => p.en).join(', '), ja: parts.map((p) => p.ja).join('、') };
+  };
+  return checks
+    .filter((c) => !c.check(values))
+    .map((c) => ({ keys: c.keys, message: fill(PARAM_TEXT.crossed, { message: labelOf(c.message), values: got(c) }) }));
 }
 
 /** Every refused value of a complete set, then (if none) every broken cross check. */
@@ -161,11 +201,15 @@ export function validateValues<V>(specs: readonly ParamSpec[], checks: readonly 
     const message = validateValue(s, (values as Record<string, unknown>)[s.key]);
     return message === undefined ? [] : [{ keys: [s.key], message }];
   });
-  return issues.length ? issues : crossIssues(checks, values);
+  return issues.length ? issues : crossIssues(checks, values, specs);
 }
 
-/** "guardU: Guard u (…) must be …": the keys first, for scripts that set values by key. */
-export const formatIssue = (i: Issue): string => (i.keys.length ? `${i.keys.join(', ')}: ${i.message}` : i.message);
+/** "heightM: Height must be …": the keys first, for scripts that set values by key. */
+export const issueText = (i: Issue, lang: Lang): string =>
+  i.keys.length ? `${i.keys.join(', ')}: ${i.message[lang]}` : i.message[lang];
+
+/** An issue in English (logs, the mind's parameter check). */
+export const formatIssue = (i: Issue): string => issueText(i, 'en');
 
 /** The values a list of specs describes, picked out of a larger set (e.g. the mind's out of all settings). */
 export function pickValues<const S extends readonly ParamSpec[]>(specs: S, values: ValuesOf<S>): ValuesOf<S> {

@@ -15,6 +15,7 @@ import {
   SCENE_KEYS,
   SETTINGS_SCHEMA,
   SettingsError,
+  SETTINGS_TEXT,
   SPIDAR_KEYS,
   spidarSettingsOf,
   type Settings,
@@ -22,6 +23,8 @@ import {
 
 /** DEFAULT_SETTINGS before the schema (src/app/settings.ts, mind/params.ts, control/gains.ts at 2820995). */
 const PRE_SCHEMA_DEFAULTS = {
+  language: 'auto',
+  hud: 'visitor',
   // Added with the approach trigger, the reach model, re-prediction and the ensemble.
   triggerMode: 'approach',
   threatMarginM: 0.05,
@@ -92,6 +95,7 @@ const PRE_SCHEMA_DEFAULTS = {
   maxPredictionHoldMs: 250,
   timeScale: 1,
   camera: 'user',
+  display: 'figure',
   screenWidthM: 2,
   screenHeightM: 1.125,
   screenBottomM: 0.65,
@@ -163,10 +167,12 @@ describe('settings schema', () => {
 
 describe('refused values', () => {
   it('name the label, the range with its unit, and what was typed', () => {
-    expect(refusal({ heightM: -1 })).toContain('heightM: Height (身長) must be from 1.2 to 2.2 m; got -1');
-    expect(refusal({ heightM: 'tall' })).toContain('got "tall"');
-    expect(refusal({ spidarBaudRate: 9600.5 })).toMatch(/a whole number from 1200 to 4000000 baud; got 9600.5/);
-    expect(refusal({ camera: 'top' })).toMatch(/Camera \(カメラ\) must be one of user, side, projector; got "top"/);
+    expect(refusal({ heightM: -1 })).toBe('heightM: Height must be 1.2–2.2 m; got -1');
+    expect(refusal({ heightM: 'tall' })).toBe('heightM: Height must be 1.2–2.2 m; got "tall"');
+    expect(refusal({ heightM: '' })).toBe('heightM: Height must be 1.2–2.2 m; got nothing (an empty field)');
+    expect(refusal({ distanceM: 5 })).toBe('distanceM: Distance must be 0.4–2 m, or empty for auto (null); got 5');
+    expect(refusal({ spidarBaudRate: 9600.5 })).toMatch(/a whole number, 1200–4000000 baud; got 9600.5/);
+    expect(refusal({ camera: 'top' })).toMatch(/Camera must be one of user, side, projector; got "top"/);
     expect(refusal({ upperBody: 'yes' })).toMatch(/must be true or false; got "yes"/);
   });
 
@@ -176,9 +182,10 @@ describe('refused values', () => {
   });
 
   it('refuse unknown keys and __proto__, changing nothing', () => {
-    expect(refusal({ heigth: 1.8 })).toMatch(/unknown setting "heigth"/);
+    expect(refusal({ heigth: 1.8 })).toBe('heigth: there is no setting "heigth"');
+    expect(refusal({ constructor: 1 })).toBe('constructor: there is no setting "constructor"');
     const proto = JSON.parse('{"__proto__": {"heightM": 2}, "weightKg": 70}') as Record<string, unknown>;
-    expect(refusal(proto)).toMatch(/__proto__/);
+    expect(refusal(proto)).toBe('__proto__: there is no setting "__proto__"');
     expect(Object.getPrototypeOf(DEFAULT_SETTINGS)).toBe(Object.prototype);
     expect(DEFAULT_SETTINGS.weightKg).toBe(65);
   });
@@ -191,7 +198,7 @@ describe('refused values', () => {
   });
 
   it('include the paper’s constraints between parameters, naming the values', () => {
-    expect(refusal({ guardU: 0.7 })).toMatch(/guard u must be below s .*; got guardU = 0.7, guardS = 0.6/);
+    expect(refusal({ guardU: 0.7 })).toMatch(/guard u must be below s .*; got Guard u = 0.7, Guard s = 0.6$/);
     expect(patchSettings(DEFAULT_SETTINGS, { guardS: 0.3, guardU: 0.2 }).guardU).toBe(0.2);
     expect(refusal({ fitDegree: 4, fitSamples: 3 })).toMatch(/n < N/);
     expect(refusal({ attackDurationS: 0.1, attackDurationJitterS: 0.2 })).toMatch(/exceed its jitter/);
@@ -200,9 +207,9 @@ describe('refused values', () => {
 
 describe('controller gain settings', () => {
   it('are bounded, checked for step stability, and reach the controllers', () => {
-    expect(refusal({ handKp: -1 })).toMatch(/handKp: Hand kp \(手の kp\) must be from 1 to 100000 N\/m; got -1/);
+    expect(refusal({ handKp: -1 })).toBe('handKp: Hand kp must be 1–100000 N/m; got -1');
     expect(refusal({ headKp: 2e6 })).toMatch(/100000/);
-    expect(refusal({ handKd: 5000 })).toMatch(/from 0 to 750 N·s\/m; got 5000/);
+    expect(refusal({ handKd: 5000 })).toMatch(/0–750 N·s\/m; got 5000/);
     // Defaults stay stable at every Δt0 the settings allow; a stiff hand damper does not at 5 ms.
     for (const timestepMs of [0.25, 1, 2, 5]) {
       expect(patchSettings(DEFAULT_SETTINGS, { timestepMs }).timestepMs).toBe(timestepMs);
@@ -242,10 +249,12 @@ describe('persistence, export and import', () => {
     storage.setItem('rvh.settings.v1', JSON.stringify({ weightKg: 9999, heightM: 1.75, retired: 1 }));
     const loaded = loadSettings(storage);
     expect(loaded.settings).toEqual({ ...DEFAULT_SETTINGS, heightM: 1.75 });
-    expect(loaded.warning).toBe('stored settings ignored: weightKg, retired');
+    expect(loaded.warning).toEqual({
+      en: 'Stored settings no longer valid, back to their defaults: Weight, retired.',
+      ja: '保存された設定のうち次のものは使えなくなったため、初期値に戻しました: 体重、retired。',
+    });
     storage.setItem('rvh.settings.v1', '{not json');
-    const warning = 'stored settings were unreadable; using defaults';
-    expect(loadSettings(storage)).toEqual({ settings: DEFAULT_SETTINGS, warning });
+    expect(loadSettings(storage)).toEqual({ settings: DEFAULT_SETTINGS, warning: SETTINGS_TEXT.unreadable });
     expect(loadSettings(undefined).settings).toEqual(DEFAULT_SETTINGS);
   });
 

@@ -18,8 +18,8 @@ import {
   choice,
   crossIssues,
   defaultsOf,
-  formatIssue,
   int,
+  issueText,
   nullableNum,
   num,
   pickValues,
@@ -31,12 +31,70 @@ import {
   type ParamSpec,
   type ValuesOf,
 } from '../schema/param';
+import { linkLabel } from '../body/role-labels';
+import { defineCatalog, fill } from '../i18n/catalog';
+import { currentLang } from '../i18n/lang';
+
+/** The settings' own messages (a refused value's are schema/param.ts's). */
+export const SETTINGS_TEXT = defineCatalog('settings', {
+  noSuchSetting: { en: 'there is no setting "{key}"', ja: '「{key}」という設定はありません' },
+  notJson: { en: 'the file is not JSON ({detail})', ja: 'ファイルが JSON ではありません（{detail}）' },
+  noObject: { en: 'the file holds no settings object', ja: 'ファイルに設定のオブジェクトがありません' },
+  unreadable: {
+    en: 'The stored settings were unreadable; using the defaults.',
+    ja: '保存された設定を読めなかったため、初期値を使います。',
+  },
+  ignored: {
+    en: 'Stored settings no longer valid, back to their defaults: {names}.',
+    ja: '保存された設定のうち次のものは使えなくなったため、初期値に戻しました: {names}。',
+  },
+  usbFilters: {
+    en: '"vendor:product" in hex, comma separated; empty = any port',
+    ja: '16 進の「vendor:product」をカンマ区切りで（空欄ならどのポートでも）',
+  },
+  pdStep: {
+    en: 'the {link} PD must keep (kp·Δt0² + 2·kd·Δt0)/m below 4 (m = {massKg} kg), else it diverges: lower its gains or Sim α Δt0',
+    ja: '{link} の PD は (kp·Δt0² + 2·kd·Δt0)/m を 4 未満にしてください（m = {massKg} kg）。超えると発散します。ゲインか Sim α Δt0 を下げてください',
+  },
+  tensions: {
+    en: 'SPIDAR-H t_min must be below t_max',
+    ja: 'SPIDAR-H の最小張力 t_min は最大張力 t_max より小さくしてください',
+  },
+  watchdog: {
+    en: 'the SPIDAR-H watchdog must last at least 4 FORCE periods (4000 ms / FORCE rate)',
+    ja: 'SPIDAR-H のウォッチドッグは FORCE 周期の 4 倍（4000 ms ÷ FORCE 周波数）以上にしてください',
+  },
+} as const);
 
 const body = { group: 'body', rebuilds: 'model' } as const;
 const sim = { group: 'sim', rebuilds: 'model' } as const;
 const input = { group: 'input', rebuilds: 'nothing' } as const;
 const view = { group: 'view', rebuilds: 'view' } as const;
 const spidar = { group: 'spidar', rebuilds: 'device' } as const;
+const page = { group: 'page', rebuilds: 'nothing' } as const;
+
+/** The page itself: its language and which HUD it shows. */
+const PAGE_SPECS = [
+  choice({
+    ...page,
+    key: 'language',
+    default: 'auto',
+    unit: '',
+    choices: ['auto', 'ja', 'en'],
+    label: { en: 'Language', ja: '言語' },
+    source: 'ours: auto = the browser’s preferred languages (ja… → Japanese, else English)',
+  }),
+  choice({
+    ...page,
+    key: 'hud',
+    default: 'visitor',
+    unit: '',
+    choices: ['visitor', 'developer'],
+    label: { en: 'HUD', ja: 'HUD（画面の情報表示）' },
+    source:
+      'ours: visitor = the VH’s state in words, the score and its prediction; developer = fps, Sim α and draw times, Sim β, SPIDAR-H',
+  }),
+] as const;
 
 const BODY_SPECS = [
   num({
@@ -160,6 +218,15 @@ const BODY_SPECS = [
     label: { en: 'Camera', ja: 'カメラ' },
     source: 'ours: projector = life-size through the calibrated screen (V cycles)',
   }),
+  choice({
+    ...view,
+    key: 'display',
+    default: 'figure',
+    unit: '',
+    choices: ['figure', 'physics'],
+    label: { en: 'Display', ja: '人物の表示' },
+    source: 'ours: figure = each human drawn as a person over its collision ellipsoids; physics = the ellipsoids',
+  }),
   num({
     ...view,
     key: 'screenWidthM',
@@ -239,7 +306,7 @@ const BODY_SPECS = [
 ] as const;
 
 const usbFilterCheck = {
-  doc: '"vendor:product" in hex, comma separated; empty = any port',
+  doc: SETTINGS_TEXT.usbFilters,
   reason(v: string): string | undefined {
     try {
       parseUsbFilters(v);
@@ -333,7 +400,7 @@ const SPIDAR_SPECS = [
 ] as const;
 
 /** Every setting, in the form's order. */
-export const SETTINGS_SCHEMA = [...BODY_SPECS, ...MIND_SPECS, ...GAIN_SPECS, ...SPIDAR_SPECS] as const;
+export const SETTINGS_SCHEMA = [...PAGE_SPECS, ...BODY_SPECS, ...MIND_SPECS, ...GAIN_SPECS, ...SPIDAR_SPECS] as const;
 
 export type Settings = ValuesOf<typeof SETTINGS_SCHEMA>;
 
@@ -341,6 +408,7 @@ export const DEFAULT_SETTINGS: Settings = defaultsOf(SETTINGS_SCHEMA);
 
 /** The groups' legends, in the form's order. */
 export const SETTING_GROUPS: readonly { id: string; label: Label }[] = [
+  { id: 'page', label: { en: 'Page', ja: 'ページ' } },
   { id: 'body', label: { en: 'Body', ja: '身体' } },
   { id: 'sim', label: { en: 'Sim α', ja: 'Sim α' } },
   { id: 'input', label: { en: 'Input', ja: '入力' } },
@@ -362,21 +430,19 @@ const SPEC_BY_KEY: ReadonlyMap<string, ParamSpec> = new Map(SETTINGS_SCHEMA.map(
 const STEP_CHECKS: CrossCheck<Settings>[] = PD_BODIES.map(({ spring, damper, link }) => ({
   keys: [spring, damper, 'timestepMs'],
   check: (s) => pdStepNumber(s[spring], s[damper], referenceMassKg(link), s.timestepMs / 1000) < 4,
-  message:
-    `the ${link} PD must keep (kp·Δt0² + 2·kd·Δt0)/m below 4 (m = ${referenceMassKg(link).toFixed(2)} kg), ` +
-    'else it diverges: lower its gains or Sim α Δt0',
+  message: fill(SETTINGS_TEXT.pdStep, { link: linkLabel(link), massKg: referenceMassKg(link).toFixed(2) }),
 }));
 
 const SPIDAR_CHECKS: CrossCheck<Settings>[] = [
   {
     keys: ['spidarTMinN', 'spidarTMaxN'],
     check: (s) => s.spidarTMinN < s.spidarTMaxN,
-    message: 'SPIDAR-H t_min must be below t_max',
+    message: SETTINGS_TEXT.tensions,
   },
   {
     keys: ['spidarWatchdogMs', 'spidarForceRateHz'],
     check: (s) => s.spidarWatchdogMs >= 4 * (1000 / s.spidarForceRateHz),
-    message: 'the SPIDAR-H watchdog must last at least 4 FORCE periods (4000 ms / FORCE rate)',
+    message: SETTINGS_TEXT.watchdog,
   },
 ];
 
@@ -420,18 +486,20 @@ export function spidarSettingsOf(s: Settings): SpidarHostSettings {
   };
 }
 
-/** A refused change: every issue, each with the keys it concerns (the form shows each next to its field). */
+/**
+ * A refused change: every issue, each with the keys it concerns (the form shows each next to its field). The
+ * message (what rvh.settings throws) is the form's text in the page's language, after the key a script used.
+ */
 export class SettingsError extends Error {
   constructor(readonly issues: readonly Issue[]) {
-    super(issues.map(formatIssue).join('; '));
+    super(issues.map((i) => issueText(i, currentLang())).join('; '));
   }
 }
 
 function keyIssue(key: string, value: unknown): Issue | undefined {
   // Own "__proto__" keys come from JSON.parse; spreading one would be harmless, but it is never a setting.
-  if (key === '__proto__') return { keys: [key], message: 'refused: "__proto__" is not a setting' };
-  const spec = SPEC_BY_KEY.get(key);
-  if (!spec) return { keys: [key], message: `unknown setting "${key}"` };
+  const spec = key === '__proto__' ? undefined : SPEC_BY_KEY.get(key);
+  if (!spec) return { keys: [key], message: fill(SETTINGS_TEXT.noSuchSetting, { key }) };
   const message = validateValue(spec, value);
   return message === undefined ? undefined : { keys: [key], message };
 }
@@ -442,7 +510,7 @@ export function patchSettings(current: Settings, patch: Record<string, unknown>)
   if (issues.length) throw new SettingsError(issues);
   const next = { ...current, ...(patch as Partial<Settings>) };
   // The paper's constraints tie some parameters together (e.g. guard 0 < u < s < 1): check the result.
-  const joint = crossIssues(SETTINGS_CHECKS, next);
+  const joint = crossIssues(SETTINGS_CHECKS, next, SETTINGS_SCHEMA);
   if (joint.length) throw new SettingsError(joint);
   return next;
 }
@@ -450,29 +518,30 @@ export function patchSettings(current: Settings, patch: Record<string, unknown>)
 const STORAGE_KEY = 'rvh.settings.v1';
 
 /** Stored settings merged over the defaults; keys that no longer validate fall back to their default. */
-export function loadSettings(storage: Pick<Storage, 'getItem'> | undefined): { settings: Settings; warning?: string } {
+export function loadSettings(storage: Pick<Storage, 'getItem'> | undefined): { settings: Settings; warning?: Label } {
   const text = storage?.getItem(STORAGE_KEY);
   if (!text) return { settings: { ...DEFAULT_SETTINGS } };
   let stored: Record<string, unknown>;
   try {
     stored = JSON.parse(text) as Record<string, unknown>;
   } catch {
-    return { settings: { ...DEFAULT_SETTINGS }, warning: 'stored settings were unreadable; using defaults' };
+    return { settings: { ...DEFAULT_SETTINGS }, warning: SETTINGS_TEXT.unreadable };
   }
   try {
     // Whole first: a saved set that is valid together (guard s and u moved down) must not lose a key by order.
     return { settings: patchSettings(DEFAULT_SETTINGS, stored) };
   } catch {
     let settings = { ...DEFAULT_SETTINGS };
-    const dropped: string[] = [];
+    const dropped: Label[] = [];
     for (const [k, v] of Object.entries(stored)) {
       try {
         settings = patchSettings(settings, { [k]: v });
       } catch {
-        dropped.push(k);
+        dropped.push(SPEC_BY_KEY.get(k)?.label ?? { en: k, ja: k });
       }
     }
-    return { settings, warning: dropped.length ? `stored settings ignored: ${dropped.join(', ')}` : undefined };
+    const names = { en: dropped.map((l) => l.en).join(', '), ja: dropped.map((l) => l.ja).join('、') };
+    return { settings, warning: dropped.length ? fill(SETTINGS_TEXT.ignored, { names }) : undefined };
   }
 }
 
@@ -491,10 +560,10 @@ export function importSettings(current: Settings, json: string): Settings {
   try {
     parsed = JSON.parse(json);
   } catch (e) {
-    throw new SettingsError([{ keys: [], message: `the file is not JSON (${(e as Error).message})` }]);
+    throw new SettingsError([{ keys: [], message: fill(SETTINGS_TEXT.notJson, { detail: (e as Error).message }) }]);
   }
   if (typeof parsed !== 'object' || parsed === null || Array.isArray(parsed)) {
-    throw new SettingsError([{ keys: [], message: 'the file holds no settings object' }]);
+    throw new SettingsError([{ keys: [], message: SETTINGS_TEXT.noObject }]);
   }
   return patchSettings(current, parsed as Record<string, unknown>);
 }

@@ -1,9 +1,12 @@
 // The on-page messages' bookkeeping, apart from the DOM: a message repeated while it is still shown is merged into
-// one line with a count (a stalled device once stacked 17 copies of one error), and every message expires.
+// one line with a count (a stalled device once stacked 17 copies of one error), and every message expires. A
+// message carries both languages, so a line re-renders when the page's language changes.
+import type { Label, Lang } from '../i18n/lang';
+
 export type Level = 'info' | 'error';
 
 export interface Shown {
-  text: string;
+  text: Label;
   level: Level;
   count: number;
   expiresAtMs: number;
@@ -13,9 +16,9 @@ export class MessageBoard {
   private readonly shown = new Map<string, Shown>();
 
   /** Add a message at nowMs, kept for ms; returns its entry (merged into an equal one still shown). */
-  add(text: string, level: Level, nowMs: number, ms: number): Shown {
+  add(text: Label, level: Level, nowMs: number, ms: number): Shown {
     this.expire(nowMs);
-    const key = `${level}|${text}`;
+    const key = `${level}|${text.en}|${text.ja}`;
     const seen = this.shown.get(key);
     if (seen) {
       seen.count++;
@@ -34,5 +37,5 @@ export class MessageBoard {
   }
 }
 
-/** A message's line: its text, and how many times it came when more than once. */
-export const lineOf = (e: Shown): string => (e.count > 1 ? `${e.text} (×${e.count})` : e.text);
+/** A message's line in a language: its text, and how many times it came when more than once. */
+export const lineOf = (e: Shown, lang: Lang): string => (e.count > 1 ? `${e.text[lang]} (×${e.count})` : e.text[lang]);
