@@ -28,6 +28,7 @@ describe('a divergence message', () => {
     expect(m.en).toContain('t = 0.003 s');
     expect(m.en).toContain(changed.en);
     expect(divergenceMessage(DEFAULT_SETTINGS, 1).en).toContain('defaults: none');
+    expect(changedSettings({ ...DEFAULT_SETTINGS, camera: 'side' })).toEqual(changedSettings(DEFAULT_SETTINGS));
     expect(divergenceMessage(s, 0.01, 'last good').en).toMatch(/Back to the last settings that ran/);
   });
 });

@@ -30,9 +30,14 @@ export const DIVERGENCE_TEXT = defineCatalog('divergence', {
 
 const shown = (v: unknown): string => (typeof v === 'number' ? String(Number(v.toPrecision(6))) : String(v));
 
-/** The settings that differ from their defaults, by label, value and unit ("Pelvis Kw 1000000 N·m·s/rad"). */
+/**
+ * The settings that differ from their defaults, by label, value and unit ("Pelvis Kw 1000000 N·m·s/rad"): those of
+ * the model (body, gains, Δt0) and the mind (what the VH reaches for), which a simulation can diverge by; not the
+ * page's or the view's.
+ */
 export function changedSettings(s: Settings): Label {
-  const changed = SETTINGS_SCHEMA.filter((spec) => s[spec.key] !== DEFAULT_SETTINGS[spec.key]).map((spec) => {
+  const suspects = SETTINGS_SCHEMA.filter((spec) => spec.rebuilds === 'model' || spec.rebuilds === 'mind');
+  const changed = suspects.filter((spec) => s[spec.key] !== DEFAULT_SETTINGS[spec.key]).map((spec) => {
     const value = `${shown(s[spec.key])}${spec.unit ? ` ${spec.unit}` : ''}`;
     return { en: `${spec.label.en} ${value}`, ja: `${spec.label.ja} ${value}` };
   });
