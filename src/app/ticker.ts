@@ -1,7 +1,6 @@
-// Sim α's real-time cadence, apart from drawing. A timer ticks every SIM_TICK_MS and the loop steps Sim α for the
-// wall time since the last tick, so a page that draws a few frames a second (WebGL on a CPU) still keeps Sim α, and
-// the SPIDAR-H force stream that follows its steps, in real time: the draw call itself returns in a few ms, the
-// GPU process does the rest.
+// Sim α's real-time cadence, apart from drawing. A timer ticks every SIM_TICK_MS and the page steps Sim α for the
+// wall time since it last did (it also does before each frame), so a page that draws a few frames a second (WebGL
+// on a CPU) keeps Sim α, and the SPIDAR-H force stream that follows its steps, closer to real time.
 
 /** The tick period, ms: 250 Hz, the FORCE rate the device needs, and Chromium's clamp for chained timeouts. */
 export const SIM_TICK_MS = 4;
