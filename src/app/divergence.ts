@@ -37,10 +37,12 @@ const shown = (v: unknown): string => (typeof v === 'number' ? String(Number(v.t
  */
 export function changedSettings(s: Settings): Label {
   const suspects = SETTINGS_SCHEMA.filter((spec) => spec.rebuilds === 'model' || spec.rebuilds === 'mind');
-  const changed = suspects.filter((spec) => s[spec.key] !== DEFAULT_SETTINGS[spec.key]).map((spec) => {
-    const value = `${shown(s[spec.key])}${spec.unit ? ` ${spec.unit}` : ''}`;
-    return { en: `${spec.label.en} ${value}`, ja: `${spec.label.ja} ${value}` };
-  });
+  const changed = suspects
+    .filter((spec) => s[spec.key] !== DEFAULT_SETTINGS[spec.key])
+    .map((spec) => {
+      const value = `${shown(s[spec.key])}${spec.unit ? ` ${spec.unit}` : ''}`;
+      return { en: `${spec.label.en} ${value}`, ja: `${spec.label.ja} ${value}` };
+    });
   if (!changed.length) return DIVERGENCE_TEXT.none;
   const named = changed.slice(0, MAX_NAMED);
   if (changed.length > MAX_NAMED) named.push(fill(DIVERGENCE_TEXT.more, { n: changed.length - MAX_NAMED }));
