@@ -1,7 +1,12 @@
-// The three.js view: one mesh per MuJoCo geom (ellipsoids, floor), posed from geom_xpos/xmat every frame.
+// The three.js view: the two humans drawn as figures (figure.ts) or as their collision ellipsoids (one mesh per
+// MuJoCo geom), and the floor, all posed from geom_xpos/xmat every frame. The ellipsoids stay posed while hidden:
+// picking and the replay check use them.
 import * as THREE from 'three';
-import type { HumanId, Role } from '../body/roles';
+import { HUMANS, type HumanId, type Role } from '../body/roles';
+import type { Vec3 } from '../math/vec';
 import type { Sim } from '../physics/sim';
+import { Figure, type FigureGeom } from './figure';
+import { FIGURE_STYLES } from './figure-style';
 import { fromThree, mujocoFrameGroup, toThree } from './frames';
 import type { Quality } from './adaptive-quality';
 import { offAxisFrustum, type ProjectionScreen } from './projection';
@@ -13,6 +18,8 @@ export interface ViewOptions {
   screen: ProjectionScreen;
   /** Draw the avatar (default); the legibility study's clips show the VH alone, as the paper's did. */
   showAvatar?: boolean;
+  /** figure (default): the humans as people; physics: the ellipsoids MuJoCo simulates. */
+  display?: 'figure' | 'physics';
 }
 
 export interface PickedPoint {
@@ -33,7 +40,13 @@ export class View {
   readonly scene = new THREE.Scene();
   readonly camera = new THREE.PerspectiveCamera(70, 1, 0.02, 50);
   private readonly world = mujocoFrameGroup();
-  private meshes: { mesh: THREE.Mesh; geom: number; size: Float64Array }[] = [];
+  /** One per geom; `shown`: drawn in the physics display. */
+  private meshes: { mesh: THREE.Mesh; geom: number; size: Float64Array; human?: HumanId; shown: boolean }[] = [];
+  private figures: Figure[] = [];
+  /** Every geom's latest pose (3 and 9 numbers per geom): a clip poses only some geoms. */
+  private xpos = new Float64Array(0);
+  private xmat = new Float64Array(0);
+  private gaze: Vec3 | undefined;
   private readonly raycaster = new THREE.Raycaster();
   private readonly sun: THREE.DirectionalLight;
   private readonly m4 = new THREE.Matrix4();
@@ -71,9 +84,17 @@ export class View {
     this.applyProjection();
     this.renderer.shadowMap.enabled = opts.shadows;
     this.sun.castShadow = opts.shadows;
+    this.applyDisplay();
     this.scene.traverse((o) => {
       if (o instanceof THREE.Mesh) (o.material as THREE.Material).needsUpdate = true;
     });
+  }
+
+  /** The figures, or the ellipsoids the physics display draws (the floor is always drawn). */
+  private applyDisplay(): void {
+    const physics = this.opts.display === 'physics';
+    for (const m of this.meshes) m.mesh.visible = m.human === undefined || (physics && m.shown);
+    for (const f of this.figures) f.group.visible = !physics && (f.human === 'vh' || this.opts.showAvatar !== false);
   }
 
   /** Build meshes for the sim's geoms (on load and whenever the model is regenerated). */
@@ -84,8 +105,13 @@ export class View {
       (mesh.material as THREE.Material).dispose();
     }
     this.meshes = [];
+    for (const f of this.figures) {
+      this.world.remove(f.group);
+      f.dispose();
+    }
     const sphere = new THREE.SphereGeometry(1, 32, 20);
     sim.geoms().forEach((g, i) => {
+      let shown = true;
       const colour = new THREE.Color(g.rgba[0], g.rgba[1], g.rgba[2]);
       let mesh: THREE.Mesh;
       if (g.type === sim.geomTypePlane) {
@@ -108,12 +134,24 @@ export class View {
         mesh.userData = { human: g.body?.human, role: g.body?.role };
         // From the avatar's eyes its own head and chest would fill the screen; the user sees their arms.
         const hidden = g.body?.human === 'avatar' && this.opts.showAvatar === false;
-        mesh.visible = !hidden && !(ownView && (g.body?.role === 'head' || g.body?.role === 'chest'));
+        shown = !hidden && !(ownView && (g.body?.role === 'head' || g.body?.role === 'chest'));
       }
       mesh.matrixAutoUpdate = false;
       this.world.add(mesh);
-      this.meshes.push({ mesh, geom: i, size: g.type === sim.geomTypePlane ? new Float64Array([1, 1, 1]) : g.size });
+      const size = g.type === sim.geomTypePlane ? new Float64Array([1, 1, 1]) : g.size;
+      this.meshes.push({ mesh, geom: i, size, human: g.body?.human, shown });
     });
+    this.figures = HUMANS.map((human) => {
+      const geoms: FigureGeom[] = sim
+        .geoms()
+        .flatMap((g, geom) => (g.body?.human === human ? [{ geom, role: g.body.role, size: g.size }] : []));
+      const armsOnly = human === 'avatar' && this.opts.camera !== 'side';
+      return new Figure(human, geoms, { style: FIGURE_STYLES[human], armsOnly });
+    });
+    for (const f of this.figures) this.world.add(f.group);
+    this.xpos = new Float64Array(3 * this.meshes.length);
+    this.xmat = new Float64Array(9 * this.meshes.length);
+    this.applyDisplay();
     this.placeCamera(avatarEyeM, vhChestM);
   }
 
@@ -155,21 +193,41 @@ export class View {
   /** Pose every mesh from the sim's current geom poses. */
   update(sim: Sim): void {
     const { xpos, xmat } = sim.geomPoses();
-    this.pose(xpos, xmat);
-  }
-
-  /** Pose every mesh from geom positions (3 per geom) and rotation matrices (9 per geom). */
-  private pose(xpos: ArrayLike<number>, xmat: ArrayLike<number>): void {
-    for (const { mesh, geom, size } of this.meshes) this.poseMesh(mesh, size, xpos, xmat, 3 * geom, 9 * geom);
-    this.world.updateMatrixWorld(true);
+    this.xpos.set(xpos.subarray(0, this.xpos.length));
+    this.xmat.set(xmat.subarray(0, this.xmat.length));
+    this.pose();
   }
 
   /** Pose the meshes of some geoms (a recorded clip's): positions and rotation matrices in the order of `geoms`. */
   poseGeoms(geoms: readonly number[], xpos: ArrayLike<number>, xmat: ArrayLike<number>): void {
     geoms.forEach((g, k) => {
-      const m = this.meshes.find((e) => e.geom === g);
-      if (m) this.poseMesh(m.mesh, m.size, xpos, xmat, 3 * k, 9 * k);
+      for (let i = 0; i < 3; i++) this.xpos[3 * g + i] = xpos[3 * k + i];
+      for (let i = 0; i < 9; i++) this.xmat[9 * g + i] = xmat[9 * k + i];
     });
+    this.pose();
+  }
+
+  /**
+   * Where the VH looks (MuJoCo world): the avatar's threatening hand, or its head (figure-gaze.ts's gazeTarget);
+   * undefined: straight ahead. The avatar's figure looks at the VH's head.
+   */
+  setGaze(p: ArrayLike<number> | undefined): void {
+    this.gaze = p ? [p[0], p[1], p[2]] : undefined;
+  }
+
+  /** Pose the ellipsoids and the figures from the latest geom poses. */
+  private pose(): void {
+    const [xpos, xmat] = [this.xpos, this.xmat];
+    for (const { mesh, geom, size } of this.meshes) this.poseMesh(mesh, size, xpos, xmat, 3 * geom, 9 * geom);
+    const vhHead = this.meshes.find((m) => m.human === 'vh' && m.mesh.userData.role === 'head');
+    const headAt = vhHead && ([xpos[3 * vhHead.geom], xpos[3 * vhHead.geom + 1], xpos[3 * vhHead.geom + 2]] as Vec3);
+    for (const f of this.figures) {
+      f.setGaze(f.human === 'vh' ? this.gaze : headAt);
+      f.pose(xpos, xmat);
+      if (f.human === 'avatar' && this.opts.camera !== 'side' && vhHead && headAt) {
+        f.fadeNearSight(xpos, xmat, this.eye, headAt, Math.max(vhHead.size[1], vhHead.size[2]));
+      }
+    }
     this.world.updateMatrixWorld(true);
   }
 
@@ -195,35 +253,37 @@ export class View {
    * drawing a few frames a second still shows it.
    */
   flash(human: HumanId, role: Role): void {
-    for (const { mesh } of this.meshes) {
-      const d = mesh.userData as { human?: HumanId; role?: Role };
-      if (d.human !== human || d.role !== role) continue;
-      const m = mesh.material as THREE.MeshStandardMaterial;
-      const colour = this.flashing.get(m)?.colour ?? m.color.getHex();
-      m.color.setHex(FLASH_COLOUR);
-      this.flashing.set(m, { untilMs: performance.now() + FLASH_MS, frames: 0, colour });
+    const materials = this.meshes
+      .filter(({ mesh }) => mesh.userData.human === human && mesh.userData.role === role)
+      .map(({ mesh }) => mesh.material as THREE.MeshStandardMaterial);
+    for (const f of this.figures) if (f.human === human) materials.push(...f.materialsOf(role));
+    for (const m of materials) {
+      m.emissive.setHex(FLASH_COLOUR);
+      this.flashing.set(m, { untilMs: performance.now() + FLASH_MS, frames: 0 });
     }
   }
-  /** Glowing materials: until when, frames drawn so far, and their own colour to go back to. */
-  private readonly flashing = new Map<
-    THREE.MeshStandardMaterial,
-    { untilMs: number; frames: number; colour: number }
-  >();
+  /** Glowing materials: until when, and frames drawn so far. */
+  private readonly flashing = new Map<THREE.MeshStandardMaterial, { untilMs: number; frames: number }>();
 
   private fadeFlashes(): void {
     const now = performance.now();
     for (const [m, f] of this.flashing) {
       if (++f.frames > 2 && now > f.untilMs) {
-        m.color.setHex(f.colour);
+        m.emissive.setHex(0);
         this.flashing.delete(m);
       }
     }
   }
 
-  /** How many meshes of a human would be drawn. */
+  /** How many meshes of a human would be drawn (figure parts or ellipsoids). */
   visibleMeshes(human: HumanId): number {
-    return this.meshes.filter(({ mesh }) => mesh.visible && (mesh.userData as { human?: HumanId }).human === human)
-      .length;
+    const ellipsoids = this.meshes.filter((m) => m.mesh.visible && m.human === human).length;
+    return ellipsoids + this.figures.reduce((n, f) => n + (f.human === human ? f.drawn().meshes : 0), 0);
+  }
+
+  /** Triangles drawn for a human's figure (0 in the physics display). */
+  figureTriangles(human: HumanId): number {
+    return this.figures.reduce((n, f) => n + (f.human === human ? f.drawn().triangles : 0), 0);
   }
 
   private poseMesh(
@@ -341,6 +401,7 @@ export class View {
   }
 
   dispose(): void {
+    for (const f of this.figures) f.dispose();
     this.renderer.dispose();
   }
 }
