@@ -91,7 +91,7 @@ const PRE_SCHEMA_DEFAULTS = {
   punchPeakSpeedMps: 5,
   mouseDepthM: 0.35,
   activeHand: 'right',
-  maxLagPerFrameMs: 50,
+  maxLagPerFrameMs: 100,
   maxPredictionHoldMs: 250,
   timeScale: 1,
   camera: 'user',

@@ -150,12 +150,13 @@ const BODY_SPECS = [
     ...sim,
     rebuilds: 'nothing',
     key: 'maxLagPerFrameMs',
-    default: 50,
+    default: 100,
     unit: 'ms',
     range: [5, 1000],
     step: 5,
     label: { en: 'Max lag per frame', ja: '1 フレームの最大遅れ' },
-    source: 'ours: beyond this a slow frame drops time instead of spiralling (shown in the HUD)',
+    source:
+      'ours: beyond this a late tick or frame drops time instead of spiralling (shown in the HUD); 100 ms keeps real time at 10 fps, and a catch-up of 100 steps costs about 30 ms',
   }),
   num({
     ...sim,
