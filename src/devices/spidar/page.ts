@@ -1,8 +1,15 @@
 // The page's SPIDAR-H controls: the Connect/Disconnect button (its click is the user gesture Web Serial's
 // chooser needs), the guided Calibrate step, calibration export (a JSON download) and import (a file),
 // and DISARM whenever the page is hidden or left.
+import { defineCatalog } from '../../i18n/catalog';
+import { currentLang, onLangChange } from '../../i18n/lang';
 import type { Label } from '../../schema/param';
 import type { SpidarHost } from './host';
+
+const BUTTON = defineCatalog('spidar-button', {
+  connect: { en: 'Connect SPIDAR-H', ja: 'SPIDAR-H を接続' },
+  disconnect: { en: 'Disconnect SPIDAR-H', ja: 'SPIDAR-H を切断' },
+});
 import { labelOf } from './labels';
 
 export interface SpidarControls {
@@ -62,10 +69,12 @@ export function wireSpidarControls(
   doc.addEventListener('visibilitychange', visible);
   doc.defaultView?.addEventListener('pagehide', () => host.setVisible(false));
   doc.defaultView?.addEventListener('pageshow', visible);
-  return () => {
+  const refresh = () => {
     const s = host.status();
     // Left enabled without Web Serial: a click says why nothing can connect.
-    ui.connect.textContent = host.active ? 'Disconnect SPIDAR-H' : 'Connect SPIDAR-H';
+    ui.connect.textContent = (host.active ? BUTTON.disconnect : BUTTON.connect)[currentLang()];
     ui.calibration.hidden = !s.live;
   };
+  onLangChange(refresh);
+  return refresh;
 }
