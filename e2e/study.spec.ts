@@ -44,7 +44,8 @@ test('a scripted participant does a short study with the keyboard; export, matri
   await setUp(page, 'p, "1"');
   const trials = 16;
   for (let i = 0; i < trials; i++) {
-    await expect(page.locator('#trial-count')).toHaveText(`Clip ${i + 1} of ${trials}`);
+    // The first clip waits for the set-up's recordings (real Sim α runs; slow on a busy machine).
+    await expect(page.locator('#trial-count')).toHaveText(`Clip ${i + 1} of ${trials}`, { timeout: 90_000 });
     await expect(page.locator('#answers button').first()).toBeEnabled({ timeout: 60_000 });
     await page.keyboard.press(keyFor(i));
   }

@@ -3,7 +3,7 @@
 // predictor, mind), loop.ts (the stepping policy), page-input.ts (mouse and keys), fidelity.ts.
 import wasmUrl from '@mujoco/mujoco/mujoco.wasm?url';
 import { layout } from '../body/layout';
-import { hand, SIDES, type Side } from '../body/roles';
+import type { Side } from '../body/roles';
 import { spidarApi, type SpidarApi } from '../devices/spidar/api';
 import { fetchSpidarCore } from '../devices/spidar/core';
 import { SpidarEmulator } from '../devices/spidar/emulator/emulator';
@@ -21,7 +21,6 @@ import { loadEngineWithProgress } from '../ui/load-engine';
 import { DivergenceError, ModelError } from '../physics/sim';
 import { toThree } from '../render/frames';
 import { View } from '../render/view';
-import { gazeTarget } from '../render/figure-gaze';
 import { fillLegend } from '../render/figure-style';
 import {
   currentMoves,
@@ -43,6 +42,7 @@ import { installAutomation } from './automation';
 import { buildMind, buildSimAlpha, PredictorCache, viewOptionsOf } from './builder';
 import { compareSimBeta, type FidelityFigure } from './fidelity';
 import { startTicker } from './ticker';
+import { vhGaze } from './gaze';
 import { REPLAY_TEXT, ReplayPlayer, ReplayRecorder, type ReplayFrame } from './replay';
 import { divergenceMessage, loadLastGood, revertTarget, saveLastGood } from './divergence';
 import { Loop } from './loop';
@@ -318,11 +318,7 @@ class App {
     if (this.replay && !replayed) this.stopReplay();
     if (replayed) this.showReplayFrame(replayed);
     else {
-      const hands = SIDES.map((s) => ({
-        pos: this.alpha.bodyPos('avatar', hand(s)),
-        vel: this.alpha.bodyVel('avatar', hand(s)),
-      }));
-      this.view.setGaze(gazeTarget(this.alpha.bodyPos('vh', 'head'), hands, this.alpha.bodyPos('avatar', 'head')));
+      this.view.setGaze(vhGaze(this.alpha));
       this.view.update(this.alpha.sim);
       const mind = this.alpha.mind?.snapshot();
       this.view.setOverlay(
@@ -379,6 +375,7 @@ class App {
 
   /** Pose the view from a recorded frame: every geom, and the prediction overlay of that moment. */
   private showReplayFrame(f: ReplayFrame): void {
+    this.view.setGaze(f.gaze);
     this.view.poseGeoms(this.allGeoms(), f.xpos, f.xmat);
     this.view.setOverlay(this.settings.overlay ? f.paths : [], this.settings.overlay ? f.contact : undefined);
   }

@@ -19,6 +19,7 @@ const frame = (t: number): ReplayFrame => ({
   xmat: new Float64Array(9),
   bodies: { vh: {}, avatar: {} },
   paths: [],
+  gaze: [0, 0, 0],
 });
 
 describe('the replay player', () => {

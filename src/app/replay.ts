@@ -6,6 +6,7 @@ import { defineCatalog } from '../i18n/catalog';
 import type { Vec3 } from '../math/vec';
 import type { SimAlpha } from './sim-alpha';
 import { FRAME_S } from './loop';
+import { vhGaze } from './gaze';
 
 /** How much of Sim α's past is kept, s. */
 export const REPLAY_KEEP_S = 6;
@@ -31,6 +32,8 @@ export interface ReplayFrame {
   /** The overlay: the predicted hand paths (the fan) and the predicted first contact, if any. */
   paths: Vec3[][];
   contact?: Vec3;
+  /** Where the VH looked. */
+  gaze: Vec3;
 }
 
 /** Sim α's frames, one every FRAME_S of its time (on the steps whose index is a multiple of the frame's steps). */
@@ -54,6 +57,7 @@ export class ReplayRecorder {
       bodies,
       paths: snap ? (snap.fan.length ? snap.fan : [snap.handPath]) : [],
       contact: snap?.decision?.pos,
+      gaze: vhGaze(alpha),
     };
     // A reset takes time back to 0: what was kept belongs to another run.
     if (this.frames.length && frame.t <= this.frames[this.frames.length - 1].t) this.frames = [];

@@ -223,6 +223,7 @@ class StudyPage {
   }
 
   poseFrame(clip: RecordedClip, i: number): void {
+    this.view.setGaze(clip.geomFrames[i].gaze);
     this.view.poseGeoms(clip.geomIds, clip.geomFrames[i].xpos, clip.geomFrames[i].xmat);
   }
 

@@ -1,6 +1,7 @@
 // Clips for the legibility study (paper 4.3): real Sim α runs, seeded, under the manual clock, through the same
 // code as the app (SimAlpha, its Mind, Sim β), stored as pose trajectories of the VH: its bodies (for the automated
 // observer) and its geoms' poses (for an exact replay in three.js). Nothing is re-simulated at replay.
+import { vhGaze } from '../app/gaze';
 import { SimAlpha } from '../app/sim-alpha';
 import { DEFAULT_SCENE, type SceneOptions } from '../body/mjcf';
 import { humanRoles, type Side } from '../body/roles';
@@ -42,7 +43,8 @@ export interface ClipSpec {
 /** A clip with its geoms' world poses per frame (ids into the model's geoms: the VH's only). */
 export interface RecordedClip extends Clip {
   geomIds: number[];
-  geomFrames: { xpos: number[]; xmat: number[] }[];
+  /** Every frame's geom poses, and where the VH looked (clips recorded before gaze was kept have none). */
+  geomFrames: { xpos: number[]; xmat: number[]; gaze?: Vec3 }[];
 }
 
 export function recordClip(mj: Mujoco, predictor: Predictor, spec: ClipSpec, scene: SceneOptions = DEFAULT_SCENE) {
@@ -76,6 +78,7 @@ export function recordClip(mj: Mujoco, predictor: Predictor, spec: ClipSpec, sce
       clip.geomFrames.push({
         xpos: geomIds.flatMap((g) => Array.from(xpos.subarray(3 * g, 3 * g + 3))),
         xmat: geomIds.flatMap((g) => Array.from(xmat.subarray(9 * g, 9 * g + 9))),
+        gaze: vhGaze(w),
       });
     };
     const runRecording = (seconds: number) => {
