@@ -1,5 +1,7 @@
-// `npm run bench`: Sim α step time in Node, in headless Chromium and in native MuJoCo of the same version,
-// printed as a table and written to bench/results/. Never run in CI (timings depend on the machine).
+// `npm run bench`: Sim α step time in Node, in headless Chromium and in native MuJoCo of the same version, the
+// predictive action model, legibility, drawing, the SPIDAR-H, and issue 11's soak, haptic rate and chaos run, printed
+// as tables and written to bench/results/. `npm run bench -- soak` (any names of BENCHES) runs only those. Never run
+// in CI (timings depend on the machine).
 import { execFileSync, spawn } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -21,6 +23,9 @@ import { mouseClickPunches } from './mouse-bench';
 import { benchLegibility, legibilityTables } from './legibility-bench';
 import { benchRender } from './render-bench';
 import { withChromium } from './chromium';
+import { benchSoak, SOAK_METRICS } from './soak-bench';
+import { benchHaptic, TARGET_FORCE_HZ, TARGET_MAX_FPS, type PerSecond, type Spread } from './haptic-bench';
+import { benchChaos } from './chaos-bench';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const STEPS = Number(process.env.RVH_BENCH_STEPS ?? 5000);
@@ -102,7 +107,16 @@ function table(head: string[], body: string[][]): string {
   return [line(head), line(widths.map((w) => '-'.repeat(w))), ...body.map(line)].join('\n');
 }
 
-async function main(): Promise<void> {
+const RESULTS = join(ROOT, 'bench/results');
+
+function writeResult(file: string, figures: object): void {
+  mkdirSync(RESULTS, { recursive: true });
+  writeFileSync(join(RESULTS, file), JSON.stringify({ date: new Date().toISOString(), ...figures }, null, 2));
+  console.log(`\nwrote bench/results/${file}`);
+}
+
+/** Sim α step times (Node, Chromium, native) and the predictive action model, which shares the Chromium run. */
+async function stepBench(): Promise<void> {
   console.log(`Sim α benchmark: ${STEPS} timed steps per case (RVH_BENCH_STEPS to change)\n`);
   const rows: StepFigures[] = [];
   const mj = await nodeMujoco();
@@ -129,25 +143,21 @@ async function main(): Promise<void> {
   console.log(
     `\nTarget: full-body Sim α step ≤ 200 µs median in Chromium: ${full?.medianUs.toFixed(1)} µs (paper: 1,340 µs for two upper bodies on a Pentium 4)`,
   );
-  const dir = join(ROOT, 'bench/results');
-  mkdirSync(dir, { recursive: true });
-  const result = { date: new Date().toISOString(), steps: STEPS, rows, ratios };
-  writeFileSync(join(dir, 'sim-alpha.json'), JSON.stringify(result, null, 2));
-  console.log(`\nwrote bench/results/sim-alpha.json`);
-  const mind = await mindFigures(mj, browser);
-  writeFileSync(join(dir, 'mind.json'), JSON.stringify({ date: new Date().toISOString(), ...mind }, null, 2));
-  console.log(`\nwrote bench/results/mind.json`);
+  writeResult('sim-alpha.json', { steps: STEPS, rows, ratios });
+  writeResult('mind.json', await mindFigures(mj, browser));
+}
+
+async function legibilityBench(): Promise<void> {
   const legibilityVariations = Number(process.env.RVH_BENCH_LEGIBILITY_VARIATIONS ?? 10);
   console.log(
     `\n== Legibility (paper 4.3): the automated observer, 8 attacks × ${legibilityVariations} variations, leave-one-out ==`,
   );
-  const legibility = benchLegibility(mj, legibilityVariations);
+  const legibility = benchLegibility(await nodeMujoco(), legibilityVariations);
   console.log(legibilityTables(legibility));
-  writeFileSync(
-    join(dir, 'legibility.json'),
-    JSON.stringify({ date: new Date().toISOString(), ...legibility }, null, 2),
-  );
-  console.log(`\nwrote bench/results/legibility.json`);
+  writeResult('legibility.json', legibility);
+}
+
+async function renderBench(): Promise<void> {
   console.log('\n== Drawing against Sim α: headless Chromium (SwiftShader), real time ==');
   const render = await benchRender();
   console.log(
@@ -161,10 +171,125 @@ async function main(): Promise<void> {
       ]),
     ),
   );
-  writeFileSync(join(dir, 'render.json'), JSON.stringify({ date: new Date().toISOString(), render }, null, 2));
+  writeResult('render.json', { render });
+}
+
+async function spidarBench(): Promise<void> {
   console.log('\n== SPIDAR-H ==\n');
   buildNativeCore();
   await runSpidarBench();
+}
+
+const fixed = (x: number, digits: number) => (Number.isFinite(x) ? x.toFixed(digits) : '—');
+
+async function soakBench(): Promise<void> {
+  console.log('\n== Soak (issue 11): punches every 1.5 s; heap after GC, WASM memory, DOM, listeners, errors ==');
+  const soak = await benchSoak();
+  for (const run of soak.runs) {
+    const unit = run.clock === 'realtime' ? 'wall min' : 'simulated min';
+    console.log(
+      `\n${run.clock === 'realtime' ? 'Real time' : 'Manual clock'}: ${fixed(run.minutes, 1)} ${unit}, ${run.punches} punches (${run.punchesRefused} refused), ${fixed(run.wallMinutes, 1)} wall min, ${run.samples.length} samples`,
+    );
+    console.log(
+      table(
+        ['figure', 'start', 'end', `slope per ${unit}`],
+        SOAK_METRICS.map((m) => [
+          m,
+          fixed(run.trends[m].start, 2),
+          fixed(run.trends[m].end, 2),
+          fixed(run.trends[m].slopePerMin, 4),
+        ]),
+      ),
+    );
+    for (const e of run.consoleErrors) console.log(`  console error: ${e}`);
+  }
+  console.log(
+    '\n(jsHeapMB: Runtime.getHeapUsage after HeapProfiler.collectGarbage; wasmMB: MuJoCo’s memory in the page (Sim α; the Sim β workers’ are not reached); domNodes: Memory.getDOMCounters, detached nodes included)',
+  );
+  writeResult('soak.json', soak);
+}
+
+async function hapticBench(): Promise<void> {
+  console.log('\n== Haptic loop at ≤ 5 fps (issue 11): the emulated SPIDAR-H in real time, punches at the VH ==');
+  const h = await benchHaptic();
+  const rate = (p: PerSecond) =>
+    `${fixed(p.mean, 0)} mean, ${p.min} min, ${p.p50} median (${p.belowTarget} of ${p.seconds} s below ${TARGET_FORCE_HZ})`;
+  const gap = (s: Spread) => `${fixed(s.p50, 1)} / ${fixed(s.p99, 1)} / ${fixed(s.max, 1)}`;
+  console.log(
+    table(
+      ['figure', 'value'],
+      [
+        ['viewport', `${h.viewport.width}×${h.viewport.height}, adaptive quality off`],
+        ['fps (requestAnimationFrame)', `${fixed(h.fps, 1)} (target condition ≤ ${TARGET_MAX_FPS})`],
+        ['Sim α real-time factor', fixed(h.realTimeFactor, 2)],
+        ['armed after Connect', h.armedAfterMs === null ? 'never' : `${h.armedAfterMs} ms`],
+        ['punches', String(h.punches)],
+        ['FORCE frames (non-zero, NaN)', `${h.forceFrames} (${h.forceFramesNonZero}, ${h.forceFramesNaN})`],
+        ['FORCE per device second', rate(h.perDeviceSecond)],
+        ['FORCE per wall second', rate(h.perWallSecond)],
+        ['FORCE gap, device ms (p50 / p99 / max)', gap(h.gapDeviceMs)],
+        ['FORCE gap, wall ms (p50 / p99 / max)', gap(h.gapWallMs)],
+        ['device log overflowed between reads', h.logOverflowed ? 'yes (counts short)' : 'no'],
+        ['watchdog trips', String(h.watchdogTrips)],
+        [
+          'link state at status polls (≈ 1 s apart)',
+          Object.entries(h.linkPolls)
+            .map(([k, v]) => `${k} ${v}`)
+            .join(', '),
+        ],
+        ['link at the end', h.linkAtEnd],
+        ['driver forceRateHz at the end', fixed(h.driverForceRateHz, 0)],
+        ['max |FORCE| / clamp', `${fixed(h.maxForceN, 4)} / ${h.clampN} N`],
+      ],
+    ),
+  );
+  console.log(
+    `\nTarget: FORCE ≥ ${TARGET_FORCE_HZ} Hz and 0 watchdog trips in ${h.minutes} min at ≤ ${TARGET_MAX_FPS} fps`,
+  );
+  writeResult('haptic.json', h);
+}
+
+async function chaosBench(): Promise<void> {
+  console.log('\n== Chaos (issue 11): seeded faults between punches, manual clock, emulated SPIDAR-H ==');
+  const c = await benchChaos();
+  console.log(
+    table(
+      ['fault', 'injected', 'recovered', 'messages shown'],
+      [
+        ...c.perFault.map((f) => [f.fault, String(f.injected), String(f.recovered), String(f.messages)]),
+        ['total', String(c.totals.injected), String(c.totals.recovered), String(c.totals.messages)],
+      ],
+    ),
+  );
+  console.log(
+    `\n${c.rounds} rounds in ${fixed(c.wallS / 60, 1)} wall min, seed ${c.seed}: ${c.totals.failed} failed, page reopened ${c.reopened} times, ${c.consoleErrors} console errors, link at the end ${c.linkAtEnd}`,
+  );
+  for (const f of c.failures) console.log(`  round ${f.round} (${f.fault}): ${f.error}`);
+  console.log('\nMessages shown (count):');
+  for (const [m, n] of Object.entries(c.messageCounts)) console.log(`  ${n} × ${m}`);
+  writeResult('chaos.json', c);
+}
+
+/** Every bench by the name `npm run bench -- <name>` runs; `npm run bench` alone runs them all in this order. */
+const BENCHES: Record<string, () => Promise<void>> = {
+  step: stepBench,
+  legibility: legibilityBench,
+  render: renderBench,
+  spidar: spidarBench,
+  soak: soakBench,
+  haptic: hapticBench,
+  chaos: chaosBench,
+};
+
+/** The benches the arguments name (all of them for none); throws naming the known ones for an unknown name. */
+function pickBenches(args: readonly string[], known: readonly string[]): string[] {
+  const unknown = args.filter((a) => !known.includes(a));
+  if (unknown.length) throw new Error(`no bench named ${unknown.join(', ')}; the benches: ${known.join(', ')}`);
+  return args.length ? known.filter((k) => args.includes(k)) : [...known];
+}
+
+async function main(): Promise<void> {
+  for (const name of pickBenches(process.argv.slice(2), Object.keys(BENCHES))) await BENCHES[name]();
 }
 
 /** The predictive action model: Sim β, extrapolation, whole-system step, latency, landing share. */

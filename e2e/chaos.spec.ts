@@ -1,6 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { CHAOS_QUERY, FAULTS, runChaos } from './chaos';
-import { openApp } from './helpers';
+import { FAULTS, openChaos, runChaos } from './chaos';
 
 test.beforeEach(async ({ page }) => {
   await page.addInitScript(() => localStorage.clear());
@@ -10,11 +9,7 @@ test('chaos: seeded faults between punches (workers, the wire, unplug storms, ba
   page,
 }) => {
   test.setTimeout(600_000);
-  await openApp(page, `${CHAOS_QUERY}&seed=3`);
-  await page.click('#spidar-connect');
-  await expect.poll(() => page.evaluate(() => window.rvh.spidar.status().link)).toBe('hello');
-  await page.evaluate(() => window.rvh.step(50));
-  expect(await page.evaluate(() => window.rvh.spidar.status().link)).toBe('armed');
+  await openChaos(page, 3);
   const rounds = await runChaos(page, 3, FAULTS.length);
   expect(new Set(rounds.map((r) => r.fault)).size).toBe(FAULTS.length);
   // After the last storm the link comes back by itself.

@@ -4,8 +4,19 @@
 // predictions resume, and each fault's message shown once.
 import { expect, type Page } from '@playwright/test';
 import { seededRandom } from '../src/math/random';
+import { openApp } from './helpers';
 
 export const CHAOS_QUERY = 'clock=manual&device=emulated';
+
+/** Open the page on CHAOS_QUERY with `seed`, press Connect and step until the SPIDAR-H is armed; console errors. */
+export async function openChaos(page: Page, seed: number): Promise<string[]> {
+  const errors = await openApp(page, `${CHAOS_QUERY}&seed=${seed}`);
+  await page.click('#spidar-connect');
+  await expect.poll(() => page.evaluate(() => window.rvh.spidar.status().link)).toBe('hello');
+  await page.evaluate(() => window.rvh.step(50));
+  expect(await page.evaluate(() => window.rvh.spidar.status().link)).toBe('armed');
+  return errors;
+}
 
 /** The faults, each the way it was seen to happen (issue 11). */
 export const FAULTS = [
@@ -118,7 +129,7 @@ function allFinite(v: unknown): boolean {
 }
 
 /** The faults in a seeded order, every kind once per FAULTS.length rounds. */
-function faultOrder(rounds: number, random: () => number): Fault[] {
+export function faultOrder(rounds: number, random: () => number): Fault[] {
   const out: Fault[] = [];
   while (out.length < rounds) {
     const pass = [...FAULTS];
@@ -131,45 +142,64 @@ function faultOrder(rounds: number, random: () => number): Fault[] {
   return out.slice(0, rounds);
 }
 
-/**
- * Run `rounds` seeded faults, each followed by punches until a prediction comes back (at most 3), checking the
- * app after each. The page must be open on CHAOS_QUERY with the SPIDAR-H connected.
- */
-export async function runChaos(page: Page, seed: number, rounds: number): Promise<ChaosRound[]> {
-  const random = seededRandom(seed);
+/** What the rounds of one page share: the seeded draws, the page's messages so far, the FORCE clamp. */
+export interface ChaosRun {
+  page: Page;
+  random: () => number;
+  shown: string[];
+  maxForceN: number;
+}
+
+/** Start collecting the page's messages; the page must be open on CHAOS_QUERY with the SPIDAR-H connected. */
+export async function chaosRun(page: Page, random: () => number): Promise<ChaosRun> {
   const shown: string[] = [];
   page.on('console', (m) => {
     if (m.text().startsWith('[rvh]')) shown.push(m.text());
   });
   const maxForceN = await page.evaluate(() => window.rvh.settings.spidarMaxForceN);
+  return { page, random, shown, maxForceN };
+}
+
+/** One round: inject `fault`, punch until a prediction comes back (at most 3), then check the app; throws if not. */
+export async function chaosRound(run: ChaosRun, fault: Fault): Promise<ChaosRound> {
+  const { page, random, shown, maxForceN } = run;
+  const from = shown.length;
+  const forcesFrom = await page.evaluate(() => window.rvh.spidar.emulator!.forces().length);
+  await inject(page, fault);
+  let resumed = false;
+  for (let k = 0; k < 3 && !resumed; k++) resumed = await exchange(page, random);
+  const state = await page.evaluate(() => window.rvh.state());
+  expect(allFinite(state), `${fault}: NaN in rvh.state()`).toBe(true);
+  const peak = await page.evaluate(
+    (i) =>
+      Math.max(
+        0,
+        ...window.rvh.spidar
+          .emulator!.forces()
+          .slice(i)
+          .flatMap((f) => [Math.hypot(...f.right), Math.hypot(...f.left)]),
+      ),
+    forcesFrom,
+  );
+  // FORCE carries float32s: a clamped vector may read back a float32 rounding (≈ 1e-7 N) above the clamp.
+  expect(peak, `${fault}: a FORCE above the clamp`).toBeLessThanOrEqual(maxForceN * (1 + 1e-6));
+  expect(resumed, `${fault}: predictions did not resume`).toBe(true);
+  const messages = shown.slice(from);
+  expect(new Set(messages).size, `${fault}: a message shown twice: ${messages.join(' | ')}`).toBe(messages.length);
+  if (NOTICED.has(fault)) expect(messages.length, `${fault}: the page said nothing`).toBeGreaterThan(0);
+  const linkAfter = await page.evaluate(() => window.rvh.spidar.status().link);
+  return { fault, messages, predictionsResumed: resumed, maxForceN: peak, linkAfter };
+}
+
+/**
+ * Run `rounds` seeded faults, each followed by punches until a prediction comes back (at most 3), checking the
+ * app after each. The page must be open on CHAOS_QUERY with the SPIDAR-H connected (openChaos).
+ */
+export async function runChaos(page: Page, seed: number, rounds: number): Promise<ChaosRound[]> {
+  const random = seededRandom(seed);
+  const order = faultOrder(rounds, random);
+  const run = await chaosRun(page, random);
   const out: ChaosRound[] = [];
-  for (const fault of faultOrder(rounds, random)) {
-    const from = shown.length;
-    const forcesFrom = await page.evaluate(() => window.rvh.spidar.emulator!.forces().length);
-    await inject(page, fault);
-    let resumed = false;
-    for (let k = 0; k < 3 && !resumed; k++) resumed = await exchange(page, random);
-    const state = await page.evaluate(() => window.rvh.state());
-    expect(allFinite(state), `${fault}: NaN in rvh.state()`).toBe(true);
-    const peak = await page.evaluate(
-      (i) =>
-        Math.max(
-          0,
-          ...window.rvh.spidar
-            .emulator!.forces()
-            .slice(i)
-            .flatMap((f) => [Math.hypot(...f.right), Math.hypot(...f.left)]),
-        ),
-      forcesFrom,
-    );
-    // FORCE carries float32s: a clamped vector may read back a float32 rounding (≈ 1e-7 N) above the clamp.
-    expect(peak, `${fault}: a FORCE above the clamp`).toBeLessThanOrEqual(maxForceN * (1 + 1e-6));
-    expect(resumed, `${fault}: predictions did not resume`).toBe(true);
-    const messages = shown.slice(from);
-    expect(new Set(messages).size, `${fault}: a message shown twice: ${messages.join(' | ')}`).toBe(messages.length);
-    if (NOTICED.has(fault)) expect(messages.length, `${fault}: the page said nothing`).toBeGreaterThan(0);
-    const linkAfter = await page.evaluate(() => window.rvh.spidar.status().link);
-    out.push({ fault, messages, predictionsResumed: resumed, maxForceN: peak, linkAfter });
-  }
+  for (const fault of order) out.push(await chaosRound(run, fault));
   return out;
 }
