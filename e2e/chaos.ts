@@ -45,7 +45,8 @@ export interface ChaosRound {
   linkAfter: string;
 }
 
-const WORKER_FAULT = {
+/** The ways a Sim β worker was seen to fail, each a function to evaluate in the worker. */
+export const WORKER_FAULT = {
   'worker close': () => self.close(),
   'worker hang': () => {
     setTimeout(() => {

@@ -1,4 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
+import { WORKER_FAULT } from './chaos';
 import { openApp } from './helpers';
 
 /** The 8 attacks of the paper's section 4.3: left/right head, left/right chest, each with either hand. */
@@ -140,22 +141,6 @@ const punchHead = (page: Page) =>
     return window.rvh.events().map((e) => e.kind);
   });
 
-/** The ways a Sim β worker was seen to fail, injected into the page's worker. */
-const WORKER_FAULTS = {
-  close: () => self.close(),
-  hang: () => {
-    setTimeout(() => {
-      for (;;);
-    });
-  },
-  // The worker posts through self.postMessage: its results now carry a NaN look-ahead.
-  nan: () => {
-    const post = self.postMessage.bind(self);
-    self.postMessage = (m: { type: string; result?: object }) =>
-      post(m.type === 'result' ? { ...m, result: { ...m.result, lookAheadS: NaN } } : m);
-  },
-} as const;
-
 for (const [fault, message] of [
   ['close', 'silent'],
   ['hang', 'silent'],
@@ -172,7 +157,7 @@ for (const [fault, message] of [
       window.rvh.settings.spontaneousAttacks = false;
     });
     expect(page.workers().length).toBe(1);
-    await page.workers()[0].evaluate(WORKER_FAULTS[fault]);
+    await page.workers()[0].evaluate(WORKER_FAULT[`worker ${fault}`]);
     const first = await punchHead(page);
     expect(first).toContain('error');
     expect(shown.filter((t) => t.startsWith('[rvh]') && t.includes(message))).toHaveLength(1);
@@ -187,7 +172,7 @@ test('in real time a silent Sim β worker is replaced and the VH answers again',
   await page.evaluate(() => {
     window.rvh.settings.spontaneousAttacks = false;
   });
-  await page.workers()[0].evaluate(WORKER_FAULTS.hang);
+  await page.workers()[0].evaluate(WORKER_FAULT['worker hang']);
   const punch = () =>
     page.evaluate(() => {
       const h = window.rvh.state().vh.head.pos;
