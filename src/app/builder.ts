@@ -17,6 +17,7 @@ export function sceneOptionsOf(s: Settings): SceneOptions {
     weightKg: s.weightKg,
     distanceM: s.distanceM ?? undefined,
     upperBody: s.upperBody,
+    vhControl: s.vhControl,
     timestepS: s.timestepMs / 1000,
   };
 }

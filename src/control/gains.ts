@@ -36,6 +36,31 @@ export const HAND_TRACK: TaskGains = { kp: 4000, kd: 120, kr: 0, kw: 0, maxForce
  */
 export const GUARD_BRACE: TaskGains = { kp: 8000, kd: 200, kr: 0, kw: 0, maxForceN: 500 };
 
+/** Balance on the VH's own feet (torque control, issue 12): the ground wrench its legs ask for. */
+export interface BalanceGains {
+  /** Horizontal centre-of-mass spring, N/m, and damper, N·s/m (≈ 5 rad/s, critically damped, for 65 kg). */
+  comKp: number;
+  comKd: number;
+  /** Vertical centre-of-mass spring and damper, N/m and N·s/m. */
+  heightKp: number;
+  heightKd: number;
+  /** Pelvis orientation spring, N·m/rad, and damper, N·m·s/rad (the hip strategy). */
+  kr: number;
+  kw: number;
+  /** How far a waist target (a step back) may move the centre of mass over planted feet, m. */
+  comShiftMaxM: number;
+}
+
+export const BALANCE: BalanceGains = {
+  comKp: 1600,
+  comKd: 650,
+  heightKp: 3000,
+  heightKd: 300,
+  kr: 600,
+  kw: 60,
+  comShiftMaxM: 0.04,
+};
+
 /** The task-space gains of one human's controller, for the reference human. */
 export interface ControlGains {
   pelvis: TaskGains;

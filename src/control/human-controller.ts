@@ -42,12 +42,12 @@ export interface HumanRig {
 }
 
 /** Joints a task target relaxes: an arm for its hand or forearm, the trunk (waist, neck) for head or chest. */
-type PostureGroup = 'left_arm' | 'right_arm' | 'trunk' | 'legs';
+export type PostureGroup = 'left_arm' | 'right_arm' | 'trunk' | 'legs';
 
 /** Share of a group's posture stiffness kept while one of its bodies tracks a target, so the task spring wins. */
 export const TRACKED_POSTURE_SHARE = 0.15;
 
-function groupOfTarget(role: Role): PostureGroup | undefined {
+export function groupOfTarget(role: Role): PostureGroup | undefined {
   if (role === 'head' || role === 'chest') return 'trunk';
   if (role.endsWith('_hand') || role.endsWith('_forearm')) return role.startsWith('left') ? 'left_arm' : 'right_arm';
   return undefined;

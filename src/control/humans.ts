@@ -1,11 +1,15 @@
 // Both humans' controllers for one step: the single entry point Sim α and Sim β share.
-import type { SceneOptions } from '../body/mjcf';
+import { vhOnTorques, type SceneOptions } from '../body/mjcf';
 import type { HumanId } from '../body/roles';
 import type { BodyView } from '../physics/body-view';
-import { DEFAULT_CONTROL_GAINS, type ControlGains } from './gains';
+import { BALANCE, DEFAULT_CONTROL_GAINS, type ControlGains } from './gains';
 import { buildRig, controlHuman, type HumanCommand, type HumanRig } from './human-controller';
+import { buildTorqueRig, controlTorque, type TorqueRig } from './torque-controller';
 
-export type Rigs = Record<HumanId, HumanRig>;
+export type Rigs = Record<HumanId, HumanRig> & {
+  /** The VH's motor rig when it runs on joint torques (SceneOptions.vhControl = 'torque'). */
+  vhTorque?: TorqueRig;
+};
 
 /** Build both rigs; call right after the sim is reset to the guard stance (the pelvis targets come from it). */
 export function rigHumans(view: BodyView, scene: SceneOptions, gains: ControlGains = DEFAULT_CONTROL_GAINS): Rigs {
@@ -15,11 +19,17 @@ export function rigHumans(view: BodyView, scene: SceneOptions, gains: ControlGai
     weightKg: scene.weightKg,
     gravityMps2: view.gravityMps2,
   };
-  return { vh: buildRig(view, 'vh', opts, gains), avatar: buildRig(view, 'avatar', opts, gains) };
+  const vh = buildRig(view, 'vh', opts, gains);
+  return {
+    vh,
+    avatar: buildRig(view, 'avatar', opts, gains),
+    vhTorque: vhOnTorques(scene) ? buildTorqueRig(view, vh, scene, BALANCE) : undefined,
+  };
 }
 
 export function controlBoth(view: BodyView, rigs: Rigs, vh: HumanCommand, avatar: HumanCommand): void {
   view.clearWrenches();
-  controlHuman(view, rigs.vh, vh);
+  if (rigs.vhTorque) controlTorque(view, rigs.vhTorque, vh);
+  else controlHuman(view, rigs.vh, vh);
   controlHuman(view, rigs.avatar, avatar);
 }

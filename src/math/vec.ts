@@ -9,6 +9,13 @@ export const dot = (a: ArrayLike<number>, b: ArrayLike<number>): number => a[0] 
 export const norm = (a: ArrayLike<number>): number => Math.sqrt(dot(a, a));
 export const dist = (a: ArrayLike<number>, b: ArrayLike<number>): number => norm(sub(a, b));
 export const toVec3 = (a: ArrayLike<number>): Vec3 => [a[0], a[1], a[2]];
+export const cross = (a: ArrayLike<number>, b: ArrayLike<number>): Vec3 => [
+  a[1] * b[2] - a[2] * b[1],
+  a[2] * b[0] - a[0] * b[2],
+  a[0] * b[1] - a[1] * b[0],
+];
+/** x limited to [lo, hi]. */
+export const clamp = (x: number, lo: number, hi: number): number => Math.min(hi, Math.max(lo, x));
 
 /** Clamp a vector's length to at most max. */
 export function clampNorm(a: Vec3, max: number): Vec3 {

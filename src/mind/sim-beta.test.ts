@@ -23,8 +23,11 @@ const RECORD: { human: HumanId; role: Role }[] = [
 ];
 
 describe('Sim β', () => {
-  it('reproduces Sim α’s own trajectory from the same state under the same controls', () => {
-    const alpha = new SimAlpha(mj, DEFAULT_SCENE);
+  it.each([
+    ['the pelvis hold', DEFAULT_SCENE],
+    ['torque control', { ...DEFAULT_SCENE, vhControl: 'torque' as const }],
+  ])('reproduces Sim α’s own trajectory from the same state under the same controls, with %s', (_, scene) => {
+    const alpha = new SimAlpha(mj, scene);
     alpha.run(200);
     const head = alpha.bodyPos('vh', 'head');
     // Aimed short of the VH, so no contact stops the prediction early.
@@ -42,7 +45,7 @@ describe('Sim β', () => {
     const state = alpha.getState();
     const t0 = alpha.time;
 
-    const beta = new World(mj, DEFAULT_SCENE);
+    const beta = new World(mj, scene);
     const fromBeta = runRollout(beta, {
       id: 1,
       state,

@@ -29,4 +29,19 @@ export interface BodyView {
   actuatorAngle(actuator: number): number;
   /** Gravity magnitude, m/s². */
   readonly gravityMps2: number;
+
+  // Joint-space reads of the torque controller (issue 12).
+  /** Degrees of freedom of the whole model (the columns of a Jacobian). */
+  readonly nv: number;
+  /** The dof an actuator's joint moves. */
+  actuatorDof(actuator: number): number;
+  /** Velocity of one dof, rad/s or m/s. */
+  dofVel(dof: number): number;
+  /** qfrc_bias of one dof: gravity, Coriolis and centrifugal force, N·m or N. */
+  biasForce(dof: number): number;
+  /** Jacobians (3 × nv each, row-major, world frame) of a body's centre of mass: translation and rotation. */
+  jacobian(body: number, jacp: Float64Array, jacr: Float64Array): void;
+  /** Centre of mass of a whole human and its velocity. */
+  centreOfMass(human: HumanId, out: Float64Array): Float64Array;
+  centreOfMassVel(human: HumanId, out: Float64Array): Float64Array;
 }

@@ -39,6 +39,11 @@ export class Sim implements BodyView {
   private readonly stateSpec: number;
   private readonly stateBuffer: InstanceType<Mujoco['DoubleBuffer']>;
   private readonly forceBuffer: InstanceType<Mujoco['DoubleBuffer']>;
+  private readonly jacpBuffer: InstanceType<Mujoco['DoubleBuffer']>;
+  private readonly jacrBuffer: InstanceType<Mujoco['DoubleBuffer']>;
+  private readonly bodyMassKg: Float64Array;
+  /** Each human's bodies, for its centre-of-mass velocity. */
+  private readonly humanBodies: Record<HumanId, number[]> = { vh: [], avatar: [] };
   private readonly bodyIds = new Map<string, number>();
   private readonly bodyRefs: (BodyRef | undefined)[] = [];
   private readonly geomHuman: (BodyRef | undefined)[] = [];
@@ -55,11 +60,13 @@ export class Sim implements BodyView {
     ctrl: Float64Array;
     qpos: Float64Array;
     qvel: Float64Array;
+    qfrcBias: Float64Array;
     geomXpos: Float64Array;
     geomXmat: Float64Array;
   };
   private readonly rootId: Int32Array;
   private readonly actuatorQposAdr: Int32Array;
+  private readonly actuatorDofAdr: Int32Array;
   /** Cross-human contacts found by the last step. */
   contacts: HumanContact[] = [];
 
@@ -77,13 +84,19 @@ export class Sim implements BodyView {
     this.stateBuffer = new mj.DoubleBuffer(mj.mj_stateSize(this.model, this.stateSpec));
     this.forceBuffer = new mj.DoubleBuffer(6);
     const m = this.model;
+    this.jacpBuffer = new mj.DoubleBuffer(3 * m.nv);
+    this.jacrBuffer = new mj.DoubleBuffer(3 * m.nv);
+    this.bodyMassKg = Float64Array.from(m.body_mass as Float64Array);
     const bodyObj = mj.mjtObj.mjOBJ_BODY.value;
     this.rootId = Int32Array.from(m.body_rootid as Int32Array);
     for (let b = 0; b < m.nbody; b++) {
       const name = mj.mj_id2name(m, bodyObj, b);
       const ref = parseBodyName(name);
       this.bodyRefs.push(ref);
-      if (ref) this.bodyIds.set(name, b);
+      if (ref) {
+        this.bodyIds.set(name, b);
+        this.humanBodies[ref.human].push(b);
+      }
     }
     const geomBody = m.geom_bodyid as Int32Array;
     for (let g = 0; g < m.ngeom; g++) this.geomHuman.push(this.bodyRefs[geomBody[g]]);
@@ -92,6 +105,8 @@ export class Sim implements BodyView {
     const trn = m.actuator_trnid as Int32Array;
     const qadr = m.jnt_qposadr as Int32Array;
     this.actuatorQposAdr = Int32Array.from({ length: m.nu }, (_, a) => qadr[trn[2 * a]]);
+    const dadr = m.jnt_dofadr as Int32Array;
+    this.actuatorDofAdr = Int32Array.from({ length: m.nu }, (_, a) => dadr[trn[2 * a]]);
     const subtreeMass = m.body_subtreemass as Float64Array;
     this.massKg = { vh: subtreeMass[this.bodyId('vh', 'waist')], avatar: subtreeMass[this.bodyId('avatar', 'waist')] };
     this.guardKey = mj.mj_name2id(m, mj.mjtObj.mjOBJ_KEY.value, 'guard');
@@ -112,6 +127,7 @@ export class Sim implements BodyView {
       ctrl: d.ctrl as Float64Array,
       qpos: d.qpos as Float64Array,
       qvel: d.qvel as Float64Array,
+      qfrcBias: d.qfrc_bias as Float64Array,
       geomXpos: d.geom_xpos as Float64Array,
       geomXmat: d.geom_xmat as Float64Array,
     };
@@ -198,6 +214,45 @@ export class Sim implements BodyView {
   }
   actuatorAngle(actuator: number): number {
     return this.v.qpos[this.actuatorQposAdr[actuator]];
+  }
+  get nv(): number {
+    return this.model.nv;
+  }
+  actuatorDof(actuator: number): number {
+    return this.actuatorDofAdr[actuator];
+  }
+  dofVel(dof: number): number {
+    return this.v.qvel[dof];
+  }
+  biasForce(dof: number): number {
+    return this.v.qfrcBias[dof];
+  }
+  jacobian(body: number, jacp: Float64Array, jacr: Float64Array): void {
+    this.mj.mj_jacBodyCom(this.model, this.data, this.jacpBuffer, this.jacrBuffer, body);
+    jacp.set(this.jacpBuffer.GetView() as Float64Array);
+    jacr.set(this.jacrBuffer.GetView() as Float64Array);
+  }
+  /** Mass-weighted mean of the human's body velocities. */
+  centreOfMassVel(human: HumanId, out: Float64Array): Float64Array {
+    const v = new Float64Array(3);
+    out.fill(0);
+    let mass = 0;
+    for (const b of this.humanBodies[human]) {
+      this.vel(b, v);
+      const m = this.bodyMassKg[b];
+      for (let i = 0; i < 3; i++) out[i] += m * v[i];
+      mass += m;
+    }
+    for (let i = 0; i < 3; i++) out[i] /= mass;
+    return out;
+  }
+  /** The wrench applied to a body this step (xfrc_applied: force, torque), world frame. */
+  appliedWrench(body: number, out: Float64Array): Float64Array {
+    return copyRow(this.v.xfrc, 6 * body, 6, out);
+  }
+  /** The force each actuator exerts (actuator_force), N·m for a hinge's motor, copied out. */
+  actuatorForces(): Float64Array {
+    return Float64Array.from(this.data.actuator_force as Float64Array);
   }
   get gravityMps2(): number {
     const g = this.model.opt.gravity as Float64Array;
@@ -324,6 +379,8 @@ export class Sim implements BodyView {
   dispose(): void {
     this.stateBuffer.delete();
     this.forceBuffer.delete();
+    this.jacpBuffer.delete();
+    this.jacrBuffer.delete();
     this.data.delete();
     this.model.delete();
   }

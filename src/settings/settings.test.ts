@@ -87,6 +87,7 @@ const PRE_SCHEMA_DEFAULTS = {
   weightKg: 65,
   distanceM: null,
   upperBody: false,
+  vhControl: 'pelvis hold',
   timestepMs: 1,
   punchPeakSpeedMps: 5,
   mouseDepthM: 0.35,
@@ -142,7 +143,16 @@ describe('settings schema', () => {
 
   it('derives the rebuild sets of before the schema', () => {
     const gains = ['pelvisKp', 'pelvisKd', 'pelvisKr', 'pelvisKw', 'handKp', 'handKd', 'handMaxForceN'];
-    const scene = ['heightM', 'weightKg', 'distanceM', 'upperBody', 'timestepMs', 'simBetaTimestepS', ...gains];
+    const scene = [
+      'heightM',
+      'weightKg',
+      'distanceM',
+      'upperBody',
+      'vhControl',
+      'timestepMs',
+      'simBetaTimestepS',
+      ...gains,
+    ];
     expect([...SCENE_KEYS].sort()).toEqual([...scene, 'headKp', 'headKd', 'chestKp', 'chestKd'].sort());
     expect([...MIND_KEYS].sort()).toEqual(Object.keys(mindParamsOf(DEFAULT_SETTINGS)).sort());
     expect([...SPIDAR_KEYS].sort()).toEqual(

@@ -32,6 +32,7 @@ import {
   type ValuesOf,
 } from '../schema/param';
 import { linkLabel } from '../body/role-labels';
+import { VH_CONTROLS } from '../body/mjcf';
 import { defineCatalog, fill } from '../i18n/catalog';
 import { currentLang } from '../i18n/lang';
 
@@ -135,6 +136,16 @@ const BODY_SPECS = [
     unit: '',
     label: { en: 'Upper bodies only', ja: '上半身のみ' },
     source: 'paper: the experiment’s upper bodies, pelvis held',
+  }),
+  choice({
+    ...body,
+    key: 'vhControl',
+    default: 'pelvis hold',
+    unit: '',
+    choices: VH_CONTROLS,
+    label: { en: 'VH control (full bodies)', ja: 'VH の制御（全身）' },
+    source:
+      'paper 5.2 and issue 12: pelvis hold = the paper’s held pelvis and task-space forces; torque = joint motors only (human strength, docs/body-strength.md), balance on its feet (experimental: it does not yet stand unaided)',
   }),
   num({
     ...sim,

@@ -1,0 +1,131 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { DEFAULT_SCENE, generateSceneMjcf, hinges, strengthNm, type SceneOptions } from '../body/mjcf';
+import { humanRoles } from '../body/roles';
+import { JOINT_STRENGTH_NM } from '../body/strength';
+import type { Mujoco } from '../physics/load-mujoco';
+import { nodeMujoco } from '../physics/node-mujoco';
+import { World } from '../world/world';
+import { BALANCE } from './gains';
+import { balanceWrench, footWrenches, type TorqueRig } from './torque-controller';
+
+let mj: Mujoco;
+beforeAll(async () => {
+  mj = await nodeMujoco();
+});
+
+const TORQUE: SceneOptions = { ...DEFAULT_SCENE, vhControl: 'torque' };
+
+describe('the VH’s motors', () => {
+  it('gives every VH hinge a motor limited to its strength; the avatar keeps its posture actuators', () => {
+    const xml = generateSceneMjcf(TORQUE);
+    for (const h of hinges('vh', false)) {
+      const r = strengthNm(h, TORQUE).toString();
+      expect(xml).toContain(
+        `<motor name="${h.name}" joint="${h.name}" ctrlrange="-${r} ${r}" forcerange="-${r} ${r}"/>`,
+      );
+    }
+    for (const h of hinges('avatar', false)) expect(xml).toContain(`<position name="${h.name}"`);
+    expect(xml.match(/<motor /g)).toHaveLength(hinges('vh', false).length);
+  });
+
+  it('has a strength for every dof of the parameter table and scales it with mass × height²', () => {
+    for (const h of hinges('vh', false)) expect(JOINT_STRENGTH_NM[h.joint][h.dof]).toBeGreaterThan(0);
+    const knee = hinges('vh', false).find((h) => h.joint === 'knee')!;
+    expect(strengthNm(knee, { ...TORQUE, weightKg: 130 })).toBeCloseTo(2 * strengthNm(knee, TORQUE), 9);
+    expect(strengthNm(knee, { ...TORQUE, heightM: 1.7 * 1.1 })).toBeCloseTo(1.21 * strengthNm(knee, TORQUE), 9);
+  });
+
+  it('keeps the pelvis hold (position actuators) by default and in upper-body mode', () => {
+    expect(generateSceneMjcf(DEFAULT_SCENE)).not.toContain('<motor ');
+    expect(generateSceneMjcf({ ...TORQUE, upperBody: true })).not.toContain('<motor ');
+  });
+});
+
+describe('torque control', () => {
+  it('moves the VH by joint torques only: zero xfrc_applied on the VH and no motor above its limit, every step', () => {
+    const world = new World(mj, TORQUE);
+    const sim = world.sim;
+    const vhBodies = humanRoles(false).map((r) => sim.bodyId('vh', r));
+    const limits = hinges('vh', false).map((h) => ({ a: sim.actuatorId(h.name), limit: strengthNm(h, TORQUE) }));
+    const w = new Float64Array(6);
+    const head0 = world.bodyPos('vh', 'head');
+    let worstWrench = 0;
+    let worstOver = -Infinity;
+    const reach = (t: number) => ({
+      vh: {
+        bodyTargets: [
+          {
+            role: 'right_hand' as const,
+            pos: [head0[0] + 0.3, -0.1, head0[2] - 0.1] as const,
+            vel: [0, 0, 0] as const,
+          },
+        ]
+          .filter(() => t > 0.1)
+          .map((b) => ({
+            ...b,
+            pos: [...b.pos] as [number, number, number],
+            vel: [...b.vel] as [number, number, number],
+          })),
+      },
+      avatar: { bodyTargets: [] },
+    });
+    for (let i = 0; i < 400; i++) {
+      world.step(reach);
+      for (const b of vhBodies) {
+        sim.appliedWrench(b, w);
+        for (const x of w) worstWrench = Math.max(worstWrench, Math.abs(x));
+      }
+      const f = sim.actuatorForces();
+      for (const { a, limit } of limits) {
+        worstOver = Math.max(worstOver, Math.abs(f[a]) - limit);
+      }
+    }
+    expect(worstWrench).toBe(0);
+    expect(worstOver).toBeLessThanOrEqual(1e-9);
+    // The motors did the work: the reaching hand moved towards its target.
+    expect(world.bodyPos('vh', 'right_hand')[0]).toBeGreaterThan(head0[0] + 0.1);
+    world.dispose();
+  });
+});
+
+describe('the balance formulas', () => {
+  const rig = {
+    massKg: 65,
+    gravityMps2: 9.81,
+    copForwardM: 0.08,
+    copSideM: 0.03,
+    comTarget: [0.02, 0, 0.93],
+    pelvisQuat: [1, 0, 0, 0],
+    balance: BALANCE,
+  } as unknown as TorqueRig;
+
+  it('asks the ground for the weight, and a spring and damper on the centre of mass', () => {
+    const w = balanceWrench(rig, [0.03, -0.01, 0.93], [0.1, 0, 0], [1, 0, 0, 0], [0, 0, 0], [0, 0, 0]);
+    expect(w.force[2]).toBeCloseTo(65 * 9.81, 9);
+    expect(w.force[0]).toBeCloseTo(BALANCE.comKp * -0.01 - BALANCE.comKd * 0.1, 9);
+    expect(w.force[1]).toBeCloseTo(BALANCE.comKp * 0.01, 9);
+    expect(w.torque).toEqual([0, 0, 0]);
+    // A waist target moves the centre of mass, never beyond what planted feet allow.
+    const far = balanceWrench(rig, [0.02, 0, 0.93], [0, 0, 0], [1, 0, 0, 0], [0, 0, 0], [-1, 0, 0]);
+    expect(far.force[0]).toBeCloseTo(-BALANCE.comKp * BALANCE.comShiftMaxM, 9);
+  });
+
+  it('shares the weight by where the centre of mass is between the feet, and keeps the centre of pressure on them', () => {
+    const feet: [[number, number, number], [number, number, number]] = [
+      [0.04, 0.15, 0.03],
+      [0.04, -0.15, 0.03],
+    ];
+    const even = footWrenches(rig, feet, [0.04, 0, 0.93], { force: [0, 0, 600], torque: [0, 0, 0] });
+    expect(even[0].force[2]).toBeCloseTo(300, 9);
+    expect(even[1].force[2]).toBeCloseTo(300, 9);
+    expect(even[0].torque[1]).toBeCloseTo(0, 9);
+    const left = footWrenches(rig, feet, [0.04, 0.075, 0.93], { force: [0, 0, 600], torque: [0, 0, 0] });
+    expect(left[0].force[2]).toBeCloseTo(450, 9);
+    // The centre of mass 5 cm ahead of the feet: the ground's moment tips it back (−y), the load on the toes;
+    // capped where the centre of pressure reaches the foot's front.
+    const ahead = footWrenches(rig, feet, [0.09, 0, 0.93], { force: [0, 0, 600], torque: [0, 0, 0] });
+    expect(ahead[0].torque[1]).toBeCloseTo(-0.5 * 600 * 0.05, 9);
+    const tooFar = footWrenches(rig, feet, [0.3, 0, 0.93], { force: [0, 0, 600], torque: [0, 0, 0] });
+    expect(tooFar[0].torque[1]).toBeCloseTo(-300 * 0.08, 9);
+  });
+});
