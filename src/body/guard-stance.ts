@@ -12,3 +12,12 @@ export const GUARD_STANCE_DEG: Record<JointName, Record<string, number>> = {
   ankle: { plantar_flexion: 0, inversion: 5, adduction: 0 },
   toe: { flexion: 0 },
 };
+
+/**
+ * The legs' tilt added for a VH that stands on its own feet (torque control): feet 6 cm back under the pelvis, flat,
+ * so that the centre of mass is over the soles; the guard stance's own is behind the heels, held up by the pelvis.
+ */
+export const BALANCED_STANCE_OFFSET_DEG: Partial<Record<JointName, Record<string, number>>> = {
+  hip: { flexion: -5 },
+  ankle: { plantar_flexion: -5 },
+};

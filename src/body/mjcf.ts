@@ -1,5 +1,5 @@
 // Generates the boxing scene's MJCF from the body parameter table, height and weight (paper 2.3, appendix A).
-import { GUARD_STANCE_DEG } from './guard-stance';
+import { BALANCED_STANCE_OFFSET_DEG, GUARD_STANCE_DEG } from './guard-stance';
 import { halfAxesM, layout, linkMassKg, defaultDistanceM } from './layout';
 import { BODY_PARAMS, type JointName, type LinkName, type Vec3 } from './params';
 import { JOINT_STRENGTH_NM } from './strength';
@@ -106,8 +106,8 @@ export interface HingeInfo {
   guardRad: number;
 }
 
-/** The hinges of one human in MJCF order. */
-export function hinges(human: HumanId, upperBody: boolean): HingeInfo[] {
+/** The hinges of one human in MJCF order; `balanced`: the stance of a human on its own feet (torque control). */
+export function hinges(human: HumanId, upperBody: boolean, balanced = false): HingeInfo[] {
   const out: HingeInfo[] = [];
   const visit = (link: LinkName, side?: Side) => {
     for (const { joint, child } of TREE[link]) {
@@ -120,7 +120,11 @@ export function hinges(human: HumanId, upperBody: boolean): HingeInfo[] {
             joint,
             dof: dof.name,
             side: s,
-            guardRad: (GUARD_STANCE_DEG[joint][dof.name] * Math.PI) / 180,
+            guardRad:
+              ((GUARD_STANCE_DEG[joint][dof.name] +
+                (balanced ? (BALANCED_STANCE_OFFSET_DEG[joint]?.[dof.name] ?? 0) : 0)) *
+                Math.PI) /
+              180,
           });
         }
         visit(child, s);
@@ -221,7 +225,7 @@ function keyframeXml(opts: SceneOptions): string {
   for (const human of ['vh', 'avatar'] as const) {
     const pl = humanPlacement(human, opts);
     qpos.push(...pl.pos, ...pl.quat);
-    for (const h of hinges(human, opts.upperBody)) {
+    for (const h of hinges(human, opts.upperBody, human === 'vh' && vhOnTorques(opts))) {
       qpos.push(h.guardRad);
       // A motor's control is a torque: none until the controller's first step.
       ctrl.push(human === 'vh' && vhOnTorques(opts) ? 0 : h.guardRad);

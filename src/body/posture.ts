@@ -18,6 +18,12 @@ export const POSTURE_STIFFNESS_NM_PER_RAD: Record<JointName, number> = {
   ankle: 200,
   toe: 20,
 };
+/**
+ * Joints held stiffer by a VH that stands on its own feet (torque control), N·m/rad: the toe carries the weight
+ * when the centre of pressure moves to the front of the sole, and at 20 N·m/rad it buckles under a push.
+ */
+export const STANDING_STIFFNESS_NM_PER_RAD: Partial<Record<JointName, number>> = { toe: 150 };
+
 /** Posture damping = ratio × stiffness, s (implicit in MuJoCo, so stable at any step). */
 export const POSTURE_DAMPING_RATIO_S = 0.08;
 

@@ -36,7 +36,7 @@ export const HAND_TRACK: TaskGains = { kp: 4000, kd: 120, kr: 0, kw: 0, maxForce
  */
 export const GUARD_BRACE: TaskGains = { kp: 8000, kd: 200, kr: 0, kw: 0, maxForceN: 500 };
 
-/** Balance on the VH's own feet (torque control, issue 12): the ground wrench its legs ask for. */
+/** Balance on the VH's own feet (torque control, issue 12): the ground force its legs ask for. */
 export interface BalanceGains {
   /** Horizontal centre-of-mass spring, N/m, and damper, N·s/m (≈ 5 rad/s, critically damped, for 65 kg). */
   comKp: number;
@@ -44,9 +44,8 @@ export interface BalanceGains {
   /** Vertical centre-of-mass spring and damper, N/m and N·s/m. */
   heightKp: number;
   heightKd: number;
-  /** Pelvis orientation spring, N·m/rad, and damper, N·m·s/rad (the hip strategy). */
-  kr: number;
-  kw: number;
+  /** The least share of the weight each foot keeps, so that friction holds it where it stands. */
+  minFootLoadShare: number;
   /** How far a waist target (a step back) may move the centre of mass over planted feet, m. */
   comShiftMaxM: number;
 }
@@ -56,8 +55,7 @@ export const BALANCE: BalanceGains = {
   comKd: 650,
   heightKp: 3000,
   heightKd: 300,
-  kr: 600,
-  kw: 60,
+  minFootLoadShare: 0.15,
   comShiftMaxM: 0.04,
 };
 

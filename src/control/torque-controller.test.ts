@@ -5,8 +5,9 @@ import { JOINT_STRENGTH_NM } from '../body/strength';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
 import { World } from '../world/world';
+import { dist, scale } from '../math/vec';
 import { BALANCE } from './gains';
-import { balanceWrench, footWrenches, type TorqueRig } from './torque-controller';
+import { balanceForce, footWrenches, type Sole, type TorqueRig } from './torque-controller';
 
 let mj: Mujoco;
 beforeAll(async () => {
@@ -14,6 +15,7 @@ beforeAll(async () => {
 });
 
 const TORQUE: SceneOptions = { ...DEFAULT_SCENE, vhControl: 'torque' };
+const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
 
 describe('the VH’s motors', () => {
   it('gives every VH hinge a motor limited to its strength; the avatar keeps its posture actuators', () => {
@@ -88,44 +90,107 @@ describe('torque control', () => {
   });
 });
 
+describe('balance on its own feet', () => {
+  it('stands in guard for 60 s on its motors alone, head within 5 cm, no applied wrench, no motor over its limit', () => {
+    const world = new World(mj, TORQUE);
+    const sim = world.sim;
+    const vhBodies = humanRoles(false).map((r) => sim.bodyId('vh', r));
+    const limits = hinges('vh', false).map((h) => ({ a: sim.actuatorId(h.name), limit: strengthNm(h, TORQUE) }));
+    const w = new Float64Array(6);
+    const head0 = world.bodyPos('vh', 'head');
+    let worstWrench = 0;
+    let worstOver = -Infinity;
+    let worstHeadM = 0;
+    const steps = Math.round(60 / TORQUE.timestepS);
+    for (let i = 0; i < steps; i++) {
+      world.step(() => NONE);
+      for (const b of vhBodies) {
+        sim.appliedWrench(b, w);
+        for (const x of w) worstWrench = Math.max(worstWrench, Math.abs(x));
+      }
+      const f = sim.actuatorForces();
+      for (const { a, limit } of limits) worstOver = Math.max(worstOver, Math.abs(f[a]) - limit);
+      worstHeadM = Math.max(worstHeadM, dist(world.bodyPos('vh', 'head'), head0));
+    }
+    expect(world.time).toBeGreaterThanOrEqual(60 - 1e-9);
+    expect(worstWrench).toBe(0);
+    expect(worstOver).toBeLessThanOrEqual(1e-9);
+    expect(worstHeadM).toBeLessThan(0.05);
+    world.dispose();
+  }, 240_000);
+
+  // The largest impulses recovered (docs/body-strength.md: ≈ 13 N·s forwards, 20 N·s sideways, 8 N·s backwards);
+  // the tests push a little under them.
+  it.each([
+    ['forwards', 10, [1, 0, 0]],
+    ['sideways', 15, [0, 1, 0]],
+    ['backwards', 6, [-1, 0, 0]],
+  ] as const)('recovers from a push to the chest %s of %d N·s', (_, impulseNs, dir) => {
+    const world = new World(mj, TORQUE);
+    for (let i = 0; i < 500; i++) world.step(() => NONE);
+    const z0 = world.bodyPos('vh', 'waist')[2];
+    const com0 = world.centreOfMass('vh');
+    const pushSteps = 10;
+    const forceN = impulseNs / (pushSteps * TORQUE.timestepS);
+    let lowest = z0;
+    let furthestM = 0;
+    for (let i = 0; i < 4000; i++) {
+      const push =
+        i < pushSteps ? { human: 'vh' as const, role: 'chest' as const, forceN: scale(dir, forceN) } : undefined;
+      world.step(() => NONE, push);
+      lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
+      furthestM = Math.max(furthestM, dist(world.centreOfMass('vh'), com0));
+    }
+    // The push moved it, it did not fall, and it came back to where it stood.
+    expect(furthestM).toBeGreaterThan(0.01);
+    expect(lowest).toBeGreaterThan(0.7 * z0);
+    expect(dist(world.centreOfMass('vh'), com0)).toBeLessThan(0.02);
+    world.dispose();
+  });
+});
+
 describe('the balance formulas', () => {
   const rig = {
     massKg: 65,
     gravityMps2: 9.81,
-    copForwardM: 0.08,
     copSideM: 0.03,
     comTarget: [0.02, 0, 0.93],
-    pelvisQuat: [1, 0, 0, 0],
     balance: BALANCE,
   } as unknown as TorqueRig;
 
   it('asks the ground for the weight, and a spring and damper on the centre of mass', () => {
-    const w = balanceWrench(rig, [0.03, -0.01, 0.93], [0.1, 0, 0], [1, 0, 0, 0], [0, 0, 0], [0, 0, 0]);
-    expect(w.force[2]).toBeCloseTo(65 * 9.81, 9);
-    expect(w.force[0]).toBeCloseTo(BALANCE.comKp * -0.01 - BALANCE.comKd * 0.1, 9);
-    expect(w.force[1]).toBeCloseTo(BALANCE.comKp * 0.01, 9);
-    expect(w.torque).toEqual([0, 0, 0]);
+    const f = balanceForce(rig, [0.03, -0.01, 0.93], [0.1, 0, 0], [0, 0, 0]);
+    expect(f[2]).toBeCloseTo(65 * 9.81, 9);
+    expect(f[0]).toBeCloseTo(BALANCE.comKp * -0.01 - BALANCE.comKd * 0.1, 9);
+    expect(f[1]).toBeCloseTo(BALANCE.comKp * 0.01, 9);
     // A waist target moves the centre of mass, never beyond what planted feet allow.
-    const far = balanceWrench(rig, [0.02, 0, 0.93], [0, 0, 0], [1, 0, 0, 0], [0, 0, 0], [-1, 0, 0]);
-    expect(far.force[0]).toBeCloseTo(-BALANCE.comKp * BALANCE.comShiftMaxM, 9);
+    const far = balanceForce(rig, [0.02, 0, 0.93], [0, 0, 0], [-1, 0, 0]);
+    expect(far[0]).toBeCloseTo(-BALANCE.comKp * BALANCE.comShiftMaxM, 9);
   });
 
-  it('shares the weight by where the centre of mass is between the feet, and keeps the centre of pressure on them', () => {
-    const feet: [[number, number, number], [number, number, number]] = [
-      [0.04, 0.15, 0.03],
-      [0.04, -0.15, 0.03],
-    ];
-    const even = footWrenches(rig, feet, [0.04, 0, 0.93], { force: [0, 0, 600], torque: [0, 0, 0] });
-    expect(even[0].force[2]).toBeCloseTo(300, 9);
-    expect(even[1].force[2]).toBeCloseTo(300, 9);
+  const soles: [Sole, Sole] = [
+    { centre: [0.04, 0.15, 0.03], halfLengthM: 0.06 },
+    { centre: [0.04, -0.15, 0.03], halfLengthM: 0.06 },
+  ];
+
+  it('shares the weight by where the centre of pressure must be, and keeps it on the soles', () => {
+    const even = footWrenches(rig, soles, [0.04, 0, 0.93], [0, 0, 600]);
+    expect(even[0].force).toEqual([0, 0, 300]);
+    expect(even[1].force).toEqual([0, 0, 300]);
     expect(even[0].torque[1]).toBeCloseTo(0, 9);
-    const left = footWrenches(rig, feet, [0.04, 0.075, 0.93], { force: [0, 0, 600], torque: [0, 0, 0] });
+    const left = footWrenches(rig, soles, [0.04, 0.075, 0.93], [0, 0, 600]);
     expect(left[0].force[2]).toBeCloseTo(450, 9);
-    // The centre of mass 5 cm ahead of the feet: the ground's moment tips it back (−y), the load on the toes;
-    // capped where the centre of pressure reaches the foot's front.
-    const ahead = footWrenches(rig, feet, [0.09, 0, 0.93], { force: [0, 0, 600], torque: [0, 0, 0] });
+    // A push to the right is the weight shifted to the left foot (the centre of pressure left of the centre of mass).
+    const pushRight = footWrenches(rig, soles, [0.04, 0, 0.93], [0, -60, 600]);
+    expect(pushRight[0].force[2]).toBeGreaterThan(300);
+    // Each foot keeps some weight, so friction holds it.
+    const far = footWrenches(rig, soles, [0.04, 0.5, 0.93], [0, 0, 600]);
+    expect(far[1].force[2]).toBeCloseTo(600 * BALANCE.minFootLoadShare, 9);
+    // The centre of mass 5 cm ahead of the soles: the ground's moment tips it back (−y), the load on the toes;
+    // capped where the centre of pressure reaches the sole's front.
+    const ahead = footWrenches(rig, soles, [0.09, 0, 0.93], [0, 0, 600]);
     expect(ahead[0].torque[1]).toBeCloseTo(-0.5 * 600 * 0.05, 9);
-    const tooFar = footWrenches(rig, feet, [0.3, 0, 0.93], { force: [0, 0, 600], torque: [0, 0, 0] });
-    expect(tooFar[0].torque[1]).toBeCloseTo(-300 * 0.08, 9);
+    const tooFar = footWrenches(rig, soles, [0.3, 0, 0.93], [0, 0, 600]);
+    expect(tooFar[0].torque[1]).toBeCloseTo(-300 * 0.06, 9);
   });
 });

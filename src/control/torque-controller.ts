@@ -2,12 +2,18 @@
 // ctrl) and nothing else. τ = qfrc_bias (MuJoCo's gravity and bias) + joint PD towards the guard stance
 // + Jᵀ f for the task targets (the same PD forces the pelvis hold's controller applies with xfrc_applied)
 // − Σ J_footᵀ λ_foot, the ground wrench each stance foot must carry so that the centre of mass stays over the
-// feet and the pelvis upright (virtual model control: the ankle strategy moves the centre of pressure, the hip
-// strategy turns the pelvis), each torque capped at its motor's strength.
+// soles (virtual model control on the linear inverted pendulum: the centre of pressure that gives the wanted
+// push on the centre of mass, made sideways by shifting the weight between the feet and forwards by the ankles),
+// each torque capped at its motor's strength. The joint PD keeps the trunk on the pelvis and the legs straight.
 import { halfAxesM } from '../body/layout';
 import { hinges, strengthNm, type SceneOptions } from '../body/mjcf';
-import { POSTURE_DAMPING_RATIO_S, POSTURE_STIFFNESS_NM_PER_RAD, scaleFor } from '../body/posture';
-import { clamp, cross, quatErrorVec, type Quat, type Vec3 } from '../math/vec';
+import {
+  POSTURE_DAMPING_RATIO_S,
+  POSTURE_STIFFNESS_NM_PER_RAD,
+  scaleFor,
+  STANDING_STIFFNESS_NM_PER_RAD,
+} from '../body/posture';
+import { clamp, cross, type Vec3 } from '../math/vec';
 import type { BodyView } from '../physics/body-view';
 import type { BalanceGains } from './gains';
 import {
@@ -34,12 +40,12 @@ export interface TorqueRig {
   joints: MotorJoint[];
   massKg: number;
   gravityMps2: number;
+  /** Each side's foot and toe bodies: the sole they stand on runs from under the one to under the other. */
   feet: readonly [number, number];
-  /** Centre-of-pressure reach from a foot's centre: forwards (its half length) and sideways (half width), m. */
-  copForwardM: number;
+  toes: readonly [number, number];
+  /** Centre-of-pressure reach sideways from the sole's line (the foot's half width), m. */
   copSideM: number;
   comTarget: Vec3;
-  pelvisQuat: Quat;
   balance: BalanceGains;
   /** The last step's torques, N·m, by joint (what the motors were asked for, before MuJoCo's own clamp). */
   torques: Float64Array;
@@ -50,9 +56,9 @@ export interface TorqueRig {
 /** Build on the pelvis hold's rig (bodies, task gains, guard angles); call with the sim in the guard stance. */
 export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptions, balance: BalanceGains): TorqueRig {
   const s = scaleFor(scene.heightM, scene.weightKg);
-  const hs = hinges(base.human, false);
+  const hs = hinges(base.human, false, true);
   const joints = hs.map((h, i) => {
-    const kp = POSTURE_STIFFNESS_NM_PER_RAD[h.joint] * s.torque;
+    const kp = (STANDING_STIFFNESS_NM_PER_RAD[h.joint] ?? POSTURE_STIFFNESS_NM_PER_RAD[h.joint]) * s.torque;
     const actuator = base.posture[i].actuator;
     return {
       actuator,
@@ -64,26 +70,24 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
       group: base.posture[i].group,
     };
   });
-  const foot = halfAxesM('foot', scene.heightM);
+  const feet = [view.bodyId(base.human, 'left_foot'), view.bodyId(base.human, 'right_foot')] as const;
+  const toes = [view.bodyId(base.human, 'left_toe'), view.bodyId(base.human, 'right_toe')] as const;
   const com = view.centreOfMass(base.human, new Float64Array(3));
   return {
     base,
     joints,
     massKg: view.humanMassKg(base.human),
     gravityMps2: view.gravityMps2,
-    feet: [view.bodyId(base.human, 'left_foot'), view.bodyId(base.human, 'right_foot')],
-    copForwardM: foot[0],
-    copSideM: foot[1],
+    feet,
+    toes,
+    copSideM: halfAxesM('foot', scene.heightM)[1],
     comTarget: [com[0], com[1], com[2]],
-    pelvisQuat: base.pelvisQuat,
     balance: {
       ...balance,
       comKp: balance.comKp * s.force,
       comKd: balance.comKd * s.force,
       heightKp: balance.heightKp * s.force,
       heightKd: balance.heightKd * s.force,
-      kr: balance.kr * s.torque,
-      kw: balance.kw * s.torque,
     },
     torques: new Float64Array(joints.length),
     jacp: new Float64Array(3 * view.nv),
@@ -91,7 +95,22 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
   };
 }
 
-const scratch = { x: new Float64Array(3), v: new Float64Array(3), q: new Float64Array(4), w: new Float64Array(3) };
+/** A foot's sole: its centre (halfway from the foot's centre to the toe's) and half its length, m. */
+export interface Sole {
+  centre: Vec3;
+  halfLengthM: number;
+}
+
+function soleOf(view: BodyView, foot: number, toe: number): Sole {
+  const f = view.pos(foot, new Float64Array(3));
+  const t = view.pos(toe, new Float64Array(3));
+  return {
+    centre: [(f[0] + t[0]) / 2, (f[1] + t[1]) / 2, f[2]],
+    halfLengthM: Math.hypot(t[0] - f[0], t[1] - f[1]) / 2,
+  };
+}
+
+const scratch = { x: new Float64Array(3), v: new Float64Array(3) };
 
 /** τ += sign · (Jpᵀ f + Jrᵀ m) over the rig's joints, for the body whose Jacobians are in the rig. */
 function addJacobianTranspose(rig: TorqueRig, nv: number, f: Vec3, m: Vec3 | undefined, sign: number): void {
@@ -103,66 +122,56 @@ function addJacobianTranspose(rig: TorqueRig, nv: number, f: Vec3, m: Vec3 | und
   });
 }
 
-/** The ground wrench (force on the body, torque about the centre of mass) that keeps the VH balanced. */
-export function balanceWrench(
-  rig: TorqueRig,
-  com: ArrayLike<number>,
-  comVel: ArrayLike<number>,
-  pelvisQuat: ArrayLike<number>,
-  pelvisAngVel: ArrayLike<number>,
-  shift: Vec3,
-): { force: Vec3; torque: Vec3 } {
+/** The ground force that keeps the VH balanced: its weight, and a spring and damper on its centre of mass. */
+export function balanceForce(rig: TorqueRig, com: ArrayLike<number>, comVel: ArrayLike<number>, shift: Vec3): Vec3 {
   const b = rig.balance;
   const cx = rig.comTarget[0] + clamp(shift[0], -b.comShiftMaxM, b.comShiftMaxM);
   const cy = rig.comTarget[1] + clamp(shift[1], -b.comShiftMaxM, b.comShiftMaxM);
-  const force: Vec3 = [
+  return [
     b.comKp * (cx - com[0]) - b.comKd * comVel[0],
     b.comKp * (cy - com[1]) - b.comKd * comVel[1],
     rig.massKg * rig.gravityMps2 + b.heightKp * (rig.comTarget[2] - com[2]) - b.heightKd * comVel[2],
   ];
-  const e = quatErrorVec(rig.pelvisQuat, pelvisQuat);
-  const torque: Vec3 = [0, 1, 2].map((k) => b.kr * e[k] - b.kw * pelvisAngVel[k]) as Vec3;
-  return { force, torque };
 }
 
 /**
- * Share a ground wrench between the two feet: each carries the share of the weight that puts their weighted
- * centre under the centre of mass, and the torque left over goes to the ankles, capped where the centre of
- * pressure would leave the foot (it would roll).
+ * Share the ground force between the two feet: each carries the share of the weight that puts their weighted
+ * centre under the wanted centre of pressure, and the moment left over goes to the ankles, capped where the
+ * centre of pressure would leave the sole (the foot would roll). Only the weight is pushed for: the horizontal
+ * force comes of the centre of pressure, since the legs pushing sideways would fold the body at the hips.
  */
 export function footWrenches(
   rig: TorqueRig,
-  feet: readonly [Vec3, Vec3],
+  soles: readonly [Sole, Sole],
   com: ArrayLike<number>,
-  wrench: { force: Vec3; torque: Vec3 },
+  ground: Vec3,
 ): { force: Vec3; torque: Vec3 }[] {
-  const [l, r] = feet;
+  const [l, r] = soles.map((s) => s.centre);
   const d = [r[0] - l[0], r[1] - l[1], r[2] - l[2]];
-  const along = ((com[0] - l[0]) * d[0] + (com[1] - l[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1]);
-  const wr = clamp(along, 0, 1);
+  // The centre of pressure that gives the asked-for horizontal force (the linear inverted pendulum).
+  const fz0 = Math.max(ground[2], 1e-9);
+  const h = com[2] - (l[2] + r[2]) / 2;
+  const cop = [com[0] - (h * ground[0]) / fz0, com[1] - (h * ground[1]) / fz0];
+  const along = ((cop[0] - l[0]) * d[0] + (cop[1] - l[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1]);
+  const wr = clamp(along, rig.balance.minFootLoadShare, 1 - rig.balance.minFootLoadShare);
   const weights = [1 - wr, wr];
   const mid: Vec3 = [0, 1, 2].map((k) => weights[0] * l[k] + weights[1] * r[k]) as Vec3;
   const arm: Vec3 = [mid[0] - com[0], mid[1] - com[1], mid[2] - com[2]];
-  const fz = Math.max(wrench.force[2], 0);
-  const force: Vec3 = [wrench.force[0], wrench.force[1], fz];
-  const lever = cross(arm, force);
-  const ankle: Vec3 = [0, 1, 2].map((k) => wrench.torque[k] - lever[k]) as Vec3;
-  return weights.map((w) => {
+  const fz = Math.max(ground[2], 0);
+  const lever = cross(arm, [ground[0], ground[1], fz]);
+  return weights.map((w, i) => {
     const load = w * fz;
+    const reach = load * soles[i].halfLengthM;
     return {
       force: [0, 0, load],
-      torque: [
-        clamp(w * ankle[0], -load * rig.copSideM, load * rig.copSideM),
-        clamp(w * ankle[1], -load * rig.copForwardM, load * rig.copForwardM),
-        0,
-      ],
+      torque: [clamp(-w * lever[0], -load * rig.copSideM, load * rig.copSideM), clamp(-w * lever[1], -reach, reach), 0],
     };
   });
 }
 
 /** Writes the VH's motor torques (ctrl) for the coming step; never an applied wrench. */
 export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand): void {
-  const { x, v, q, w } = scratch;
+  const { x, v } = scratch;
   const base = rig.base;
   const nv = view.nv;
   const moved = cmd.bodyTargets.find((t) => t.role === 'waist');
@@ -197,17 +206,16 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
 
   const com = view.centreOfMass(base.human, new Float64Array(3));
   const comVel = view.centreOfMassVel(base.human, new Float64Array(3));
-  view.quat(base.waist, q);
-  view.angVel(base.waist, w);
   const shift: Vec3 = moved ? [moved.pos[0] - base.pelvisPos[0], moved.pos[1] - base.pelvisPos[1], 0] : [0, 0, 0];
-  const wrench = balanceWrench(rig, com, comVel, q, w, shift);
-  const feet = rig.feet.map((f) => {
-    view.pos(f, x);
-    return [x[0], x[1], x[2]] as Vec3;
-  }) as [Vec3, Vec3];
-  footWrenches(rig, feet, com, wrench).forEach((fw, i) => {
+  const ground = balanceForce(rig, com, comVel, shift);
+  const soles = rig.feet.map((f, i) => soleOf(view, f, rig.toes[i])) as [Sole, Sole];
+  footWrenches(rig, soles, com, ground).forEach((fw, i) => {
+    // The wrench acts at the sole's centre; the Jacobian is the foot's, at its centre of mass.
+    view.pos(rig.feet[i], x);
+    const arm: Vec3 = [soles[i].centre[0] - x[0], soles[i].centre[1] - x[1], soles[i].centre[2] - x[2]];
+    const m = cross(arm, fw.force);
     view.jacobian(rig.feet[i], rig.jacp, rig.jacr);
-    addJacobianTranspose(rig, nv, fw.force, fw.torque, -1);
+    addJacobianTranspose(rig, nv, fw.force, [fw.torque[0] + m[0], fw.torque[1] + m[1], fw.torque[2] + m[2]], -1);
   });
 
   rig.joints.forEach((j, i) => {

@@ -17,6 +17,13 @@ export interface StepCommands {
   avatar: HumanCommand;
 }
 
+/** A push from outside (a test's or bench's disturbance, not a control): a force on one body for this step. */
+export interface Push {
+  human: HumanId;
+  role: Role;
+  forceN: Vec3;
+}
+
 export interface BodyRefName {
   human: HumanId;
   role: Role;
@@ -51,10 +58,11 @@ export class World {
    * One step. `commands` is called after mj_step1, so whatever decides them (the mind, a prediction request)
    * reads this step's kinematics. Throws DivergenceError when MuJoCo had to reset the state.
    */
-  step(commands: (t: number) => StepCommands): readonly HumanContact[] {
+  step(commands: (t: number) => StepCommands, push?: Push): readonly HumanContact[] {
     this.sim.beginStep();
     const c = commands(this.sim.time);
     controlBoth(this.sim, this.rigs, c.vh, c.avatar);
+    if (push) this.sim.addWrench(this.sim.bodyId(push.human, push.role), push.forceN, [0, 0, 0]);
     this.sim.endStep();
     return this.sim.contacts;
   }
