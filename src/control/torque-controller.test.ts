@@ -119,8 +119,8 @@ describe('balance on its own feet', () => {
     world.dispose();
   }, 240_000);
 
-  // The largest impulses recovered (docs/body-strength.md: ≈ 13 N·s forwards, 20 N·s sideways, 8 N·s backwards);
-  // the tests push a little under them.
+  // The largest impulses recovered (10 ms pushes, bisected to 0.5 N·s): about 14.5 N·s forwards, 18 N·s sideways and
+  // 7.5 N·s backwards (the heels are under the centre of mass, the toes ahead); the tests push a little under them.
   it.each([
     ['forwards', 10, [1, 0, 0]],
     ['sideways', 15, [0, 1, 0]],

@@ -145,7 +145,7 @@ const BODY_SPECS = [
     choices: VH_CONTROLS,
     label: { en: 'VH control (full bodies)', ja: 'VH の制御（全身）' },
     source:
-      'paper 5.2 and issue 12: pelvis hold = the paper’s held pelvis and task-space forces; torque = joint motors only (human strength, docs/body-strength.md), balance on its feet (experimental: it does not yet stand unaided)',
+      'paper 5.2 and issue 12: pelvis hold = the paper’s held pelvis and task-space forces; torque = joint motors only (human strength, docs/body-strength.md), balance on its feet (experimental: it stands and recovers from pushes, but a dodge can still throw it over)',
   }),
   num({
     ...sim,

@@ -66,6 +66,8 @@ export const CHOICE_TEXT = defineCatalog('setting choices', {
   physics: { en: 'physics (ellipsoids)', ja: '物理形状（楕円体）' },
   full: { en: 'full', ja: 'すべて' },
   paper: { en: 'paper', ja: '論文どおり' },
+  'pelvis hold': { en: 'pelvis hold (paper)', ja: '骨盤の保持（論文どおり）' },
+  torque: { en: 'joint torques (experimental)', ja: '関節トルク（試験的）' },
 } as const);
 
 const choiceLabel = (c: string): Label => (CHOICE_TEXT as Readonly<Record<string, Label>>)[c] ?? { en: c, ja: c };
