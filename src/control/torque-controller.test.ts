@@ -119,12 +119,12 @@ describe('balance on its own feet', () => {
     world.dispose();
   }, 240_000);
 
-  // The largest impulses recovered (10 ms pushes, bisected to 0.5 N·s): about 14.5 N·s forwards, 18 N·s sideways and
-  // 7.5 N·s backwards (the heels are under the centre of mass, the toes ahead); the tests push a little under them.
+  // The largest impulses recovered (10 ms pushes, bisected to 0.5 N·s): about 7.5 N·s forwards, 22 N·s sideways and
+  // 15 N·s backwards (body/guard-stance.ts: BALANCED_STANCE_OFFSET_DEG); the tests push a little under them.
   it.each([
-    ['forwards', 10, [1, 0, 0]],
-    ['sideways', 15, [0, 1, 0]],
-    ['backwards', 6, [-1, 0, 0]],
+    ['forwards', 6, [1, 0, 0]],
+    ['sideways', 18, [0, 1, 0]],
+    ['backwards', 12, [-1, 0, 0]],
   ] as const)('recovers from a push to the chest %s of %d N·s', (_, impulseNs, dir) => {
     const world = new World(mj, TORQUE);
     for (let i = 0; i < 500; i++) world.step(() => NONE);
