@@ -1,0 +1,196 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { DEFAULT_SCENE, generateSceneMjcf, hinges, strengthNm, type SceneOptions } from '../body/mjcf';
+import { humanRoles } from '../body/roles';
+import { JOINT_STRENGTH_NM } from '../body/strength';
+import type { Mujoco } from '../physics/load-mujoco';
+import { nodeMujoco } from '../physics/node-mujoco';
+import { World } from '../world/world';
+import { dist, scale } from '../math/vec';
+import { BALANCE } from './gains';
+import { balanceForce, footWrenches, type Sole, type TorqueRig } from './torque-controller';
+
+let mj: Mujoco;
+beforeAll(async () => {
+  mj = await nodeMujoco();
+});
+
+const TORQUE: SceneOptions = { ...DEFAULT_SCENE, vhControl: 'torque' };
+const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
+
+describe('the VH’s motors', () => {
+  it('gives every VH hinge a motor limited to its strength; the avatar keeps its posture actuators', () => {
+    const xml = generateSceneMjcf(TORQUE);
+    for (const h of hinges('vh', false)) {
+      const r = strengthNm(h, TORQUE).toString();
+      expect(xml).toContain(
+        `<motor name="${h.name}" joint="${h.name}" ctrlrange="-${r} ${r}" forcerange="-${r} ${r}"/>`,
+      );
+    }
+    for (const h of hinges('avatar', false)) expect(xml).toContain(`<position name="${h.name}"`);
+    expect(xml.match(/<motor /g)).toHaveLength(hinges('vh', false).length);
+  });
+
+  it('has a strength for every dof of the parameter table and scales it with mass × height²', () => {
+    for (const h of hinges('vh', false)) expect(JOINT_STRENGTH_NM[h.joint][h.dof]).toBeGreaterThan(0);
+    const knee = hinges('vh', false).find((h) => h.joint === 'knee')!;
+    expect(strengthNm(knee, { ...TORQUE, weightKg: 130 })).toBeCloseTo(2 * strengthNm(knee, TORQUE), 9);
+    expect(strengthNm(knee, { ...TORQUE, heightM: 1.7 * 1.1 })).toBeCloseTo(1.21 * strengthNm(knee, TORQUE), 9);
+  });
+
+  it('keeps the pelvis hold (position actuators) by default and in upper-body mode', () => {
+    expect(generateSceneMjcf(DEFAULT_SCENE)).not.toContain('<motor ');
+    expect(generateSceneMjcf({ ...TORQUE, upperBody: true })).not.toContain('<motor ');
+  });
+});
+
+describe('torque control', () => {
+  it('moves the VH by joint torques only: zero xfrc_applied on the VH and no motor above its limit, every step', () => {
+    const world = new World(mj, TORQUE);
+    const sim = world.sim;
+    const vhBodies = humanRoles(false).map((r) => sim.bodyId('vh', r));
+    const limits = hinges('vh', false).map((h) => ({ a: sim.actuatorId(h.name), limit: strengthNm(h, TORQUE) }));
+    const w = new Float64Array(6);
+    const head0 = world.bodyPos('vh', 'head');
+    let worstWrench = 0;
+    let worstOver = -Infinity;
+    const reach = (t: number) => ({
+      vh: {
+        bodyTargets: [
+          {
+            role: 'right_hand' as const,
+            pos: [head0[0] + 0.3, -0.1, head0[2] - 0.1] as const,
+            vel: [0, 0, 0] as const,
+          },
+        ]
+          .filter(() => t > 0.1)
+          .map((b) => ({
+            ...b,
+            pos: [...b.pos] as [number, number, number],
+            vel: [...b.vel] as [number, number, number],
+          })),
+      },
+      avatar: { bodyTargets: [] },
+    });
+    for (let i = 0; i < 400; i++) {
+      world.step(reach);
+      for (const b of vhBodies) {
+        sim.appliedWrench(b, w);
+        for (const x of w) worstWrench = Math.max(worstWrench, Math.abs(x));
+      }
+      const f = sim.actuatorForces();
+      for (const { a, limit } of limits) {
+        worstOver = Math.max(worstOver, Math.abs(f[a]) - limit);
+      }
+    }
+    expect(worstWrench).toBe(0);
+    expect(worstOver).toBeLessThanOrEqual(1e-9);
+    // The motors did the work: the reaching hand moved towards its target.
+    expect(world.bodyPos('vh', 'right_hand')[0]).toBeGreaterThan(head0[0] + 0.1);
+    world.dispose();
+  });
+});
+
+describe('balance on its own feet', () => {
+  it('stands in guard for 60 s on its motors alone, head within 5 cm, no applied wrench, no motor over its limit', () => {
+    const world = new World(mj, TORQUE);
+    const sim = world.sim;
+    const vhBodies = humanRoles(false).map((r) => sim.bodyId('vh', r));
+    const limits = hinges('vh', false).map((h) => ({ a: sim.actuatorId(h.name), limit: strengthNm(h, TORQUE) }));
+    const w = new Float64Array(6);
+    const head0 = world.bodyPos('vh', 'head');
+    let worstWrench = 0;
+    let worstOver = -Infinity;
+    let worstHeadM = 0;
+    const steps = Math.round(60 / TORQUE.timestepS);
+    for (let i = 0; i < steps; i++) {
+      world.step(() => NONE);
+      for (const b of vhBodies) {
+        sim.appliedWrench(b, w);
+        for (const x of w) worstWrench = Math.max(worstWrench, Math.abs(x));
+      }
+      const f = sim.actuatorForces();
+      for (const { a, limit } of limits) worstOver = Math.max(worstOver, Math.abs(f[a]) - limit);
+      worstHeadM = Math.max(worstHeadM, dist(world.bodyPos('vh', 'head'), head0));
+    }
+    expect(world.time).toBeGreaterThanOrEqual(60 - 1e-9);
+    expect(worstWrench).toBe(0);
+    expect(worstOver).toBeLessThanOrEqual(1e-9);
+    expect(worstHeadM).toBeLessThan(0.05);
+    world.dispose();
+  }, 240_000);
+
+  // The largest impulses recovered (10 ms pushes, bisected to 0.5 N·s): about 7.5 N·s forwards, 22 N·s sideways and
+  // 15 N·s backwards (body/guard-stance.ts: BALANCED_STANCE_OFFSET_DEG); the tests push a little under them.
+  it.each([
+    ['forwards', 6, [1, 0, 0]],
+    ['sideways', 18, [0, 1, 0]],
+    ['backwards', 12, [-1, 0, 0]],
+  ] as const)('recovers from a push to the chest %s of %d N·s', (_, impulseNs, dir) => {
+    const world = new World(mj, TORQUE);
+    for (let i = 0; i < 500; i++) world.step(() => NONE);
+    const z0 = world.bodyPos('vh', 'waist')[2];
+    const com0 = world.centreOfMass('vh');
+    const pushSteps = 10;
+    const forceN = impulseNs / (pushSteps * TORQUE.timestepS);
+    let lowest = z0;
+    let furthestM = 0;
+    for (let i = 0; i < 4000; i++) {
+      const push =
+        i < pushSteps ? { human: 'vh' as const, role: 'chest' as const, forceN: scale(dir, forceN) } : undefined;
+      world.step(() => NONE, push);
+      lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
+      furthestM = Math.max(furthestM, dist(world.centreOfMass('vh'), com0));
+    }
+    // The push moved it, it did not fall, and it came back to where it stood.
+    expect(furthestM).toBeGreaterThan(0.01);
+    expect(lowest).toBeGreaterThan(0.7 * z0);
+    expect(dist(world.centreOfMass('vh'), com0)).toBeLessThan(0.02);
+    world.dispose();
+  });
+});
+
+describe('the balance formulas', () => {
+  const rig = {
+    massKg: 65,
+    gravityMps2: 9.81,
+    copSideM: 0.03,
+    comTarget: [0.02, 0, 0.93],
+    balance: BALANCE,
+  } as unknown as TorqueRig;
+
+  it('asks the ground for the weight, and a spring and damper on the centre of mass', () => {
+    const f = balanceForce(rig, [0.03, -0.01, 0.93], [0.1, 0, 0], [0, 0, 0]);
+    expect(f[2]).toBeCloseTo(65 * 9.81, 9);
+    expect(f[0]).toBeCloseTo(BALANCE.comKp * -0.01 - BALANCE.comKd * 0.1, 9);
+    expect(f[1]).toBeCloseTo(BALANCE.comKp * 0.01, 9);
+    // A waist target moves the centre of mass, never beyond what planted feet allow.
+    const far = balanceForce(rig, [0.02, 0, 0.93], [0, 0, 0], [-1, 0, 0]);
+    expect(far[0]).toBeCloseTo(-BALANCE.comKp * BALANCE.comShiftMaxM, 9);
+  });
+
+  const soles: [Sole, Sole] = [
+    { centre: [0.04, 0.15, 0.03], halfLengthM: 0.06 },
+    { centre: [0.04, -0.15, 0.03], halfLengthM: 0.06 },
+  ];
+
+  it('shares the weight by where the centre of pressure must be, and keeps it on the soles', () => {
+    const even = footWrenches(rig, soles, [0.04, 0, 0.93], [0, 0, 600]);
+    expect(even[0].force).toEqual([0, 0, 300]);
+    expect(even[1].force).toEqual([0, 0, 300]);
+    expect(even[0].torque[1]).toBeCloseTo(0, 9);
+    const left = footWrenches(rig, soles, [0.04, 0.075, 0.93], [0, 0, 600]);
+    expect(left[0].force[2]).toBeCloseTo(450, 9);
+    // A push to the right is the weight shifted to the left foot (the centre of pressure left of the centre of mass).
+    const pushRight = footWrenches(rig, soles, [0.04, 0, 0.93], [0, -60, 600]);
+    expect(pushRight[0].force[2]).toBeGreaterThan(300);
+    // Each foot keeps some weight, so friction holds it.
+    const far = footWrenches(rig, soles, [0.04, 0.5, 0.93], [0, 0, 600]);
+    expect(far[1].force[2]).toBeCloseTo(600 * BALANCE.minFootLoadShare, 9);
+    // The centre of mass 5 cm ahead of the soles: the ground's moment tips it back (−y), the load on the toes;
+    // capped where the centre of pressure reaches the sole's front.
+    const ahead = footWrenches(rig, soles, [0.09, 0, 0.93], [0, 0, 600]);
+    expect(ahead[0].torque[1]).toBeCloseTo(-0.5 * 600 * 0.05, 9);
+    const tooFar = footWrenches(rig, soles, [0.3, 0, 0.93], [0, 0, 600]);
+    expect(tooFar[0].torque[1]).toBeCloseTo(-300 * 0.06, 9);
+  });
+});
