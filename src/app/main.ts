@@ -7,7 +7,9 @@ import { hand, SIDES, type Side } from '../body/roles';
 import { spidarApi, type SpidarApi } from '../devices/spidar/api';
 import { fetchSpidarCore } from '../devices/spidar/core';
 import { SpidarEmulator } from '../devices/spidar/emulator/emulator';
-import { SpidarHost } from '../devices/spidar/host';
+import { RemoteEmulator } from '../devices/spidar/emulator/remote';
+import { SpidarHost, type SpidarHostApi } from '../devices/spidar/host';
+import { RemoteSpidarHost } from '../devices/spidar/remote-host';
 import { wireSpidarControls } from '../devices/spidar/page';
 import { browserSerial } from '../devices/spidar/web-serial';
 import { MouseSource, type MouseGeometry } from '../input/mouse-source';
@@ -75,7 +77,7 @@ class App {
   alpha!: SimAlpha;
   view!: View;
   mouse!: MouseSource;
-  spidar!: SpidarHost;
+  spidar!: SpidarHostApi;
   spidarApi!: SpidarApi;
   readonly loop: Loop;
   private readonly predictors = new PredictorCache(
@@ -97,14 +99,14 @@ class App {
     private readonly mj: Mujoco,
     public settings: Settings,
     private readonly url: UrlOptions,
-    /** device=emulated: the emulated SPIDAR-H behind navigator.serial. */
-    private readonly emulator: SpidarEmulator | undefined,
+    /** device=emulated: the emulated SPIDAR-H behind navigator.serial (manual clock), or in its own worker (real time). */
+    private readonly emulator: SpidarEmulator | RemoteEmulator | undefined,
   ) {
     this.spidar = this.buildSpidar();
     this.loop = new Loop({
       alpha: () => this.alpha,
       spidar: this.spidar,
-      emulator,
+      emulator: emulator instanceof SpidarEmulator ? emulator : undefined,
       manualClock: url.manualClock,
       maxLagPerFrameMs: () => this.settings.maxLagPerFrameMs,
       timeScale: () => this.settings.timeScale,
@@ -182,19 +184,24 @@ class App {
     requestAnimationFrame((t) => this.frame(t));
   }
 
-  /** The SPIDAR-H host on Web Serial (or the emulated device), its buttons, and the switch between it and the mouse. */
-  private buildSpidar(): SpidarHost {
-    const host = new SpidarHost({
-      serial: browserSerial(),
+  /**
+   * The SPIDAR-H host on Web Serial (or the emulated device), its buttons, and the switch between it and the mouse.
+   * Real time: the host runs in the haptic worker, off the frame loop; manual clock: here, in lockstep with Sim α.
+   */
+  private buildSpidar(): SpidarHostApi {
+    const parts = {
       module: () => fetchSpidarCore(),
-      clock: this.url.manualClock ? () => this.loop.steppedMs : () => performance.now(),
       settings: () => spidarSettingsOf(this.settings),
       storage: localStorage,
       guardHands: () => this.alpha.guardHands.avatar,
       notify,
-      live: (live, why) => this.spidarLive(live, why),
+      live: (live: boolean, why: Label) => this.spidarLive(live, why),
       changed: () => this.refreshSpidar(),
-    });
+    };
+    const remote = this.emulator instanceof RemoteEmulator ? this.emulator : undefined;
+    const host: SpidarHostApi = this.url.manualClock
+      ? new SpidarHost({ ...parts, serial: browserSerial(), clock: () => this.loop.steppedMs })
+      : new RemoteSpidarHost({ ...parts, serial: browserSerial(), emulator: remote });
     this.spidarApi = spidarApi(host, this.emulator);
     // A demo without a device: the mouse moves the emulated grips, which move the avatar through the driver.
     this.emulator?.followHands((side) => {
@@ -465,14 +472,14 @@ async function boot(): Promise<App> {
   for (const e of url.errors) notify(e, 'error');
   if (stored.warning) notify(stored.warning, 'error');
   const mj = await loadEngineWithProgress(wasmUrl);
+  // Real time: the emulated device is a machine of its own, in its worker; manual clock: in the page, in lockstep.
   const emulator =
-    url.device === 'emulated'
-      ? await SpidarEmulator.create(await fetchSpidarCore(), {
-          clock: url.manualClock ? 'manual' : 'realtime',
-          seed: url.seed,
-        })
-      : undefined;
-  emulator?.installAsNavigatorSerial(navigator);
+    url.device !== 'emulated'
+      ? undefined
+      : url.manualClock
+        ? await SpidarEmulator.create(await fetchSpidarCore(), { clock: 'manual', seed: url.seed })
+        : await RemoteEmulator.create(await fetchSpidarCore(), url.seed);
+  if (emulator instanceof SpidarEmulator) emulator.installAsNavigatorSerial(navigator);
   loadingProgress(APP_TEXT.building);
   const app = new App(mj, stored.settings, url, emulator);
   app.start();

@@ -2,7 +2,7 @@
 // and, with device=emulated, the emulated device's test hooks.
 import type { Calibration } from './calibration';
 import type { SpidarEmulator } from './emulator/emulator';
-import type { HostStatus, SpidarHost } from './host';
+import type { HostStatus, SpidarHostApi } from './host';
 
 /** The emulator's test hooks (hands are 'left' / 'right', positions in the device frame, m). */
 export type SpidarEmulatorApi = Pick<
@@ -34,12 +34,12 @@ export interface SpidarApi {
   /** The guided calibration: resolves when the held grips were captured as home and saved. */
   calibrate(): Promise<Calibration>;
   calibration(): Calibration | undefined;
-  importCalibration(json: unknown): Calibration;
+  importCalibration(json: unknown): Calibration | Promise<Calibration>;
   /** Present with device=emulated. */
   emulator: SpidarEmulatorApi | undefined;
 }
 
-export function spidarApi(host: SpidarHost, emulator: SpidarEmulator | undefined): SpidarApi {
+export function spidarApi(host: SpidarHostApi, emulator: SpidarEmulatorApi | undefined): SpidarApi {
   return {
     status: () => host.status(),
     connect: () => host.requestConnect(),

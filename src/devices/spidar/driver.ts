@@ -21,7 +21,7 @@ import {
 } from './calibration';
 import type { MessageFields } from './codec';
 import type { CodecCounters, SpidarCore } from './core';
-import { hapticForces, type ContactForce } from './haptic-force';
+import { hapticForces, type ContactForce, type HapticForce } from './haptic-force';
 import { FLAG, HAND_INDEX, HANDS, positionStatusName, WIRES_PER_HAND, type PositionStatus } from './protocol';
 import { SerialLink } from './serial-link';
 import { SpidarSession, type SessionConfig, type SessionState } from './session';
@@ -117,6 +117,16 @@ export interface DriverStatus {
 }
 
 const SIDE_OF_HAND: Side[] = ['right', 'left'];
+
+/** Both hands' forces times k, clamped to 0…1 so a scale can only weaken a force that is already within the limit. */
+function scaleHaptic(h: Record<Side, HapticForce>, k: number): Record<Side, HapticForce> {
+  const f = Math.min(1, Math.max(0, Number.isFinite(k) ? k : 0));
+  if (f === 1) return h;
+  return {
+    right: { forceN: scale(h.right.forceN, f), clamped: h.right.clamped },
+    left: { forceN: scale(h.left.forceN, f), clamped: h.left.clamped },
+  };
+}
 const ZERO: Vec3 = [0, 0, 0];
 
 export class SpidarDriver {
@@ -131,7 +141,7 @@ export class SpidarDriver {
   private visible = true;
   private stepMs = 0;
   private nextForceMs = 0;
-  private haptic: Record<Side, { forceN: Vec3; clamped: boolean }> = {
+  private haptic: Record<Side, HapticForce> = {
     left: { forceN: ZERO, clamped: false },
     right: { forceN: ZERO, clamped: false },
   };
@@ -294,8 +304,11 @@ export class SpidarDriver {
     return t;
   }
 
-  /** After every Sim α step: retries and probes, the fallback check, and FORCE when one is due. */
-  afterStep(dtMs: number, contacts: readonly ContactForce[]): void {
+  /**
+   * After every Sim α step (or each beat of the haptic worker): retries and probes, the fallback check, and FORCE
+   * when one is due; forceScale (0…1) fades a force the page has stopped updating (stale-force.ts).
+   */
+  afterStep(dtMs: number, contacts: readonly ContactForce[], forceScale = 1): void {
     const session = this.session;
     if (!session || this.link === 'lost' || this.link === 'closed') return;
     session.poll();
@@ -304,7 +317,7 @@ export class SpidarDriver {
     if (this.stepMs < this.nextForceMs || !this.calibration) return;
     // The FORCE stream follows simulated time, so its rate holds whatever the frame rate.
     this.nextForceMs = Math.max(this.nextForceMs + 1000 / this.settings.forceRateHz, this.stepMs);
-    this.haptic = hapticForces(contacts, this.settings.maxForceN);
+    this.haptic = scaleHaptic(hapticForces(contacts, this.settings.maxForceN), forceScale);
     const any = norm(this.haptic.right.forceN) > 0 || norm(this.haptic.left.forceN) > 0;
     if (any && !this.hadForce) this.contactOnsetWallMs = performance.now();
     this.hadForce = any;

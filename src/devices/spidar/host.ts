@@ -5,6 +5,7 @@
 // visibility to the driver.
 import type { Side } from '../../body/roles';
 import type { Vec3 } from '../../math/vec';
+import type { InputSource } from '../../input/source';
 import type { Label } from '../../schema/param';
 import {
   calibrationJson,
@@ -56,7 +57,29 @@ export type HostStatus = {
   targets?: Partial<Record<Side, Vec3>>;
 } & Partial<Omit<DriverStatus, 'link'>>;
 
-export class SpidarHost {
+/** What the page uses of a SPIDAR-H host: this one (in the page, the manual clock) or the haptic worker's proxy. */
+export interface SpidarHostApi {
+  readonly source: InputSource;
+  readonly available: boolean;
+  readonly engaged: boolean;
+  readonly live: boolean;
+  readonly active: boolean;
+  start(): void;
+  requestConnect(): Promise<void>;
+  disconnect(): Promise<void>;
+  afterStep(dtMs: number, contacts: readonly ContactForce[]): void;
+  setVisible(visible: boolean): void;
+  settingsChanged(): void;
+  calibrate(): Promise<Calibration>;
+  calibration(): Calibration | undefined;
+  exportCalibration(): string | undefined;
+  /** Throws (in the page) or rejects (the worker's proxy) with a CalibrationError, changing nothing. */
+  importCalibration(json: unknown): Calibration | Promise<Calibration>;
+  worldToGrip(side: Side, pWorld: Vec3): Vec3 | undefined;
+  status(): HostStatus;
+}
+
+export class SpidarHost implements SpidarHostApi {
   readonly source: SpidarSource;
   private driver: SpidarDriver | undefined;
   private core: Promise<SpidarCore> | undefined;
@@ -306,9 +329,9 @@ export class SpidarHost {
     await this.driver?.close();
   }
 
-  afterStep(dtMs: number, contacts: readonly ContactForce[]): void {
+  afterStep(dtMs: number, contacts: readonly ContactForce[], forceScale = 1): void {
     if (this.retry) this.retryIfDue();
-    this.driver?.afterStep(dtMs, contacts);
+    this.driver?.afterStep(dtMs, contacts, forceScale);
   }
 
   setVisible(visible: boolean): void {

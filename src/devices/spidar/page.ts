@@ -2,7 +2,7 @@
 // chooser needs), the guided Calibrate step, calibration export (a JSON download) and import (a file),
 // and DISARM whenever the page is hidden or left.
 import type { Label } from '../../schema/param';
-import type { SpidarHost } from './host';
+import type { SpidarHostApi } from './host';
 import { labelOf } from './labels';
 
 export interface SpidarControls {
@@ -15,7 +15,7 @@ export interface SpidarControls {
 
 /** Wire the controls; returns the function that brings the buttons up to date with the link. */
 export function wireSpidarControls(
-  host: SpidarHost,
+  host: SpidarHostApi,
   ui: SpidarControls,
   doc: Document,
   notify: (text: Label, level: 'info' | 'error') => void,
@@ -38,7 +38,7 @@ export function wireSpidarControls(
     ui.importInput.value = '';
     if (!file) return;
     try {
-      host.importCalibration(await file.text());
+      await host.importCalibration(await file.text());
       notify(
         {
           en: `SPIDAR-H calibration imported from ${file.name} and saved in this browser.`,

@@ -36,6 +36,8 @@ const LOG_FRAMES = 50_000;
 export class EmulatedSpidar {
   /** Device clock, µs (wraps as a u32 on the wire). */
   nowUs = 0;
+  /** The clock of ReceivedFrame.wallMs: the page's performance.now(), also when the device runs in a worker. */
+  wallMs: () => number = () => performance.now();
   /** Bytes the device writes go here while a host has the port open. */
   toHost: ((bytes: Uint8Array) => void) | undefined;
   /** Where the mouse wants a grip (device frame), for demos; a script's moveGrip takes over from it. */
@@ -43,6 +45,8 @@ export class EmulatedSpidar {
   /** The protocol version the emulated firmware speaks; another than the core's emulates a mismatched device. */
   firmwareVersion: number;
   readonly received: ReceivedFrame[] = [];
+  /** Frames ever logged (the log keeps the last LOG_FRAMES). */
+  logged = 0;
   flags: DeviceFlags | undefined;
   readonly grips: Vec3[];
   private scripted = false;
@@ -82,7 +86,7 @@ export class EmulatedSpidar {
 
   /** Bytes from the host's port. */
   fromHost(bytes: Uint8Array): void {
-    const wallMs = performance.now();
+    const wallMs = this.wallMs();
     const frames = this.sniffer.feed(bytes);
     for (const f of frames) {
       const d = decodeFrame(f);
@@ -116,6 +120,7 @@ export class EmulatedSpidar {
   }
 
   private log(f: ReceivedFrame): void {
+    this.logged++;
     this.received.push(f);
     if (this.received.length > LOG_FRAMES) this.received.splice(0, this.received.length - LOG_FRAMES);
   }

@@ -7,6 +7,7 @@ import { seededRandom } from '../../../math/random';
 import { HAND_INDEX } from '../protocol';
 import { DEVICE_TICK_US, EmulatedSpidar, type DeviceFlags, type ReceivedFrame } from './device';
 import { EmulatedSerialPort } from './port';
+import { RealTimeTicks } from './real-time';
 import { EmulatedSerial } from './serial';
 
 export type EmulatorClock = 'manual' | 'realtime';
@@ -25,8 +26,6 @@ export interface EmulatorOptions {
 export const EMULATED_DEVICE_ID = 0x31445053;
 /** STMicroelectronics' virtual COM port ids, as a Cortex-M4F board running the core would enumerate. */
 export const EMULATED_USB = { usbVendorId: 0x0483, usbProductId: 0x5740 } as const;
-/** Under the real-time clock the device catches up at most this many ticks per timer callback (a hidden tab's timers are slowed). */
-const MAX_CATCH_UP_TICKS = 1000;
 
 /** Let every pending promise continuation (stream reads, writes, the driver's handlers) run. */
 function settle(): Promise<void> {
@@ -48,10 +47,20 @@ export interface ForceFrame {
   left: Vec3;
 }
 
+/** The FORCE frames of a device's received log. */
+export function forceFrames(received: readonly ReceivedFrame[]): ForceFrame[] {
+  return received
+    .filter((f) => f.name === 'FORCE')
+    .map((f) => {
+      const force = (f.fields as { force: number[][] }).force;
+      return { deviceUs: f.deviceUs, wallMs: f.wallMs, seq: f.seq, right: force[0] as Vec3, left: force[1] as Vec3 };
+    });
+}
+
 export class SpidarEmulator {
   readonly serial: EmulatedSerial;
   private pendingMs = 0;
-  private lastWallMs = performance.now();
+  private readonly ticks = new RealTimeTicks();
   private timer: ReturnType<typeof setInterval> | undefined;
 
   private constructor(
@@ -82,12 +91,7 @@ export class SpidarEmulator {
   }
 
   private catchUp(): void {
-    const now = performance.now();
-    const ticks = Math.min(Math.floor(now - this.lastWallMs), MAX_CATCH_UP_TICKS);
-    if (ticks <= 0) return;
-    this.lastWallMs += ticks;
-    if (now - this.lastWallMs > MAX_CATCH_UP_TICKS) this.lastWallMs = now;
-    for (let i = 0; i < ticks; i++) this.device.tick();
+    for (let i = this.ticks.due(performance.now()); i > 0; i--) this.device.tick();
   }
 
   /**
@@ -158,12 +162,7 @@ export class SpidarEmulator {
   }
 
   forces(): ForceFrame[] {
-    return this.device.received
-      .filter((f) => f.name === 'FORCE')
-      .map((f) => {
-        const force = (f.fields as { force: number[][] }).force;
-        return { deviceUs: f.deviceUs, wallMs: f.wallMs, seq: f.seq, right: force[0] as Vec3, left: force[1] as Vec3 };
-      });
+    return forceFrames(this.device.received);
   }
 
   tensions(): number[] {

@@ -5,7 +5,13 @@
 // program holds (`busy`) refuses to open as Chromium's does, with a NetworkError.
 // As on a real CDC device the baud rate is checked but does not limit the throughput.
 import type { SerialOptions, SerialPortInfo, SerialPortLike } from '../web-serial';
-import type { EmulatedSpidar } from './device';
+
+/** The device end of the cable: the emulated device itself, or (in the haptic worker) a channel to its worker. */
+export interface DeviceWire {
+  fromHost(bytes: Uint8Array): void;
+  /** Set while a host has the port open; what the device sends goes here. */
+  toHost: ((bytes: Uint8Array) => void) | undefined;
+}
 
 /** Bytes waiting unread in the readable beyond which the port reports a buffer overrun. */
 const OVERRUN_BYTES = 1 << 20;
@@ -27,7 +33,7 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
   onPlug: ((type: 'connect' | 'disconnect') => void) | undefined;
 
   constructor(
-    readonly device: EmulatedSpidar,
+    readonly device: DeviceWire,
     private readonly info: SerialPortInfo,
     private readonly random: () => number,
   ) {

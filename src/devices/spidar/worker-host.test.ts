@@ -1,0 +1,171 @@
+// The haptic worker's parts in Node: the stale-force fade, the page's input and its age, the device clock under
+// real time, the granted serial, and a host driving the emulated device over a MessagePort cable (as the two
+// workers do) through a page stall: FORCE keeps coming, fades to zero, and the watchdog never trips.
+import { afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { norm } from '../../math/vec';
+import { seededRandom } from '../../math/random';
+import { EmulatedSpidar } from './emulator/device';
+import { EMULATED_DEVICE_ID, EMULATED_USB, forceFrames } from './emulator/emulator';
+import { EmulatedSerialPort } from './emulator/port';
+import { MAX_CATCH_UP_TICKS, RealTimeTicks } from './emulator/real-time';
+import { EmulatedSerial } from './emulator/serial';
+import type { ContactForce } from './haptic-force';
+import { SpidarHost } from './host';
+import { nodeSpidarModule } from './node-core';
+import { STALE_FORCE_HOLD_MS, STALE_FORCE_ZERO_MS, staleForceScale } from './stale-force';
+import { memoryStorage, RIG_GUARD, RIG_SETTINGS } from './test-rig';
+import { CableWire, GrantedSerial, HapticInput, mirroredStorage } from './worker-host';
+
+let module: WebAssembly.Module;
+beforeAll(async () => {
+  module = await nodeSpidarModule();
+});
+
+describe('the stale-force fade', () => {
+  it('keeps the force for STALE_FORCE_HOLD_MS, fades it linearly, and is zero from STALE_FORCE_ZERO_MS on', () => {
+    expect(staleForceScale(0)).toBe(1);
+    expect(staleForceScale(STALE_FORCE_HOLD_MS)).toBe(1);
+    expect(staleForceScale((STALE_FORCE_HOLD_MS + STALE_FORCE_ZERO_MS) / 2)).toBeCloseTo(0.5, 12);
+    expect(staleForceScale(STALE_FORCE_ZERO_MS)).toBe(0);
+    expect(staleForceScale(10_000)).toBe(0);
+    expect(staleForceScale(Infinity)).toBe(0);
+    expect(staleForceScale(NaN)).toBe(0);
+    for (let ms = 0; ms < 150; ms++) expect(staleForceScale(ms + 1)).toBeLessThanOrEqual(staleForceScale(ms));
+  });
+
+  it('the page input: nothing until the first update, then fading with its age', () => {
+    const input = new HapticInput();
+    expect(input.contacts).toEqual([]);
+    expect(input.scale(0)).toBe(0);
+    const c: ContactForce[] = [{ avatarRole: 'right_hand', forceOnAvatarN: [1, 0, 0] }];
+    input.set(c, 1000);
+    expect(input.contacts).toBe(c);
+    expect(input.scale(1000 + STALE_FORCE_HOLD_MS)).toBe(1);
+    expect(input.scale(1000 + STALE_FORCE_ZERO_MS)).toBe(0);
+  });
+});
+
+describe('the device clock under real time', () => {
+  it('owes one tick per whole ms, carries fractions, and catches up at most MAX_CATCH_UP_TICKS at once', () => {
+    const t = new RealTimeTicks(0);
+    expect(t.due(0.9)).toBe(0);
+    expect(t.due(1.5)).toBe(1);
+    expect(t.due(3.2)).toBe(2);
+    expect(t.due(3.2 + 10 * MAX_CATCH_UP_TICKS)).toBe(MAX_CATCH_UP_TICKS);
+    // After a long stall it starts again from now instead of paying the rest off.
+    expect(t.due(3.2 + 10 * MAX_CATCH_UP_TICKS + 1)).toBe(1);
+  });
+});
+
+describe('the worker storage', () => {
+  it('reads the page entries it was given and writes through', () => {
+    const writes: [string, string][] = [];
+    const s = mirroredStorage({ a: '1' }, (k, v) => writes.push([k, v]));
+    expect(s.getItem('a')).toBe('1');
+    s.setItem('b', '2');
+    expect(s.getItem('b')).toBe('2');
+    expect(writes).toEqual([['b', '2']]);
+  });
+});
+
+/** A host on a manual clock and an emulated device, joined by a MessagePort cable as the two workers are. */
+async function cabled() {
+  const device = await EmulatedSpidar.create(module, EMULATED_DEVICE_ID, 3);
+  const channel = new MessageChannel();
+  device.toHost = (bytes) => channel.port1.postMessage(bytes, [bytes.buffer]);
+  channel.port1.onmessage = (e: MessageEvent<Uint8Array>) => device.fromHost(e.data);
+  const port = new EmulatedSerialPort(new CableWire(channel.port2), { ...EMULATED_USB }, seededRandom(7));
+  const serial = new GrantedSerial(new EmulatedSerial(port));
+  let now = 0;
+  const messages: string[] = [];
+  const host = new SpidarHost({
+    serial,
+    module: () => Promise.resolve(module),
+    clock: () => now,
+    settings: () => RIG_SETTINGS,
+    storage: memoryStorage(),
+    guardHands: () => RIG_GUARD,
+    notify: (text) => messages.push(text.en),
+    live: () => undefined,
+    changed: () => undefined,
+  });
+  host.start();
+  const input = new HapticInput();
+  /** Messages over the cable are delivered by the event loop: let it run. */
+  const settle = () => new Promise<void>((r) => setImmediate(r));
+  /** ms of host time: the worker's beat (every 2 ms), one device tick per ms. */
+  const run = async (ms: number) => {
+    for (let i = 0; i < ms; i++) {
+      now += 1;
+      if (now % 2 === 0) host.afterStep(2, input.contacts, input.scale(now));
+      await settle();
+      device.tick();
+      await settle();
+    }
+  };
+  const close = () => {
+    channel.port1.close();
+    channel.port2.close();
+  };
+  return { device, serial, host, input, run, messages, now: () => now, close };
+}
+
+describe('the host and the device over the cable', () => {
+  let close: (() => void) | undefined;
+  afterEach(() => close?.());
+
+  it('the page stalls: FORCE keeps coming, the stale force fades to zero, the watchdog never trips', async () => {
+    const c = await cabled();
+    close = c.close;
+    await c.host.requestConnect();
+    await c.run(20);
+    expect(c.host.status()).toMatchObject({ link: 'armed', live: true });
+    const push: ContactForce[] = [{ avatarRole: 'right_hand', forceOnAvatarN: [2, 0, 0] }];
+    // The page posts every 4 ms for 40 ms...
+    for (let i = 0; i < 10; i++) {
+      c.input.set(push, c.now());
+      await c.run(4);
+    }
+    const stallAt = c.now();
+    // ...then its main thread stalls for 300 ms: no updates at all.
+    await c.run(300);
+    const frames = forceFrames(c.device.received);
+    const during = frames.filter((f) => f.deviceUs / 1000 > stallAt + 2);
+    expect(during.length).toBeGreaterThanOrEqual(0.45 * 300);
+    const gapsMs = during.slice(1).map((f, i) => (f.deviceUs - during[i].deviceUs) / 1000);
+    expect(Math.max(...gapsMs)).toBeLessThanOrEqual(4);
+    const mag = (ms: number) => {
+      const f = during.find((x) => x.deviceUs / 1000 >= stallAt + ms);
+      return f ? norm(f.right) : NaN;
+    };
+    expect(mag(STALE_FORCE_HOLD_MS - 10)).toBeCloseTo(2, 5);
+    expect(mag((STALE_FORCE_HOLD_MS + STALE_FORCE_ZERO_MS) / 2)).toBeGreaterThan(0.3);
+    expect(mag((STALE_FORCE_HOLD_MS + STALE_FORCE_ZERO_MS) / 2)).toBeLessThan(1.7);
+    for (const f of during.filter((x) => x.deviceUs / 1000 >= stallAt + STALE_FORCE_ZERO_MS + 4))
+      expect(norm(f.right)).toBe(0);
+    expect(c.host.status()).toMatchObject({ link: 'armed', watchdogTrips: 0, forcesRefused: 0 });
+    expect(c.device.flags).toMatchObject({ armed: true, watchdogTripped: false });
+    expect(c.messages.join('\n')).not.toMatch(/watchdog/);
+  });
+
+  it('Connect hands over the port the page was granted, or says why there is none', async () => {
+    const c = await cabled();
+    close = c.close;
+    c.serial.grant = { error: { name: 'NotFoundError', message: 'No port selected by the user.' } };
+    await c.host.requestConnect();
+    expect(c.messages.at(-1)).toBe('No SPIDAR-H was chosen (check the USB filters in Settings).');
+    expect(c.host.status().link).toBe('disconnected');
+    // A port granted before (the emulated chooser), then found again by its USB ids.
+    await c.host.requestConnect();
+    await c.run(20);
+    await c.host.disconnect();
+    c.serial.grant = { info: { ...EMULATED_USB } };
+    await c.host.requestConnect();
+    await c.run(20);
+    expect(c.host.status()).toMatchObject({ link: 'armed', live: true });
+    c.serial.grant = { info: { usbVendorId: 0x1234, usbProductId: 1 } };
+    await c.host.disconnect();
+    await c.host.requestConnect();
+    expect(c.messages.at(-1)).toBe('No SPIDAR-H was chosen (check the USB filters in Settings).');
+  });
+});

@@ -1,0 +1,84 @@
+// The parts of the haptic worker (src/workers/spidar-host.worker.ts) that are not the worker's own wiring: the
+// cable to the emulated device's worker, the serial whose requestPort hands over the port the page's click granted,
+// the calibration store's storage written through to the page, and the page's latest haptic input with its age.
+import type { ContactForce } from './haptic-force';
+import type { DeviceWire } from './emulator/port';
+import { staleForceScale } from './stale-force';
+import { portMatches, type SerialLike, type SerialPortFilter, type SerialPortLike } from './web-serial';
+import type { Grant } from './worker-protocol';
+
+/** The serial bytes over a MessagePort to the emulated device's worker (the device end: spidar-device.worker.ts). */
+export class CableWire implements DeviceWire {
+  toHost: ((bytes: Uint8Array) => void) | undefined;
+
+  constructor(private readonly cable: MessagePort) {
+    cable.onmessage = (e: MessageEvent<Uint8Array>) => this.toHost?.(e.data);
+  }
+
+  fromHost(bytes: Uint8Array): void {
+    this.cable.postMessage(bytes, [bytes.buffer]);
+  }
+}
+
+/**
+ * The worker's navigator.serial. Its requestPort hands over the port the page's Connect was granted (found with
+ * getPorts by its USB ids), or fails as the page's chooser did; with no grant (the emulated port) it asks the inner
+ * serial itself.
+ */
+export class GrantedSerial extends EventTarget implements SerialLike {
+  grant: Grant | undefined;
+
+  constructor(private readonly inner: SerialLike) {
+    super();
+    for (const type of ['connect', 'disconnect'])
+      inner.addEventListener(type, () => this.dispatchEvent(new Event(type)));
+  }
+
+  async requestPort(options?: { filters?: SerialPortFilter[] }): Promise<SerialPortLike> {
+    const g = this.grant;
+    this.grant = undefined;
+    if (!g) return this.inner.requestPort(options);
+    if ('error' in g) throw new DOMException(g.error.message, g.error.name);
+    const port = (await this.inner.getPorts()).find((p) => portMatches(p.getInfo(), [g.info]));
+    if (!port) throw new DOMException('No port selected by the user.', 'NotFoundError');
+    return port;
+  }
+
+  getPorts(): Promise<SerialPortLike[]> {
+    return this.inner.getPorts();
+  }
+}
+
+/** A Storage in the worker (which has no localStorage), seeded from the page's and written through to it. */
+export function mirroredStorage(entries: Record<string, string>, write: (key: string, value: string) => void): Storage {
+  const m = new Map(Object.entries(entries));
+  return {
+    getItem: (k) => m.get(k) ?? null,
+    setItem: (key, value) => {
+      m.set(key, value);
+      write(key, value);
+    },
+    removeItem: (k) => void m.delete(k),
+    clear: () => m.clear(),
+    key: (i) => [...m.keys()][i] ?? null,
+    get length() {
+      return m.size;
+    },
+  };
+}
+
+/** The page's latest contacts (posted after its Sim α steps) and when they came: the FORCE stream's input. */
+export class HapticInput {
+  contacts: readonly ContactForce[] = [];
+  private atMs = -Infinity;
+
+  set(contacts: readonly ContactForce[], nowMs: number): void {
+    this.contacts = contacts;
+    this.atMs = nowMs;
+  }
+
+  /** How much of the force from these contacts may still be sent at nowMs (stale-force.ts). */
+  scale(nowMs: number): number {
+    return staleForceScale(nowMs - this.atMs);
+  }
+}
