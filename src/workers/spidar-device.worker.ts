@@ -8,8 +8,8 @@ import { EmulatedSpidar } from '../devices/spidar/emulator/device';
 import { RealTimeTicks } from '../devices/spidar/emulator/real-time';
 import { MIRROR_PERIOD_MS, type DeviceToPage, type PageToDevice } from '../devices/spidar/worker-protocol';
 
-/** The device loop's beat, ms: one tick each (more when a beat comes late). */
-const DEVICE_BEAT_MS = 1;
+/** The device loop's beat, ms: the ticks owed since the last (one per ms of wall time) run at each. */
+const DEVICE_BEAT_MS = 2;
 
 const post = (m: DeviceToPage) => (self as unknown as Worker).postMessage(m);
 
