@@ -5,7 +5,7 @@
 import type { Vec3 } from '../math/vec';
 import { startCadence } from '../devices/spidar/cadence';
 import { EmulatedSpidar } from '../devices/spidar/emulator/device';
-import { RealTimeTicks } from '../devices/spidar/emulator/real-time';
+import { CableInbox, RealTimeTicks, type CableChunk } from '../devices/spidar/emulator/real-time';
 import { MIRROR_PERIOD_MS, type DeviceToPage, type PageToDevice } from '../devices/spidar/worker-protocol';
 
 /** The device loop's beat, ms: the ticks owed since the last (one per ms of wall time) run at each. */
@@ -16,6 +16,7 @@ const post = (m: DeviceToPage) => (self as unknown as Worker).postMessage(m);
 let device: EmulatedSpidar | undefined;
 let sent = 0;
 const ticks = new RealTimeTicks();
+const inbox = new CableInbox();
 
 function postMirror(d: EmulatedSpidar): void {
   const fresh = Math.min(d.logged - sent, d.received.length);
@@ -40,12 +41,16 @@ async function init(m: Extract<PageToDevice, { type: 'init' }>): Promise<void> {
   d.wallMs = () => performance.timeOrigin + performance.now() - origin;
   const cable = m.cable;
   d.toHost = (bytes) => cable.postMessage(bytes, [bytes.buffer]);
-  cable.onmessage = (e: MessageEvent<Uint8Array>) => d.fromHost(e.data);
+  cable.onmessage = (e: MessageEvent<CableChunk>) => inbox.push(e.data);
   device = d;
   post({ type: 'ready', home: d.info.home.map((h) => [h[0], h[1], h[2]]) });
   let lastMirrorMs = performance.now();
   startCadence(DEVICE_BEAT_MS, () => {
-    for (let i = ticks.due(performance.now()); i > 0; i--) d.tick();
+    const n = ticks.due(performance.now());
+    for (let i = n - 1; i >= 0; i--) {
+      for (const bytes of inbox.due(performance.timeOrigin + ticks.wallMs - i)) d.fromHost(bytes);
+      d.tick();
+    }
     if (performance.now() - lastMirrorMs >= MIRROR_PERIOD_MS) {
       lastMirrorMs = performance.now();
       postMirror(d);
@@ -70,6 +75,7 @@ self.onmessage = (e: MessageEvent<PageToDevice>) => {
   } else if (m.type === 'garbage') d.injectGarbage(m.bytes, m.direction);
   else if (m.type === 'firmware') d.firmwareVersion = m.version;
   else {
+    for (const bytes of inbox.due()) d.fromHost(bytes);
     for (let i = 0; i < m.ms; i++) d.tick();
     postMirror(d);
     post({ type: 'advanced', id: m.id });

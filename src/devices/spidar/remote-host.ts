@@ -44,6 +44,14 @@ export class RemoteSpidarHost implements SpidarHostApi {
   constructor(private readonly o: RemoteHostOptions) {
     this.worker = new Worker(new URL('../../workers/spidar-host.worker.ts', import.meta.url), { type: 'module' });
     this.worker.onmessage = (e: MessageEvent<HostToPage>) => this.onMessage(e.data);
+    this.worker.onerror = (e) =>
+      o.notify(
+        {
+          en: `The SPIDAR-H haptic worker failed (${e.message}); the mouse stays in charge.`,
+          ja: `SPIDAR-H のハプティクス用ワーカーが停止しました（${e.message}）。マウスで操作を続けます。`,
+        },
+        'error',
+      );
     this.source = {
       name: 'SPIDAR-H',
       handTarget: (hand: Side): HandTarget | undefined => this.mirror?.targets[hand],
@@ -79,8 +87,15 @@ export class RemoteSpidarHost implements SpidarHostApi {
 
   private onMessage(m: HostToPage): void {
     if (m.type === 'mirror') {
+      const before = this.mirror;
       this.mirror = m.mirror;
-      this.o.changed();
+      // The buttons follow these; the HUD reads status() as it draws.
+      if (
+        before?.active !== m.mirror.active ||
+        before.live !== m.mirror.live ||
+        before.status.link !== m.mirror.status.link
+      )
+        this.o.changed();
     } else if (m.type === 'notify') this.o.notify(m.text, m.level);
     else if (m.type === 'live') this.o.live(m.live, m.message);
     else if (m.type === 'store') this.store(m.key, m.value);

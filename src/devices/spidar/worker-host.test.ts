@@ -7,7 +7,7 @@ import { seededRandom } from '../../math/random';
 import { EmulatedSpidar } from './emulator/device';
 import { EMULATED_DEVICE_ID, EMULATED_USB, forceFrames } from './emulator/emulator';
 import { EmulatedSerialPort } from './emulator/port';
-import { MAX_CATCH_UP_TICKS, RealTimeTicks } from './emulator/real-time';
+import { CableInbox, MAX_CATCH_UP_TICKS, RealTimeTicks, type CableChunk } from './emulator/real-time';
 import { EmulatedSerial } from './emulator/serial';
 import type { ContactForce } from './haptic-force';
 import { SpidarHost } from './host';
@@ -57,6 +57,21 @@ describe('the device clock under real time', () => {
   });
 });
 
+describe('the cable inbox', () => {
+  it('hands each tick the bytes sent by its time, in order, and everything when asked', () => {
+    const inbox = new CableInbox();
+    const b = (v: number) => Uint8Array.of(v);
+    inbox.push({ atMs: 10, bytes: b(1) });
+    inbox.push({ atMs: 12, bytes: b(2) });
+    inbox.push({ atMs: 15, bytes: b(3) });
+    expect(inbox.due(9)).toEqual([]);
+    expect(inbox.due(12)).toEqual([b(1), b(2)]);
+    expect(inbox.due(14)).toEqual([]);
+    inbox.push({ atMs: 16, bytes: b(4) });
+    expect(inbox.due()).toEqual([b(3), b(4)]);
+  });
+});
+
 describe('the worker storage', () => {
   it('reads the page entries it was given and writes through', () => {
     const writes: [string, string][] = [];
@@ -73,7 +88,7 @@ async function cabled() {
   const device = await EmulatedSpidar.create(module, EMULATED_DEVICE_ID, 3);
   const channel = new MessageChannel();
   device.toHost = (bytes) => channel.port1.postMessage(bytes, [bytes.buffer]);
-  channel.port1.onmessage = (e: MessageEvent<Uint8Array>) => device.fromHost(e.data);
+  channel.port1.onmessage = (e: MessageEvent<CableChunk>) => device.fromHost(e.data.bytes);
   const port = new EmulatedSerialPort(new CableWire(channel.port2), { ...EMULATED_USB }, seededRandom(7));
   const serial = new GrantedSerial(new EmulatedSerial(port));
   let now = 0;

@@ -3,11 +3,15 @@
 // the calibration store's storage written through to the page, and the page's latest haptic input with its age.
 import type { ContactForce } from './haptic-force';
 import type { DeviceWire } from './emulator/port';
+import type { CableChunk } from './emulator/real-time';
 import { staleForceScale } from './stale-force';
 import { portMatches, type SerialLike, type SerialPortFilter, type SerialPortLike } from './web-serial';
 import type { Grant } from './worker-protocol';
 
-/** The serial bytes over a MessagePort to the emulated device's worker (the device end: spidar-device.worker.ts). */
+/**
+ * The serial bytes over a MessagePort to the emulated device's worker (the device end: spidar-device.worker.ts),
+ * host to device stamped with the time they were sent.
+ */
 export class CableWire implements DeviceWire {
   toHost: ((bytes: Uint8Array) => void) | undefined;
 
@@ -16,7 +20,8 @@ export class CableWire implements DeviceWire {
   }
 
   fromHost(bytes: Uint8Array): void {
-    this.cable.postMessage(bytes, [bytes.buffer]);
+    const chunk: CableChunk = { atMs: performance.timeOrigin + performance.now(), bytes };
+    this.cable.postMessage(chunk, [bytes.buffer]);
   }
 }
 
