@@ -4,13 +4,13 @@
 import { defineCatalog } from '../../i18n/catalog';
 import { currentLang, onLangChange } from '../../i18n/lang';
 import type { Label } from '../../schema/param';
-import type { SpidarHost } from './host';
+import type { SpidarHostApi } from './host';
+import { labelOf } from './labels';
 
 const BUTTON = defineCatalog('spidar-button', {
   connect: { en: 'Connect SPIDAR-H', ja: 'SPIDAR-H を接続' },
   disconnect: { en: 'Disconnect SPIDAR-H', ja: 'SPIDAR-H を切断' },
 });
-import { labelOf } from './labels';
 
 export interface SpidarControls {
   connect: HTMLButtonElement;
@@ -22,7 +22,7 @@ export interface SpidarControls {
 
 /** Wire the controls; returns the function that brings the buttons up to date with the link. */
 export function wireSpidarControls(
-  host: SpidarHost,
+  host: SpidarHostApi,
   ui: SpidarControls,
   doc: Document,
   notify: (text: Label, level: 'info' | 'error') => void,
@@ -45,7 +45,7 @@ export function wireSpidarControls(
     ui.importInput.value = '';
     if (!file) return;
     try {
-      host.importCalibration(await file.text());
+      await host.importCalibration(await file.text());
       notify(
         {
           en: `SPIDAR-H calibration imported from ${file.name} and saved in this browser.`,
