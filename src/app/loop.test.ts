@@ -1,6 +1,6 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { DivergenceError } from '../physics/sim';
-import { Loop } from './loop';
+import { Loop, type LoopParts } from './loop';
 import type { SimAlpha } from './sim-alpha';
 
 /** A Sim α stand-in: 1 ms steps, and a mind whose prediction is late from `lateAtS` until `arrive()`. */
@@ -26,7 +26,7 @@ function fakeWorld(lateAtS: number) {
   return { alpha, arrive };
 }
 
-function loopFor(alpha: unknown, maxHoldMs: number): Loop {
+function loopFor(alpha: unknown, maxHoldMs: number, parts: Partial<LoopParts> = {}): Loop {
   return new Loop({
     alpha: () => alpha as SimAlpha,
     spidar: { engaged: false, afterStep: () => {} },
@@ -39,6 +39,7 @@ function loopFor(alpha: unknown, maxHoldMs: number): Loop {
     notify: () => {},
     diverged: () => {},
     ranWell: () => {},
+    ...parts,
   });
 }
 
@@ -101,26 +102,13 @@ describe('a divergence', () => {
     };
   }
 
-  function loopWith(alpha: unknown, seen: { early: boolean; t: number }[], ranWell: () => void): Loop {
-    return new Loop({
-      alpha: () => alpha as SimAlpha,
-      spidar: { engaged: false, afterStep: () => {} },
-      emulator: undefined,
-      manualClock: false,
-      maxLagPerFrameMs: () => 50,
-      timeScale: () => 1,
-      maxPredictionHoldMs: () => 0,
-      nextFrame: () => Promise.resolve(),
-      notify: () => {},
-      diverged: (e, early) => seen.push({ early, t: e.timeS }),
-      ranWell,
-    });
-  }
-
   it('within the first 0.1 s of a world is early (the page reverts its settings); later it is not', () => {
     const seen: { early: boolean; t: number }[] = [];
     let good = 0;
-    const loop = loopWith(divergingWorld([0.05, 1.5]), seen, () => good++);
+    const loop = loopFor(divergingWorld([0.05, 1.5]), 0, {
+      diverged: (e, early) => seen.push({ early, t: e.timeS }),
+      ranWell: () => good++,
+    });
     for (let i = 0; i < 100; i++) loop.advance(i * 20, 0.02);
     expect(seen.map((s) => s.early)).toEqual([true, false]);
     expect(seen[0].t).toBeCloseTo(0.05, 9);
