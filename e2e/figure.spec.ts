@@ -29,6 +29,8 @@ async function open(page: Page, settings: Record<string, unknown> = {}): Promise
     Object.assign(window.rvh.settings, { spontaneousAttacks: false, adaptiveQuality: false, shadows: false, ...s });
   }, settings);
   await page.evaluate(() => window.rvh.step(30));
+  // Two frames drawn since the settings changed (new materials compile), so the first screenshot shows them.
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 }
 
 /** Screen points of named bodies (`vh.head`), and of the VH's neck (between its chest and head). */
