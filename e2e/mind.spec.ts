@@ -178,8 +178,11 @@ test('in real time a silent Sim β worker is replaced and the VH answers again',
       const h = window.rvh.state().vh.head.pos;
       window.rvh.punch({ hand: 'left', target: [h[0] + 0.05, h[1] + 0.04, h[2]], duration: 0.3 });
     });
+  // Each message shown is also logged once: the console keeps it after the message expires.
+  const shown: string[] = [];
+  page.on('console', (m) => shown.push(m.text()));
   await punch();
-  await expect(page.locator('#messages')).toContainText('silent');
+  await expect.poll(() => shown.some((t) => t.startsWith('[rvh]') && t.includes('silent'))).toBe(true);
   await page.waitForFunction(() => window.rvh.events().some((e) => e.kind === 'error'));
   const results = () => page.evaluate(() => window.rvh.events().filter((e) => e.kind === 'result').length);
   const before = await results();
