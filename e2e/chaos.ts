@@ -45,6 +45,9 @@ export interface ChaosRound {
   linkAfter: string;
 }
 
+/** The page's Sim β workers (in real time the page also runs the SPIDAR-H haptic worker). */
+export const simBetaWorkers = (page: Page) => page.workers().filter((w) => w.url().includes('sim-beta'));
+
 /** The ways a Sim β worker was seen to fail, each a function to evaluate in the worker. */
 export const WORKER_FAULT = {
   'worker close': () => self.close(),
@@ -63,7 +66,7 @@ export const WORKER_FAULT = {
 
 async function inject(page: Page, fault: Fault): Promise<void> {
   if (fault === 'worker close' || fault === 'worker hang' || fault === 'worker nan') {
-    for (const w of page.workers()) await w.evaluate(WORKER_FAULT[fault]).catch(() => undefined);
+    for (const w of simBetaWorkers(page)) await w.evaluate(WORKER_FAULT[fault]).catch(() => undefined);
     return;
   }
   await page.evaluate(async (f) => {

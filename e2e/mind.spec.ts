@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { WORKER_FAULT } from './chaos';
+import { simBetaWorkers, WORKER_FAULT } from './chaos';
 import { openApp } from './helpers';
 
 /** The 8 attacks of the paper's section 4.3: left/right head, left/right chest, each with either hand. */
@@ -156,8 +156,8 @@ for (const [fault, message] of [
     await page.evaluate(() => {
       window.rvh.settings.spontaneousAttacks = false;
     });
-    expect(page.workers().length).toBe(1);
-    await page.workers()[0].evaluate(WORKER_FAULT[`worker ${fault}`]);
+    expect(simBetaWorkers(page)).toHaveLength(1);
+    await simBetaWorkers(page)[0].evaluate(WORKER_FAULT[`worker ${fault}`]);
     const first = await punchHead(page);
     expect(first).toContain('error');
     expect(shown.filter((t) => t.startsWith('[rvh]') && t.includes(message))).toHaveLength(1);
@@ -172,7 +172,8 @@ test('in real time a silent Sim β worker is replaced and the VH answers again',
   await page.evaluate(() => {
     window.rvh.settings.spontaneousAttacks = false;
   });
-  await page.workers()[0].evaluate(WORKER_FAULT['worker hang']);
+  expect(simBetaWorkers(page)).toHaveLength(1);
+  await simBetaWorkers(page)[0].evaluate(WORKER_FAULT['worker hang']);
   const punch = () =>
     page.evaluate(() => {
       const h = window.rvh.state().vh.head.pos;
