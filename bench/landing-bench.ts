@@ -6,7 +6,7 @@
 import { Loop } from '../src/app/loop';
 import { SimAlpha } from '../src/app/sim-alpha';
 import { DEFAULT_SETTINGS } from '../src/settings/settings';
-import { DEFAULT_SCENE } from '../src/body/mjcf';
+import { DEFAULT_SCENE, type SceneOptions } from '../src/body/mjcf';
 import type { Role } from '../src/body/roles';
 import { shapedPunch, type Punch } from '../src/input/punch';
 import { seededRandom } from '../src/math/random';
@@ -36,9 +36,9 @@ export function regionPoint(w: SimAlpha, r: Region): [number, number, number] {
   return [c[0] + 0.05, c[1] + dy, c[2] + (r.part === 'head' ? 0 : -0.03)];
 }
 
-/** The library for the default scene, from the settled guard of both humans. */
-export function defaultLibrary(mj: Mujoco, variations: number, seed = 8): LibraryPunch[] {
-  const w = new SimAlpha(mj, DEFAULT_SCENE);
+/** The library for a scene (the default one unless given), from the settled guard of both humans. */
+export function defaultLibrary(mj: Mujoco, variations: number, seed = 8, scene = DEFAULT_SCENE): LibraryPunch[] {
+  const w = new SimAlpha(mj, scene);
   w.run(SETTLE_STEPS);
   const guard = { left: w.bodyPos('avatar', 'left_hand'), right: w.bodyPos('avatar', 'right_hand') };
   const lib = punchLibrary({ regionPoint: (r) => regionPoint(w, r), guard, seed, variations });
@@ -80,8 +80,9 @@ function startEpisode(
   reactive: boolean,
   manualClock: boolean,
   params: MindParams,
+  scene: SceneOptions,
 ): Episode {
-  const w = new SimAlpha(mj, DEFAULT_SCENE);
+  const w = new SimAlpha(mj, scene);
   const seed = 17 + entry.variation;
   const mindParams = { ...params, predictionEnabled: reactive, spontaneousAttacks: false };
   w.mind = new Mind(mindParams, predictor, seededRandom(seed), manualClock, seed);
@@ -123,8 +124,9 @@ export function runLibraryEpisode(
   entry: LibraryPunch,
   reactive: boolean,
   params: MindParams = DEFAULT_MIND_PARAMS,
+  scene: SceneOptions = DEFAULT_SCENE,
 ): LibraryOutcome {
-  const e = startEpisode(mj, predictor, entry, reactive, true, params);
+  const e = startEpisode(mj, predictor, entry, reactive, true, params, scene);
   e.w.run(e.steps);
   return endEpisode(e);
 }
@@ -141,7 +143,7 @@ export async function runLibraryEpisodeLive(
   reactive: boolean,
   yieldNow: () => Promise<void>,
 ): Promise<LibraryOutcome> {
-  const e = startEpisode(mj, predictor, entry, reactive, false, DEFAULT_MIND_PARAMS);
+  const e = startEpisode(mj, predictor, entry, reactive, false, DEFAULT_MIND_PARAMS, DEFAULT_SCENE);
   await runLive(e.w, e.steps, yieldNow);
   return endEpisode(e);
 }
@@ -182,13 +184,14 @@ const mean = (xs: readonly number[]) => (xs.length ? xs.reduce((a, b) => a + b, 
 const share = (xs: readonly boolean[]) => (xs.length ? xs.filter(Boolean).length / xs.length : NaN);
 const fmt = (x: number, digits = 2) => (Number.isNaN(x) ? '—' : x.toFixed(digits));
 
-/** Tables: landing share per shape × speed with and without reaction; per shape latency, forces, revisions. */
+/** Tables: landing share per shape × speed with and without reaction (those run); per shape latency, forces, revisions. */
 export function landingTables(outcomes: readonly LibraryOutcome[]): string {
   const lines: string[] = [];
   const speeds = LIBRARY_PEAK_SPEEDS_MPS.map((v) => `${v} m/s`);
+  const reactions = [true, false].filter((r) => outcomes.some((o) => o.reactive === r));
   lines.push(['shape', 'reaction', ...speeds].join(' | '));
   for (const shape of LIBRARY_SHAPES) {
-    for (const reactive of [true, false]) {
+    for (const reactive of reactions) {
       const cells = LIBRARY_PEAK_SPEEDS_MPS.map((v) => {
         const cell = outcomes.filter((o) => o.shape === shape && o.peakSpeedMps === v && o.reactive === reactive);
         return `${fmt(share(cell.map((o) => o.landed)))} (${cell.length})`;

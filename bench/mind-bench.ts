@@ -3,7 +3,7 @@
 // decision latency, and the share of punches that land with and without reactive motion.
 import { runLive } from './landing-bench';
 import { SimAlpha } from '../src/app/sim-alpha';
-import { DEFAULT_SCENE } from '../src/body/mjcf';
+import { DEFAULT_SCENE, type SceneOptions } from '../src/body/mjcf';
 import { durationForPeakSpeed } from '../src/control/min-jerk';
 import { dist, type Vec3 } from '../src/math/vec';
 import type { Mujoco } from '../src/physics/load-mujoco';
@@ -41,11 +41,16 @@ export interface BetaFigure {
 }
 
 /** Sim β over a 0.5 s horizon from a punching state, per Δt1; accuracy against Sim α itself at Δt0 = 1 ms. */
-export function benchSimBeta(mj: Mujoco, dt1sMs: number[], horizonS = 0.5): BetaFigure[] {
+export function benchSimBeta(
+  mj: Mujoco,
+  dt1sMs: number[],
+  horizonS = 0.5,
+  scene: SceneOptions = DEFAULT_SCENE,
+): BetaFigure[] {
   const out: BetaFigure[] = [];
   for (const dt1Ms of dt1sMs) {
-    const beta = new World(mj, { ...DEFAULT_SCENE, timestepS: dt1Ms / 1000 });
-    const shortOf = new SimAlpha(mj, DEFAULT_SCENE);
+    const beta = new World(mj, { ...scene, timestepS: dt1Ms / 1000 });
+    const shortOf = new SimAlpha(mj, scene);
     shortOf.run(SETTLE_STEPS);
     const head = shortOf.bodyPos('vh', 'head');
     const punch = shortOf.punch({
@@ -81,7 +86,7 @@ export function benchSimBeta(mj: Mujoco, dt1sMs: number[], horizonS = 0.5): Beta
       const a = [...shortOf.bodyPos('avatar', 'left_hand'), ...shortOf.bodyPos('vh', 'head')];
       a.forEach((x, k) => (worst = Math.max(worst, Math.abs(x - r.trajectory![i][k]))));
     }
-    const landing = new SimAlpha(mj, DEFAULT_SCENE);
+    const landing = new SimAlpha(mj, scene);
     landing.run(SETTLE_STEPS);
     const h2 = landing.bodyPos('vh', 'head');
     const p2 = landing.punch({ hand: 'right', target: [h2[0] + 0.05, h2[1], h2[2]], duration: 0.3 });

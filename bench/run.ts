@@ -1,15 +1,15 @@
 // `npm run bench`: Sim α step time in Node, in headless Chromium and in native MuJoCo of the same version, the
-// predictive action model, legibility, drawing, the SPIDAR-H, and issue 11's soak, haptic rate and chaos run, printed
-// as tables and written to bench/results/. `npm run bench -- soak` (any names of BENCHES) runs only those. Never run
+// predictive action model, legibility, drawing, the SPIDAR-H, issue 11's soak, haptic rate and chaos run, and issue
+// 12's torque control vs the pelvis hold, printed as tables and written to bench/results/. `npm run bench -- soak` (any names of BENCHES) runs only those. Never run
 // in CI (timings depend on the machine).
 import { execFileSync, spawn } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { generateSceneMjcf } from '../src/body/mjcf';
+import { generateSceneMjcf, VH_CONTROLS } from '../src/body/mjcf';
 import { nodeMujoco } from '../src/physics/node-mujoco';
-import { runAll, SCENES, type StepFigures } from './step-bench';
+import { benchSimAlpha, runAll, SCENES, type StepFigures } from './step-bench';
 import type { BrowserBench } from './browser-bench';
 import { benchExtrapolation, benchLanding, benchLive, benchSimBeta } from './mind-bench';
 import { LocalPredictor } from '../src/mind/predictor';
@@ -26,6 +26,9 @@ import { withChromium } from './chromium';
 import { benchSoak, SOAK_METRICS } from './soak-bench';
 import { benchHaptic, TARGET_FORCE_HZ, TARGET_MAX_FPS, type PerSecond, type Spread } from './haptic-bench';
 import { benchChaos } from './chaos-bench';
+import { benchLibraryLanding } from './landing-shard';
+import { benchAttacks, largestRecovered, PUSH_DIRECTIONS, sceneOf, type AttackFigure } from './torque-bench';
+import { ATTACKS, attackKey } from '../src/study/regions';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const STEPS = Number(process.env.RVH_BENCH_STEPS ?? 5000);
@@ -270,6 +273,94 @@ async function chaosBench(): Promise<void> {
   writeResult('chaos.json', c);
 }
 
+/** Issue 12: the VH on its motors vs the pelvis hold, full bodies, side by side (bench/torque-bench.ts). */
+async function torqueBench(): Promise<void> {
+  const variations = Number(process.env.RVH_TORQUE_VARIATIONS ?? 1);
+  const mj = await nodeMujoco();
+  const controls = [...VH_CONTROLS];
+  console.log(`\n== Torque control vs the pelvis hold (issue 12), full bodies, Node ${process.versions.node} ==`);
+  const step = controls.map((c) => ({ control: c, ...benchSimAlpha(mj, 'full', 'Node', STEPS, sceneOf(c)) }));
+  console.log(`\nSim α step (World.step, controllers and contacts, no mind), ${STEPS} timed steps:`);
+  console.log(
+    table(
+      ['VH control', 'mean µs', 'median µs', 'p99 µs'],
+      step.map((r) => [r.control, r.meanUs.toFixed(1), r.medianUs.toFixed(1), r.p99Us.toFixed(1)]),
+    ),
+  );
+  const beta = controls.flatMap((c) => benchSimBeta(mj, [1, 2, 4], 0.5, sceneOf(c)).map((b) => ({ control: c, ...b })));
+  console.log('\nSim β, a 0.5 s rollout from a punching state; accuracy against Sim α at Δt0 = 1 ms:');
+  console.log(
+    table(
+      ['Δt1 ms', 'VH control', 'wall ms', 'sim s / wall s', 'max position error mm', 'contact time error ms'],
+      [...beta]
+        .sort((a, b) => a.dt1Ms - b.dt1Ms)
+        .map((b) => [
+          String(b.dt1Ms),
+          b.control,
+          b.wallMs.toFixed(1),
+          b.speed.toFixed(1),
+          (b.trajectoryErrorM * 1000).toFixed(2),
+          b.contactTimeErrorMs.toFixed(1),
+        ]),
+    ),
+  );
+  const landing = controls.map((c) => ({
+    control: c,
+    outcomes: benchLibraryLanding(mj, variations, { scene: sceneOf(c), reactions: [true] }),
+  }));
+  for (const { control, outcomes } of landing) {
+    const landed = outcomes.filter((o) => o.landed).length;
+    console.log(
+      `\nThe punch library with reaction, manual clock, ${control} (${variations} per cell; share landing, punches in brackets; ${landed}/${outcomes.length} landed):`,
+    );
+    console.log(landingTables(outcomes));
+  }
+  const attacks: { control: string; figures: AttackFigure[] }[] = [];
+  for (const c of controls) attacks.push({ control: c, figures: await benchAttacks(mj, sceneOf(c)) });
+  console.log(
+    '\nThe study’s 8 attacks with reaction (click-punch speed, seeded, manual clock); fell = waist below 0.7 of its standing height within 2.5 s (lowest share):',
+  );
+  const yes = (b: boolean) => (b ? 'yes' : 'no');
+  console.log(
+    table(
+      ['attack', ...controls.flatMap((c) => [`${c}: landed`, 'fell'])],
+      ATTACKS.map((a, i) => [
+        attackKey(a),
+        ...attacks.flatMap(({ figures: f }) => [
+          yes(f[i].landed),
+          `${yes(f[i].fell)} (${f[i].lowestShare.toFixed(2)})`,
+        ]),
+      ]),
+    ),
+  );
+  const capNs = 100;
+  const push = Object.entries(PUSH_DIRECTIONS).map(([direction, dir]) => ({
+    direction,
+    recovered: controls.map((c) => ({ control: c, ...largestRecovered(mj, sceneOf(c), dir, capNs) })),
+  }));
+  console.log(
+    `\nPush recovery: the largest 10 ms push to the chest recovered, N·s (bisected to 0.5, cap ${capNs}; waist above 0.7 of its height for 4 s, centre of mass back within 2 cm):`,
+  );
+  console.log(
+    table(
+      ['direction', ...controls],
+      push.map((p) => [
+        p.direction,
+        ...p.recovered.map((r) => (r.atCap ? `≥ ${r.impulseNs}` : r.impulseNs.toFixed(1))),
+      ]),
+    ),
+  );
+  writeResult('torque.json', {
+    steps: STEPS,
+    variations,
+    step,
+    beta,
+    landing,
+    attacks,
+    push,
+  });
+}
+
 /** Every bench by the name `npm run bench -- <name>` runs; `npm run bench` alone runs them all in this order. */
 const BENCHES: Record<string, () => Promise<void>> = {
   step: stepBench,
@@ -279,6 +370,7 @@ const BENCHES: Record<string, () => Promise<void>> = {
   soak: soakBench,
   haptic: hapticBench,
   chaos: chaosBench,
+  torque: torqueBench,
 };
 
 /** The benches the arguments name (all of them for none); throws naming the known ones for an unknown name. */

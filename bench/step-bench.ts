@@ -32,9 +32,15 @@ function time(steps: number, fn: () => void): { meanUs: number; medianUs: number
   return { meanUs: s.mean, medianUs: s.median, p99Us: s.p99 };
 }
 
-/** The whole Sim α step: both controllers, one MuJoCo step, contacts; the humans standing in guard. */
-export function benchSimAlpha(mj: Mujoco, scene: string, runtime: string, steps: number): StepFigures {
-  const world = new SimAlpha(mj, SCENES[scene]);
+/** The whole Sim α step: both controllers, one MuJoCo step, contacts; the humans standing in guard, no mind. */
+export function benchSimAlpha(
+  mj: Mujoco,
+  scene: string,
+  runtime: string,
+  steps: number,
+  opts: SceneOptions = SCENES[scene],
+): StepFigures {
+  const world = new SimAlpha(mj, opts);
   world.run(WARMUP_STEPS);
   const f = time(steps, () => world.tick());
   world.dispose();

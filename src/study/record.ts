@@ -10,6 +10,7 @@ import type { Vec3 } from '../math/vec';
 import { Mind } from '../mind/mind';
 import { DEFAULT_MIND_PARAMS } from '../mind/params';
 import type { Predictor } from '../mind/predictor';
+import type { Punch } from '../input/punch';
 import type { Mujoco } from '../physics/load-mujoco';
 import { DEFAULT_SETTINGS } from '../settings/settings';
 import type { Clip } from './clip';
@@ -33,6 +34,19 @@ export function regionPoint(w: SimAlpha, part: 'head' | 'chest', side: Side, jit
   return [c[0] + 0.05 + jitter(), c[1] + dy + jitter(), c[2] + (part === 'head' ? 0 : -0.03) + jitter()];
 }
 
+/** The study's mind (manual clock, no spontaneous attacks), seeded; predicting only with reaction. */
+export function studyMind(predictor: Predictor, seed: number, reaction: boolean): Mind {
+  const params = { ...DEFAULT_MIND_PARAMS, predictionEnabled: reaction, spontaneousAttacks: false };
+  return new Mind(params, predictor, seededRandom(seed), true, seed);
+}
+
+/** One of the study's attacks thrown now: at its region's point, jittered by `random`, at the click-punch speed. */
+export function throwAttack(w: SimAlpha, attack: Attack, random: () => number): Punch {
+  const jitter = () => (2 * random() - 1) * AIM_JITTER_M;
+  const target = regionPoint(w, regionPart(attack.region), regionSide(attack.region), jitter);
+  return w.punch({ hand: attack.arm, target, peakSpeedMps: DEFAULT_SETTINGS.punchPeakSpeedMps });
+}
+
 export interface ClipSpec {
   id: string;
   attack: Attack;
@@ -50,10 +64,7 @@ export interface RecordedClip extends Clip {
 export function recordClip(mj: Mujoco, predictor: Predictor, spec: ClipSpec, scene: SceneOptions = DEFAULT_SCENE) {
   const w = new SimAlpha(mj, scene);
   try {
-    const random = seededRandom(spec.seed);
-    const reaction = spec.condition === 'reaction';
-    const params = { ...DEFAULT_MIND_PARAMS, predictionEnabled: reaction, spontaneousAttacks: false };
-    w.mind = new Mind(params, predictor, seededRandom(spec.seed), true, spec.seed);
+    w.mind = studyMind(predictor, spec.seed, spec.condition === 'reaction');
     const dt = w.timestep;
     const framesEvery = Math.max(1, Math.round(CLIP_FRAME_S / dt));
     const roles = humanRoles(scene.upperBody);
@@ -90,9 +101,7 @@ export function recordClip(mj: Mujoco, predictor: Predictor, spec: ClipSpec, sce
     };
     w.run(Math.round(SETTLE_S / dt));
     runRecording(CLIP_LEAD_S);
-    const jitter = () => (2 * random() - 1) * AIM_JITTER_M;
-    const target = regionPoint(w, regionPart(spec.attack.region), regionSide(spec.attack.region), jitter);
-    const punch = w.punch({ hand: spec.attack.arm, target, peakSpeedMps: DEFAULT_SETTINGS.punchPeakSpeedMps });
+    const punch = throwAttack(w, spec.attack, seededRandom(spec.seed));
     clip.punchStartS = punch.startS;
     clip.contactDueS = punch.startS + punch.durationS;
     runRecording(punch.durationS + CLIP_TAIL_S);

@@ -1,0 +1,106 @@
+// Issue 12's bench: the VH on its motors (vhControl = torque) against the pelvis hold, full bodies, side by side:
+// Sim α step time, Sim β speed, the punch library's landing shares with reaction (manual clock), the study's 8
+// attacks (landed, fell), and the largest push to the chest recovered. Figures are printed, never asserted.
+import { SimAlpha } from '../src/app/sim-alpha';
+import { DEFAULT_SCENE, type SceneOptions, type VhControl } from '../src/body/mjcf';
+import { dist, scale, type Vec3 } from '../src/math/vec';
+import { seededRandom } from '../src/math/random';
+import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
+import { LocalPredictor } from '../src/mind/predictor';
+import { ContactLog } from '../src/physics/contact-log';
+import type { Mujoco } from '../src/physics/load-mujoco';
+import { DivergenceError } from '../src/physics/sim';
+import { studyMind, throwAttack } from '../src/study/record';
+import { ATTACKS, attackKey } from '../src/study/regions';
+import { World } from '../src/world/world';
+
+/** The full-body default scene with the VH under one control. */
+export const sceneOf = (vhControl: VhControl): SceneOptions => ({ ...DEFAULT_SCENE, vhControl });
+
+/** Fallen: the waist below this share of its standing height. */
+const FALL_SHARE = 0.7;
+const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
+
+export interface AttackFigure {
+  attack: string;
+  landed: boolean;
+  fell: boolean;
+  /** Lowest waist height over the standing height, after the punch. */
+  lowestShare: number;
+}
+
+/** Settled like a study clip (0.6 s), the attack thrown as the study throws it, then 2.5 s watched. */
+export async function benchAttacks(mj: Mujoco, scene: SceneOptions, seed = 17): Promise<AttackFigure[]> {
+  const predictor = new LocalPredictor(mj, { ...scene, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
+  const out: AttackFigure[] = [];
+  for (const [i, attack] of ATTACKS.entries()) {
+    const w = new SimAlpha(mj, scene);
+    w.mind = studyMind(predictor, seed + i, true);
+    await w.runAwaitingMind(Math.round(0.6 / w.timestep));
+    const z0 = w.bodyPos('vh', 'waist')[2];
+    throwAttack(w, attack, seededRandom(seed + i));
+    const log = new ContactLog();
+    let lowest = z0;
+    for (let s = 0; s < Math.round(2.5 / w.timestep); s++) {
+      await w.runAwaitingMind(1, log);
+      lowest = Math.min(lowest, w.bodyPos('vh', 'waist')[2]);
+    }
+    const fist = `${attack.arm}_hand`;
+    const landed = log.touched().some((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === fist);
+    out.push({ attack: attackKey(attack), landed, fell: lowest < FALL_SHARE * z0, lowestShare: lowest / z0 });
+    w.dispose();
+  }
+  predictor.dispose();
+  return out;
+}
+
+/**
+ * A 10 ms push of `impulseNs` to the chest of the VH standing in guard (settled 0.5 s), as the torque controller's
+ * test pushes: recovered if the waist stays above FALL_SHARE of its height for 4 s and the centre of mass ends
+ * within 2 cm of where it stood. A diverged simulation did not recover.
+ */
+export function recoversPush(mj: Mujoco, scene: SceneOptions, dir: Vec3, impulseNs: number): boolean {
+  const world = new World(mj, scene);
+  try {
+    for (let i = 0; i < 500; i++) world.step(() => NONE);
+    const z0 = world.bodyPos('vh', 'waist')[2];
+    const com0 = world.centreOfMass('vh');
+    const pushSteps = Math.round(0.01 / world.timestep);
+    const forceN = scale(dir, impulseNs / (pushSteps * world.timestep));
+    let lowest = z0;
+    for (let i = 0; i < Math.round(4 / world.timestep); i++) {
+      world.step(() => NONE, i < pushSteps ? { human: 'vh', role: 'chest', forceN } : undefined);
+      lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
+    }
+    return lowest > FALL_SHARE * z0 && dist(world.centreOfMass('vh'), com0) < 0.02;
+  } catch (e) {
+    if (e instanceof DivergenceError) return false;
+    throw e;
+  } finally {
+    world.dispose();
+  }
+}
+
+export const PUSH_DIRECTIONS: Record<string, Vec3> = {
+  'forwards (+x)': [1, 0, 0],
+  'sideways (+y)': [0, 1, 0],
+  'backwards (−x)': [-1, 0, 0],
+};
+
+/** The largest impulse recovered, bisected to `toleranceNs` below `capNs`; `atCap` when the cap itself is. */
+export function largestRecovered(
+  mj: Mujoco,
+  scene: SceneOptions,
+  dir: Vec3,
+  capNs = 100,
+  toleranceNs = 0.5,
+): { impulseNs: number; atCap: boolean } {
+  if (recoversPush(mj, scene, dir, capNs)) return { impulseNs: capNs, atCap: true };
+  let [lo, hi] = [0, capNs];
+  while (hi - lo > toleranceNs) {
+    const mid = (lo + hi) / 2;
+    if (recoversPush(mj, scene, dir, mid)) lo = mid;
+    else hi = mid;
+  }
+  return { impulseNs: lo, atCap: false };
+}
