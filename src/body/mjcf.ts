@@ -7,6 +7,7 @@ import { bodyName, jointName, type HumanId, type Side, SIDES } from './roles';
 import {
   POSTURE_DAMPING_RATIO_S,
   POSTURE_STIFFNESS_NM_PER_RAD,
+  standingJointGains,
   REFERENCE_HEIGHT_M,
   REFERENCE_WEIGHT_KG,
   scaleFor,
@@ -210,8 +211,10 @@ function actuatorsXml(human: HumanId, opts: SceneOptions): string {
   return hinges(human, opts.upperBody)
     .map((h) => {
       if (motors) {
+        // A torque motor (force = ctrl) with the joint damper as its velocity term: force = ctrl − kd·q̇, capped.
         const r = fmt(strengthNm(h, opts));
-        return `    <motor name="${h.name}" joint="${h.name}" ctrlrange="-${r} ${r}" forcerange="-${r} ${r}"/>`;
+        const kd = fmt(standingJointGains(h.joint, opts.heightM, opts.weightKg).kdNmsPerRad);
+        return `    <general name="${h.name}" joint="${h.name}" gainprm="1" biastype="affine" biasprm="0 0 -${kd}" ctrlrange="-${r} ${r}" forcerange="-${r} ${r}"/>`;
       }
       const kp = POSTURE_STIFFNESS_NM_PER_RAD[h.joint] * scale;
       return `    <position name="${h.name}" joint="${h.name}" kp="${fmt(kp)}" kv="${fmt(kp * POSTURE_DAMPING_RATIO_S)}"/>`;

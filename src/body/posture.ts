@@ -33,3 +33,19 @@ export function scaleFor(heightM: number, weightKg: number): { force: number; to
   const l = heightM / REFERENCE_HEIGHT_M;
   return { force: m, torque: m * l * l };
 }
+
+/**
+ * A standing VH's joint PD for one joint (torque control), scaled to its size: stiffness, N·m/rad, and damping,
+ * N·m·s/rad. The damping is the motor's own velocity term, which MuJoCo integrates implicitly: written by the
+ * controller into the torque it would be explicit, and at Sim β's 4 ms step the light links (toe, wrist, neck) would
+ * oscillate and throw the VH over.
+ */
+export function standingJointGains(
+  joint: JointName,
+  heightM: number,
+  weightKg: number,
+): { kpNmPerRad: number; kdNmsPerRad: number } {
+  const kp =
+    (STANDING_STIFFNESS_NM_PER_RAD[joint] ?? POSTURE_STIFFNESS_NM_PER_RAD[joint]) * scaleFor(heightM, weightKg).torque;
+  return { kpNmPerRad: kp, kdNmsPerRad: kp * POSTURE_DAMPING_RATIO_S };
+}

@@ -1,6 +1,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { DEFAULT_SCENE, generateSceneMjcf, hinges, strengthNm, type SceneOptions } from '../body/mjcf';
 import { humanRoles } from '../body/roles';
+import { standingJointGains } from '../body/posture';
 import { JOINT_STRENGTH_NM } from '../body/strength';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
@@ -18,16 +19,18 @@ const TORQUE: SceneOptions = { ...DEFAULT_SCENE, vhControl: 'torque' };
 const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
 
 describe('the VH’s motors', () => {
-  it('gives every VH hinge a motor limited to its strength; the avatar keeps its posture actuators', () => {
+  it('gives every VH hinge a motor limited to its strength, its damper implicit; the avatar keeps its posture actuators', () => {
     const xml = generateSceneMjcf(TORQUE);
     for (const h of hinges('vh', false)) {
       const r = strengthNm(h, TORQUE).toString();
+      const kd = standingJointGains(h.joint, TORQUE.heightM, TORQUE.weightKg).kdNmsPerRad;
+      expect(kd).toBeGreaterThan(0);
       expect(xml).toContain(
-        `<motor name="${h.name}" joint="${h.name}" ctrlrange="-${r} ${r}" forcerange="-${r} ${r}"/>`,
+        `<general name="${h.name}" joint="${h.name}" gainprm="1" biastype="affine" biasprm="0 0 -${kd}" ctrlrange="-${r} ${r}" forcerange="-${r} ${r}"/>`,
       );
     }
     for (const h of hinges('avatar', false)) expect(xml).toContain(`<position name="${h.name}"`);
-    expect(xml.match(/<motor /g)).toHaveLength(hinges('vh', false).length);
+    expect(xml.match(/<general /g)).toHaveLength(hinges('vh', false).length);
   });
 
   it('has a strength for every dof of the parameter table and scales it with mass × height²', () => {
@@ -38,8 +41,8 @@ describe('the VH’s motors', () => {
   });
 
   it('keeps the pelvis hold (position actuators) by default and in upper-body mode', () => {
-    expect(generateSceneMjcf(DEFAULT_SCENE)).not.toContain('<motor ');
-    expect(generateSceneMjcf({ ...TORQUE, upperBody: true })).not.toContain('<motor ');
+    expect(generateSceneMjcf(DEFAULT_SCENE)).not.toContain('<general ');
+    expect(generateSceneMjcf({ ...TORQUE, upperBody: true })).not.toContain('<general ');
   });
 });
 
@@ -118,6 +121,20 @@ describe('balance on its own feet', () => {
     expect(worstHeadM).toBeLessThan(0.05);
     world.dispose();
   }, 240_000);
+
+  it.each([0.002, 0.004])('stands at Sim β’s coarser step too (Δt1 = %s s): the joint dampers are implicit', (dt) => {
+    const world = new World(mj, { ...TORQUE, timestepS: dt });
+    const z0 = world.bodyPos('vh', 'waist')[2];
+    const head0 = world.bodyPos('vh', 'head');
+    let lowest = z0;
+    for (let i = 0; i < Math.round(3 / dt); i++) {
+      world.step(() => NONE);
+      lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
+    }
+    expect(lowest).toBeGreaterThan(0.97 * z0);
+    expect(dist(world.bodyPos('vh', 'head'), head0)).toBeLessThan(0.02);
+    world.dispose();
+  });
 
   // The largest impulses recovered (10 ms pushes, bisected to 0.5 N·s): about 7.5 N·s forwards, 22 N·s sideways and
   // 15 N·s backwards (body/guard-stance.ts: BALANCED_STANCE_OFFSET_DEG); the tests push a little under them.

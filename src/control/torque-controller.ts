@@ -7,12 +7,7 @@
 // each torque capped at its motor's strength. The joint PD keeps the trunk on the pelvis and the legs straight.
 import { halfAxesM } from '../body/layout';
 import { hinges, strengthNm, type SceneOptions } from '../body/mjcf';
-import {
-  POSTURE_DAMPING_RATIO_S,
-  POSTURE_STIFFNESS_NM_PER_RAD,
-  scaleFor,
-  STANDING_STIFFNESS_NM_PER_RAD,
-} from '../body/posture';
+import { scaleFor, standingJointGains } from '../body/posture';
 import { clamp, cross, type Vec3 } from '../math/vec';
 import type { BodyView } from '../physics/body-view';
 import type { BalanceGains } from './gains';
@@ -29,8 +24,8 @@ interface MotorJoint {
   actuator: number;
   dof: number;
   guardRad: number;
+  /** The joint spring; its damper is the motor's own velocity term (body/posture.ts: standingJointGains). */
   kpNmPerRad: number;
-  kdNmsPerRad: number;
   limitNm: number;
   group: PostureGroup;
 }
@@ -47,7 +42,7 @@ export interface TorqueRig {
   copSideM: number;
   comTarget: Vec3;
   balance: BalanceGains;
-  /** The last step's torques, N·m, by joint (what the motors were asked for, before MuJoCo's own clamp). */
+  /** The last step's torques, N·m, by joint (the motors' ctrl: before their damper and MuJoCo's clamp). */
   torques: Float64Array;
   jacp: Float64Array;
   jacr: Float64Array;
@@ -58,14 +53,12 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
   const s = scaleFor(scene.heightM, scene.weightKg);
   const hs = hinges(base.human, false, true);
   const joints = hs.map((h, i) => {
-    const kp = (STANDING_STIFFNESS_NM_PER_RAD[h.joint] ?? POSTURE_STIFFNESS_NM_PER_RAD[h.joint]) * s.torque;
     const actuator = base.posture[i].actuator;
     return {
       actuator,
       dof: view.actuatorDof(actuator),
       guardRad: h.guardRad,
-      kpNmPerRad: kp,
-      kdNmsPerRad: kp * POSTURE_DAMPING_RATIO_S,
+      kpNmPerRad: standingJointGains(h.joint, scene.heightM, scene.weightKg).kpNmPerRad,
       limitNm: strengthNm(h, scene),
       group: base.posture[i].group,
     };
@@ -184,8 +177,7 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
   rig.joints.forEach((j, i) => {
     const share = relaxed.has(j.group) ? TRACKED_POSTURE_SHARE : 1;
     const angle = view.actuatorAngle(j.actuator);
-    rig.torques[i] =
-      view.biasForce(j.dof) + share * j.kpNmPerRad * (j.guardRad - angle) - j.kdNmsPerRad * view.dofVel(j.dof);
+    rig.torques[i] = view.biasForce(j.dof) + share * j.kpNmPerRad * (j.guardRad - angle);
   });
 
   for (const t of cmd.bodyTargets) {
