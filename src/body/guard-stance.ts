@@ -14,12 +14,12 @@ export const GUARD_STANCE_DEG: Record<JointName, Record<string, number>> = {
 };
 
 /**
- * The legs' tilt added for a VH that stands on its own feet (torque control): feet about 12 cm back under the
+ * The legs' tilt added for a VH that stands on its own feet (torque control): feet about 10 cm back under the
  * pelvis, flat, so that the centre of mass is over the soles (the guard stance's own is behind the heels, held up by
- * the pelvis), nearer the heels, since punches push it backwards: 5° recovers 15 N·s forwards but only 8 N·s
- * backwards, 8° 7.5 N·s and 15 N·s.
+ * the pelvis), nearer the heels, since punches push it backwards. On its box soles (10 ms pushes to the chest,
+ * largest recovered, forwards / sideways / backwards): 5° 12 / 19 / 13 N·s, 7° 7.5 / 30 / 20.5, 8° 4.5 / 28 / 24.
  */
 export const BALANCED_STANCE_OFFSET_DEG: Partial<Record<JointName, Record<string, number>>> = {
-  hip: { flexion: -8 },
-  ankle: { plantar_flexion: -8 },
+  hip: { flexion: -7 },
+  ankle: { plantar_flexion: -7 },
 };

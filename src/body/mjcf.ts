@@ -143,8 +143,10 @@ function bodyXml(human: HumanId, link: LinkName, side: Side | undefined, opts: S
   const colour = CLOTHED.has(link) ? COLOURS[human].cloth : COLOURS[human].skin;
   const bits = CONTACT_BITS[human];
   const lines: string[] = [];
+  // A VH on its own feet stands on soles: an ellipsoid touches the floor at a point, and a foot cannot balance on one.
+  const sole = link === 'foot' && human === 'vh' && vhOnTorques(opts);
   const g =
-    `<geom name="${bodyName(human, role as never)}" type="ellipsoid" size="${v3(halfAxesM(link, opts.heightM))}" ` +
+    `<geom name="${bodyName(human, role as never)}" type="${sole ? 'box' : 'ellipsoid'}" size="${v3(halfAxesM(link, opts.heightM))}" ` +
     `pos="${v3(mirrorY(lay.place[link].geomPos))}" mass="${fmt(linkMassKg(link, opts.weightKg))}" ` +
     `contype="${bits.contype}" conaffinity="${bits.conaffinity}" rgba="${colour}"/>`;
   lines.push(`${indent}  ${g}`);

@@ -136,12 +136,14 @@ describe('balance on its own feet', () => {
     world.dispose();
   });
 
-  // The largest impulses recovered (10 ms pushes, bisected to 0.5 N·s): about 7.5 N·s forwards, 22 N·s sideways and
-  // 15 N·s backwards (body/guard-stance.ts: BALANCED_STANCE_OFFSET_DEG); the tests push a little under them.
+  // The largest impulses recovered (10 ms pushes to within 2 cm of where it stood, `npm run bench -- torque`): about
+  // 7 N·s forwards, 22 N·s sideways (it stays on its feet to 30) and 20 N·s backwards (body/guard-stance.ts:
+  // BALANCED_STANCE_OFFSET_DEG); on the feet's ellipsoids, before they stood on soles, 7.5, 22 and 15. The tests push
+  // a little under them.
   it.each([
-    ['forwards', 6, [1, 0, 0]],
-    ['sideways', 18, [0, 1, 0]],
-    ['backwards', 12, [-1, 0, 0]],
+    ['forwards', 5.5, [1, 0, 0]],
+    ['sideways', 21, [0, 1, 0]],
+    ['backwards', 18, [-1, 0, 0]],
   ] as const)('recovers from a push to the chest %s of %d N·s', (_, impulseNs, dir) => {
     const world = new World(mj, TORQUE);
     for (let i = 0; i < 500; i++) world.step(() => NONE);

@@ -375,6 +375,9 @@ export class Sim implements BodyView {
   get geomTypePlane(): number {
     return this.mj.mjtGeom.mjGEOM_PLANE.value;
   }
+  get geomTypeBox(): number {
+    return this.mj.mjtGeom.mjGEOM_BOX.value;
+  }
 
   dispose(): void {
     this.stateBuffer.delete();

@@ -110,6 +110,7 @@ export class View {
       f.dispose();
     }
     const sphere = new THREE.SphereGeometry(1, 32, 20);
+    const box = new THREE.BoxGeometry(2, 2, 2);
     sim.geoms().forEach((g, i) => {
       let shown = true;
       const colour = new THREE.Color(g.rgba[0], g.rgba[1], g.rgba[2]);
@@ -128,7 +129,7 @@ export class View {
           transparent: ownView,
           opacity: ownView ? 0.55 : 1,
         });
-        mesh = new THREE.Mesh(sphere, material);
+        mesh = new THREE.Mesh(g.type === sim.geomTypeBox ? box : sphere, material);
         mesh.castShadow = true;
         mesh.receiveShadow = !ownView;
         mesh.userData = { human: g.body?.human, role: g.body?.role };
