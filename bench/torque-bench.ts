@@ -3,7 +3,7 @@
 // attacks (landed, fell), and the largest push to the chest recovered. Figures are printed, never asserted.
 import { SimAlpha } from '../src/app/sim-alpha';
 import { DEFAULT_SCENE, type SceneOptions, type VhControl } from '../src/body/mjcf';
-import { dist, scale, type Vec3 } from '../src/math/vec';
+import type { Vec3 } from '../src/math/vec';
 import { seededRandom } from '../src/math/random';
 import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
 import { LocalPredictor } from '../src/mind/predictor';
@@ -12,14 +12,10 @@ import type { Mujoco } from '../src/physics/load-mujoco';
 import { DivergenceError } from '../src/physics/sim';
 import { studyMind, throwAttack } from '../src/study/record';
 import { ATTACKS, attackKey } from '../src/study/regions';
-import { World } from '../src/world/world';
+import { FALL_SHARE, pushChest, recovered } from '../src/world/push-trial';
 
 /** The full-body default scene with the VH under one control. */
 export const sceneOf = (vhControl: VhControl): SceneOptions => ({ ...DEFAULT_SCENE, vhControl });
-
-/** Fallen: the waist below this share of its standing height. */
-const FALL_SHARE = 0.7;
-const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
 
 export interface AttackFigure {
   attack: string;
@@ -54,30 +50,13 @@ export async function benchAttacks(mj: Mujoco, scene: SceneOptions, seed = 17): 
   return out;
 }
 
-/**
- * A 10 ms push of `impulseNs` to the chest of the VH standing in guard (settled 0.5 s), as the torque controller's
- * test pushes: recovered if the waist stays above FALL_SHARE of its height for 4 s and the centre of mass ends
- * within 2 cm of where it stood. A diverged simulation did not recover.
- */
+/** Whether the VH recovers from the push (world/push-trial.ts); a diverged simulation did not. */
 export function recoversPush(mj: Mujoco, scene: SceneOptions, dir: Vec3, impulseNs: number): boolean {
-  const world = new World(mj, scene);
   try {
-    for (let i = 0; i < 500; i++) world.step(() => NONE);
-    const z0 = world.bodyPos('vh', 'waist')[2];
-    const com0 = world.centreOfMass('vh');
-    const pushSteps = Math.round(0.01 / world.timestep);
-    const forceN = scale(dir, impulseNs / (pushSteps * world.timestep));
-    let lowest = z0;
-    for (let i = 0; i < Math.round(4 / world.timestep); i++) {
-      world.step(() => NONE, i < pushSteps ? { human: 'vh', role: 'chest', forceN } : undefined);
-      lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
-    }
-    return lowest > FALL_SHARE * z0 && dist(world.centreOfMass('vh'), com0) < 0.02;
+    return recovered(pushChest(mj, scene, dir, impulseNs));
   } catch (e) {
     if (e instanceof DivergenceError) return false;
     throw e;
-  } finally {
-    world.dispose();
   }
 }
 

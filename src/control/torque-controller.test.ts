@@ -5,8 +5,9 @@ import { standingJointGains } from '../body/posture';
 import { JOINT_STRENGTH_NM } from '../body/strength';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
+import { FALL_SHARE, pushChest, RETURN_WITHIN_M } from '../world/push-trial';
 import { World } from '../world/world';
-import { dist, scale } from '../math/vec';
+import { dist } from '../math/vec';
 import { BALANCE } from './gains';
 import { balanceForce, footWrenches, type Sole, type TorqueRig } from './torque-controller';
 
@@ -145,26 +146,11 @@ describe('balance on its own feet', () => {
     ['sideways', 21, [0, 1, 0]],
     ['backwards', 18, [-1, 0, 0]],
   ] as const)('recovers from a push to the chest %s of %d N·s', (_, impulseNs, dir) => {
-    const world = new World(mj, TORQUE);
-    for (let i = 0; i < 500; i++) world.step(() => NONE);
-    const z0 = world.bodyPos('vh', 'waist')[2];
-    const com0 = world.centreOfMass('vh');
-    const pushSteps = 10;
-    const forceN = impulseNs / (pushSteps * TORQUE.timestepS);
-    let lowest = z0;
-    let furthestM = 0;
-    for (let i = 0; i < 4000; i++) {
-      const push =
-        i < pushSteps ? { human: 'vh' as const, role: 'chest' as const, forceN: scale(dir, forceN) } : undefined;
-      world.step(() => NONE, push);
-      lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
-      furthestM = Math.max(furthestM, dist(world.centreOfMass('vh'), com0));
-    }
+    const o = pushChest(mj, TORQUE, [...dir], impulseNs);
     // The push moved it, it did not fall, and it came back to where it stood.
-    expect(furthestM).toBeGreaterThan(0.01);
-    expect(lowest).toBeGreaterThan(0.7 * z0);
-    expect(dist(world.centreOfMass('vh'), com0)).toBeLessThan(0.02);
-    world.dispose();
+    expect(o.furthestM).toBeGreaterThan(0.01);
+    expect(o.lowestShare).toBeGreaterThan(FALL_SHARE);
+    expect(o.endM).toBeLessThan(RETURN_WITHIN_M);
   });
 });
 

@@ -1,0 +1,44 @@
+// A push to the VH's chest while it stands in guard (issue 12): how far it went, whether it fell, where it ended.
+// Shared by the torque controller's tests and the torque bench, so both push alike.
+import type { SceneOptions } from '../body/mjcf';
+import { dist, scale, type Vec3 } from '../math/vec';
+import type { Mujoco } from '../physics/load-mujoco';
+import { World } from './world';
+
+/** Fallen: the waist below this share of its standing height. */
+export const FALL_SHARE = 0.7;
+/** Recovered: back to within this of where the centre of mass stood, m. */
+export const RETURN_WITHIN_M = 0.02;
+const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
+
+export interface PushOutcome {
+  /** The lowest waist height over its standing height. */
+  lowestShare: number;
+  /** The furthest the centre of mass went from where it stood, and where it ended, m. */
+  furthestM: number;
+  endM: number;
+}
+
+/** Settled 0.5 s in guard, then `impulseNs` to the chest in 10 ms along `dir`, then watched `watchS`. */
+export function pushChest(mj: Mujoco, scene: SceneOptions, dir: Vec3, impulseNs: number, watchS = 4): PushOutcome {
+  const world = new World(mj, scene);
+  try {
+    for (let i = 0; i < Math.round(0.5 / world.timestep); i++) world.step(() => NONE);
+    const z0 = world.bodyPos('vh', 'waist')[2];
+    const com0 = world.centreOfMass('vh');
+    const pushSteps = Math.round(0.01 / world.timestep);
+    const forceN = scale(dir, impulseNs / (pushSteps * world.timestep));
+    let lowest = z0;
+    let furthestM = 0;
+    for (let i = 0; i < Math.round(watchS / world.timestep); i++) {
+      world.step(() => NONE, i < pushSteps ? { human: 'vh', role: 'chest', forceN } : undefined);
+      lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
+      furthestM = Math.max(furthestM, dist(world.centreOfMass('vh'), com0));
+    }
+    return { lowestShare: lowest / z0, furthestM, endM: dist(world.centreOfMass('vh'), com0) };
+  } finally {
+    world.dispose();
+  }
+}
+
+export const recovered = (o: PushOutcome): boolean => o.lowestShare > FALL_SHARE && o.endM < RETURN_WITHIN_M;
