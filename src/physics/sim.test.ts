@@ -60,6 +60,35 @@ describe('physics boundary', () => {
     sim.dispose();
   });
 
+  it('turns a blow-up in the very first step, at t = 0, into a DivergenceError', () => {
+    const sim = new Sim(mj, generateSceneMjcf(DEFAULT_SCENE));
+    const hand = sim.bodyId('vh', 'left_hand');
+    const start = sim.getState();
+    // MuJoCo resets the data to t = 0 and then integrates once: time reads Δt, as after a good first step.
+    const blowUp = () => {
+      sim.beginStep();
+      sim.addWrench(hand, [1e30, 0, 0], [0, 0, 0]);
+      sim.endStep();
+    };
+    expect(blowUp).toThrow(new DivergenceError(0));
+    // Again after the page's reset, and from a restored t = 0 state (Sim β's rollouts), where the counters that
+    // MuJoCo left at 1 must not hide the next one.
+    sim.reset();
+    expect(blowUp).toThrow(DivergenceError);
+    sim.setState(start);
+    expect(blowUp).toThrow(DivergenceError);
+    // A bad position (caught in mj_step1), restored at t = 0; the state's first number is the time.
+    const badPos = Float64Array.from(start);
+    badPos[1] = NaN;
+    sim.setState(badPos);
+    expect(() => sim.step()).toThrow(DivergenceError);
+    // A good first step from the same restored state, after all that, is not one.
+    sim.setState(start);
+    expect(() => sim.step()).not.toThrow();
+    expect(sim.time).toBeCloseTo(sim.timestep, 12);
+    sim.dispose();
+  });
+
   it('gives the contact force on the avatar pushing it away from the VH', async () => {
     const { SimAlpha } = await import('../app/sim-alpha');
     const w = new SimAlpha(mj, DEFAULT_SCENE);

@@ -1,6 +1,6 @@
 // The physics boundary: the one module that owns MuJoCo objects (model, data, buffers) and talks to the
 // bindings. Everything else sees BodyView, plain typed arrays and plain objects (docs/design-notes.md §7).
-import type { MjData, MjModel } from '@mujoco/mujoco';
+import type { MjData, MjModel, MjWarningStatVec } from '@mujoco/mujoco';
 import { HUMANS, type HumanId, type Role } from '../body/roles';
 import type { BodyView, V3 } from './body-view';
 import type { Mujoco } from './load-mujoco';
@@ -25,7 +25,6 @@ export interface BodyRef {
 /** Thrown for a model MuJoCo cannot compile, with MuJoCo's own message. */
 export class ModelError extends Error {}
 
-/** Thrown when the state stops being finite (e.g. a controller gain too high for the time step). */
 /** MuJoCo reset a diverging state (bad accelerations, positions or velocities) at Sim time timeS. */
 export class DivergenceError extends Error {
   constructor(readonly timeS: number) {
@@ -50,6 +49,10 @@ export class Sim implements BodyView {
   private readonly actuatorIds = new Map<string, number>();
   private readonly massKg: Record<HumanId, number>;
   private readonly guardKey: number;
+  /** mjData's warning counters, live (writes reach MuJoCo); an element read from it is a copy to delete. */
+  private readonly warnings: MjWarningStatVec;
+  /** The counters MuJoCo bumps when it resets a diverging state: bad positions, velocities, accelerations. */
+  private readonly resetWarnings: number[];
   private views!: {
     xipos: Float64Array;
     xpos: Float64Array;
@@ -110,6 +113,10 @@ export class Sim implements BodyView {
     const subtreeMass = m.body_subtreemass as Float64Array;
     this.massKg = { vh: subtreeMass[this.bodyId('vh', 'waist')], avatar: subtreeMass[this.bodyId('avatar', 'waist')] };
     this.guardKey = mj.mj_name2id(m, mj.mjtObj.mjOBJ_KEY.value, 'guard');
+    // Taken once and never deleted: the handle is mjData's own vector, which delete() would free.
+    this.warnings = this.data.warning;
+    const w = mj.mjtWarning;
+    this.resetWarnings = [w.mjWARN_BADQPOS.value, w.mjWARN_BADQVEL.value, w.mjWARN_BADQACC.value];
     this.acquireViews();
     this.reset();
   }
@@ -273,20 +280,39 @@ export class Sim implements BodyView {
    */
   beginStep(): void {
     this.stepStartS = this.data.time;
+    if (this.stepStartS === 0) this.clearResetWarnings();
     this.mj.mj_step1(this.model, this.data);
   }
   /** The time before this step's mj_step1: a reset there (bad positions or velocities) also takes time back. */
   private stepStartS = 0;
 
   /**
-   * Second half (mj_step2). MuJoCo resets the data when positions, velocities (in mj_step1) or accelerations (in
-   * mj_step2) blow up; time then goes back, which is how we notice without copying the warning vector every step.
+   * Second half (mj_step2). MuJoCo resets the data to t = 0 when positions, velocities (in mj_step1) or
+   * accelerations (in mj_step2) blow up, and then integrates once, to Δt; a step from t > 0 thus ends where it
+   * started or earlier, which costs nothing to check. A step from t = 0 ends at Δt either way: there the warning
+   * counters (cleared before it; each read costs microseconds, too much for every step) tell.
    */
   endStep(): void {
     const before = this.stepStartS;
     this.mj.mj_step2(this.model, this.data);
-    if (this.data.time <= before) throw new DivergenceError(before);
+    if (this.data.time <= before || (before === 0 && this.resetWarningCount() > 0)) throw new DivergenceError(before);
     this.readContacts();
+  }
+
+  private clearResetWarnings(): void {
+    const zero = new this.mj.MjWarningStat();
+    for (const k of this.resetWarnings) this.warnings.set(k, zero);
+    zero.delete();
+  }
+
+  private resetWarningCount(): number {
+    let n = 0;
+    for (const k of this.resetWarnings) {
+      const stat = this.warnings.get(k);
+      n += stat?.number ?? 0;
+      stat?.delete();
+    }
+    return n;
   }
 
   /** A whole step with whatever wrenches and controls are set. */
