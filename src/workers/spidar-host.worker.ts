@@ -14,7 +14,7 @@ import { EmulatedSerial } from '../devices/spidar/emulator/serial';
 import { SpidarHost, type SpidarHostSettings } from '../devices/spidar/host';
 import { labelOf } from '../devices/spidar/labels';
 import type { SerialLike } from '../devices/spidar/web-serial';
-import { CableWire, GrantedSerial, HapticInput, mirroredStorage } from '../devices/spidar/worker-host';
+import { CableWire, GrantedSerial, HapticInput, PageStorage } from '../devices/spidar/worker-host';
 import {
   HAPTIC_PERIOD_MS,
   STATUS_PERIOD_MS,
@@ -28,6 +28,7 @@ const post = (m: HostToPage) => (self as unknown as Worker).postMessage(m);
 let host: SpidarHost | undefined;
 let port: EmulatedSerialPort | undefined;
 let serial: GrantedSerial | undefined;
+let storage: PageStorage | undefined;
 let settings: SpidarHostSettings | undefined;
 let guard: Record<Side, Vec3> = { right: [0, 0, 0], left: [0, 0, 0] };
 const input = new HapticInput();
@@ -99,12 +100,13 @@ function init(m: Extract<PageToHost, { type: 'init' }>): void {
   }
   serial = inner && new GrantedSerial(inner);
   const module = m.module;
+  storage = new PageStorage(m.stored, (id, key, value) => post({ type: 'store', id, key, value }));
   host = new SpidarHost({
     serial,
     module: () => Promise.resolve(module),
     clock: () => performance.now(),
     settings: () => settings ?? m.settings,
-    storage: mirroredStorage(m.stored, (key, value) => post({ type: 'store', key, value })),
+    storage,
     guardHands: () => guard,
     notify: (text, level) => post({ type: 'notify', text, level }),
     live: (live, message) => {
@@ -128,6 +130,7 @@ self.onmessage = (e: MessageEvent<PageToHost>) => {
     settings = m.settings;
     host?.settingsChanged();
   } else if (m.type === 'visible') host?.setVisible(m.visible);
+  else if (m.type === 'stored') storage?.answered(m.id, m.error);
   else
     call(m.call).then(
       (value) => {

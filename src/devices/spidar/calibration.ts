@@ -307,9 +307,18 @@ export const calibrationJson = (cal: Calibration): string => JSON.stringify(cal,
 
 const STORAGE_KEY = 'rvh.spidar.calibrations.v1';
 
+/**
+ * Where calibrations are kept: localStorage, whose setItem throws when it cannot write (quota), or the haptic
+ * worker's (it has none), whose writes the page makes: a promise, rejected when the page's localStorage refused.
+ */
+export interface CalibrationStorage {
+  getItem(key: string): string | null;
+  setItem(key: string, value: string): void | Promise<void>;
+}
+
 /** Calibrations in localStorage, one per device id. */
 export class CalibrationStore {
-  constructor(private readonly storage: Pick<Storage, 'getItem' | 'setItem'> | undefined) {}
+  constructor(private readonly storage: CalibrationStorage | undefined) {}
 
   private all(): Record<string, unknown> {
     try {
@@ -337,16 +346,28 @@ export class CalibrationStore {
     }
   }
 
-  /** Keep a calibration for its device; throws a CalibrationError if the browser will not store it (e.g. quota). */
-  save(cal: Calibration): void {
+  /**
+   * Keep a calibration for its device. If the browser will not store it (e.g. quota) a CalibrationError says why:
+   * thrown at once by localStorage, or the rejection of the promise returned for a write the page makes (the
+   * haptic worker's), which resolves once the page has stored it. Undefined: stored already.
+   */
+  save(cal: Calibration): Promise<void> | undefined {
     try {
-      this.storage?.setItem(STORAGE_KEY, JSON.stringify({ ...this.all(), [String(cal.deviceId)]: cal }));
-    } catch (e) {
-      const why = labelOf(e);
-      fail(
-        `it could not be saved in this browser (${why.en}), so it was not applied`,
-        `このブラウザに保存できなかったため、適用しませんでした（${why.ja}）`,
+      const written: unknown = this.storage?.setItem(
+        STORAGE_KEY,
+        JSON.stringify({ ...this.all(), [String(cal.deviceId)]: cal }),
       );
+      return written instanceof Promise ? written.then(undefined, notSaved) : undefined;
+    } catch (e) {
+      notSaved(e);
     }
   }
+}
+
+function notSaved(e: unknown): never {
+  const why = labelOf(e);
+  return fail(
+    `it could not be saved in this browser (${why.en}), so it was not applied`,
+    `このブラウザに保存できなかったため、適用しませんでした（${why.ja}）`,
+  );
 }

@@ -373,8 +373,10 @@ export class SpidarDriver {
         c.samples.map((s) => s.slice(-CALIBRATION_SAMPLES)),
         new Date(),
       );
-      this.setCalibration(cal);
-      c.resolve(cal);
+      void Promise.resolve(this.setCalibration(cal)).then(
+        () => c.resolve(cal),
+        (e: unknown) => c.reject(e as Error),
+      );
     } catch (e) {
       c.reject(e as Error);
     }
@@ -382,12 +384,18 @@ export class SpidarDriver {
 
   /**
    * Keep a calibration (calibrated here or imported, already validated) for the next session, then adopt it; if
-   * it cannot be saved the CalibrationError says why and the current one stays.
+   * it cannot be saved the CalibrationError says why and the current one stays. Adopted at once when the save
+   * was (localStorage: under the manual clock the step that made it goes on with it), else once the page said
+   * it stored it (the haptic worker: the promise).
    */
-  setCalibration(cal: Calibration): void {
-    this.store.save(cal);
-    this.calibration = cal;
-    this.events.changed();
+  setCalibration(cal: Calibration): Promise<void> | undefined {
+    const adopt = () => {
+      this.calibration = cal;
+      this.events.changed();
+    };
+    const saved = this.store.save(cal);
+    if (saved) return saved.then(adopt);
+    adopt();
   }
 
   status(): DriverStatus {

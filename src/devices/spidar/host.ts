@@ -12,6 +12,7 @@ import {
   CalibrationError,
   CalibrationStore,
   parseCalibration,
+  type CalibrationStorage,
   worldToGrip,
   type Calibration,
 } from './calibration';
@@ -40,7 +41,7 @@ export interface SpidarHostOptions {
   /** Host time, ms: performance.now(), or simulated time under the manual clock. */
   clock: () => number;
   settings: () => SpidarHostSettings;
-  storage: Storage | undefined;
+  storage: CalibrationStorage | undefined;
   guardHands: () => Record<Side, Vec3>;
   notify(text: Label, level: 'info' | 'error'): void;
   /** The avatar's hands can (true) or can no longer (false) follow the grips; `message` says so. */
@@ -377,9 +378,10 @@ export class SpidarHost implements SpidarHostApi {
 
   /**
    * Adopt a calibration file: validated (ranges, and it must belong to the connected device), saved, then
-   * applied; a CalibrationError says why if any of it fails, and then nothing has changed.
+   * applied; a CalibrationError says why if any of it fails, and then nothing has changed. A promise when the
+   * save is the page's (the haptic worker).
    */
-  importCalibration(json: unknown): Calibration {
+  importCalibration(json: unknown): Calibration | Promise<Calibration> {
     const cal = parseCalibration(json);
     const current = this.driver?.calibration;
     if (!current || !this.driver)
@@ -392,8 +394,8 @@ export class SpidarHost implements SpidarHostApi {
         en: `this calibration is for device ${cal.deviceId}, the connected SPIDAR-H is ${current.deviceId}`,
         ja: `このキャリブレーションはデバイス ${cal.deviceId} のものです。接続中の SPIDAR-H は ${current.deviceId} です`,
       });
-    this.driver.setCalibration(cal);
-    return cal;
+    const saved = this.driver.setCalibration(cal);
+    return saved ? saved.then(() => cal) : cal;
   }
 
   /** The grip position (device frame) that would put the avatar's hand at a world point, if calibrated. */

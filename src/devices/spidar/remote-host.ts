@@ -13,7 +13,7 @@ import type { HostStatus, SpidarHostApi, SpidarHostSettings } from './host';
 import { LabelledError } from './labels';
 import { HAND_INDEX } from './protocol';
 import { parseUsbFilters, type SerialLike, type SerialPortFilter } from './web-serial';
-import type { Grant, HostCall, HostMirror, HostToPage, PageToHost } from './worker-protocol';
+import type { ErrorInfo, Grant, HostCall, HostMirror, HostToPage, PageToHost } from './worker-protocol';
 
 export interface RemoteHostOptions {
   /** The page's navigator.serial (requestPort needs the page's user gesture); undefined without Web Serial. */
@@ -98,7 +98,7 @@ export class RemoteSpidarHost implements SpidarHostApi {
         this.o.changed();
     } else if (m.type === 'notify') this.o.notify(m.text, m.level);
     else if (m.type === 'live') this.o.live(m.live, m.message);
-    else if (m.type === 'store') this.store(m.key, m.value);
+    else if (m.type === 'store') this.store(m.id, m.key, m.value);
     else {
       const r = this.replies.get(m.id);
       this.replies.delete(m.id);
@@ -107,20 +107,20 @@ export class RemoteSpidarHost implements SpidarHostApi {
     }
   }
 
-  /** The worker's calibration store writes through to localStorage; a failure (quota) is said on the page. */
-  private store(key: string, value: string): void {
+  /**
+   * The worker's calibration store asks to keep an entry in localStorage; the answer goes back, and the worker
+   * applies the calibration only once it is stored. A refusal (quota) is said by whoever asked for the calibration
+   * (Calibrate, Import), as under the manual clock.
+   */
+  private store(id: number, key: string, value: string): void {
+    let error: ErrorInfo | undefined;
     try {
       this.o.storage?.setItem(key, value);
     } catch (e) {
-      const why = e instanceof Error ? e.message : String(e);
-      this.o.notify(
-        {
-          en: `The SPIDAR-H calibration is in use but could not be saved in this browser (${why}).`,
-          ja: `SPIDAR-H のキャリブレーションは使っていますが、このブラウザに保存できませんでした（${why}）。`,
-        },
-        'error',
-      );
+      const err = e instanceof Error ? e : new Error(String(e));
+      error = { name: err.name, message: err.message };
     }
+    this.post({ type: 'stored', id, error });
   }
 
   private call(call: HostCall): Promise<unknown> {

@@ -11,10 +11,11 @@ import { CableInbox, MAX_CATCH_UP_TICKS, RealTimeTicks, type CableChunk } from '
 import { EmulatedSerial } from './emulator/serial';
 import type { ContactForce } from './haptic-force';
 import { SpidarHost } from './host';
+import { CalibrationError, type Calibration, type CalibrationStorage } from './calibration';
 import { nodeSpidarModule } from './node-core';
 import { STALE_FORCE_HOLD_MS, STALE_FORCE_ZERO_MS, staleForceScale } from './stale-force';
 import { memoryStorage, RIG_GUARD, RIG_SETTINGS } from './test-rig';
-import { CableWire, GrantedSerial, HapticInput, mirroredStorage } from './worker-host';
+import { CableWire, GrantedSerial, HapticInput, PageStorage } from './worker-host';
 
 let module: WebAssembly.Module;
 beforeAll(async () => {
@@ -72,19 +73,29 @@ describe('the cable inbox', () => {
   });
 });
 
+const QUOTA = { name: 'QuotaExceededError', message: 'The quota has been exceeded.' };
+
 describe('the worker storage', () => {
-  it('reads the page entries it was given and writes through', () => {
-    const writes: [string, string][] = [];
-    const s = mirroredStorage({ a: '1' }, (k, v) => writes.push([k, v]));
+  it('reads the page entries it was given; a write is kept once the page stored it, never when it refused', async () => {
+    const asked: { id: number; key: string; value: string }[] = [];
+    const s = new PageStorage({ a: '1' }, (id, key, value) => asked.push({ id, key, value }));
     expect(s.getItem('a')).toBe('1');
-    s.setItem('b', '2');
+    const ok = s.setItem('b', '2');
+    expect(asked).toEqual([{ id: 0, key: 'b', value: '2' }]);
+    expect(s.getItem('b')).toBeNull();
+    s.answered(0, undefined);
+    await ok;
     expect(s.getItem('b')).toBe('2');
-    expect(writes).toEqual([['b', '2']]);
+    const refused = s.setItem('a', '3').catch((e: unknown) => e);
+    s.answered(1, QUOTA);
+    const e = (await refused) as DOMException;
+    expect([e.name, e.message]).toEqual([QUOTA.name, QUOTA.message]);
+    expect(s.getItem('a')).toBe('1');
   });
 });
 
 /** A host on a manual clock and an emulated device, joined by a MessagePort cable as the two workers are. */
-async function cabled() {
+async function cabled(storage: CalibrationStorage = memoryStorage()) {
   const device = await EmulatedSpidar.create(module, EMULATED_DEVICE_ID, 3);
   const channel = new MessageChannel();
   device.toHost = (bytes) => channel.port1.postMessage(bytes, [bytes.buffer]);
@@ -98,7 +109,7 @@ async function cabled() {
     module: () => Promise.resolve(module),
     clock: () => now,
     settings: () => RIG_SETTINGS,
-    storage: memoryStorage(),
+    storage,
     guardHands: () => RIG_GUARD,
     notify: (text) => messages.push(text.en),
     live: () => undefined,
@@ -182,5 +193,45 @@ describe('the host and the device over the cable', () => {
     await c.host.disconnect();
     await c.host.requestConnect();
     expect(c.messages.at(-1)).toBe('No SPIDAR-H was chosen (check the USB filters in Settings).');
+  });
+
+  it('a calibration is applied only once the page says it stored it; one it could not store is not applied', async () => {
+    /** The page's side: its answers wait until the test gives them, as the page answers in its own time. */
+    const asked: number[] = [];
+    const storage = new PageStorage({}, (id) => asked.push(id));
+    const c = await cabled(storage);
+    close = c.close;
+    await c.host.requestConnect();
+    await c.run(20);
+    const before = c.host.calibration()!;
+    const moved = (x: number): Calibration => ({ ...before, homeDevice: [[x, 0.3, 0.1], before.homeDevice[1]] });
+    // Import, refused (quota): rejected with the manual clock's sentence, and nothing changed.
+    const refused = Promise.resolve(c.host.importCalibration(moved(0.2))).catch((e: unknown) => e);
+    expect(c.host.calibration()).toEqual(before);
+    storage.answered(asked.at(-1)!, QUOTA);
+    const e = await refused;
+    expect(e).toBeInstanceOf(CalibrationError);
+    expect((e as CalibrationError).label.en).toBe(
+      'it could not be saved in this browser (The quota has been exceeded.), so it was not applied',
+    );
+    expect(c.host.calibration()).toEqual(before);
+    // Import, stored: applied when the page's answer comes, not before.
+    const stored = c.host.importCalibration(moved(0.25));
+    await c.run(2);
+    expect(c.host.calibration()).toEqual(before);
+    storage.answered(asked.at(-1)!, undefined);
+    expect(await stored).toEqual(moved(0.25));
+    expect(c.host.calibration()).toEqual(moved(0.25));
+    // Calibrate, refused: the previous calibration stays, and one message says why.
+    const calibrated = c.host.calibrate().catch((e: unknown) => e);
+    const n = asked.length;
+    while (asked.length === n) await c.run(5);
+    storage.answered(asked.at(-1)!, QUOTA);
+    expect(await calibrated).toBeInstanceOf(CalibrationError);
+    expect(c.host.calibration()).toEqual(moved(0.25));
+    expect(c.messages.filter((m) => m.startsWith('Calibration'))).toEqual([
+      'Calibration failed: it could not be saved in this browser (The quota has been exceeded.), so it was not applied.',
+    ]);
+    expect(storage.getItem('rvh.spidar.calibrations.v1')).toContain('0.25');
   });
 });

@@ -1,12 +1,13 @@
 // The parts of the haptic worker (src/workers/spidar-host.worker.ts) that are not the worker's own wiring: the
 // cable to the emulated device's worker, the serial whose requestPort hands over the port the page's click granted,
-// the calibration store's storage written through to the page, and the page's latest haptic input with its age.
+// the calibration store's storage whose writes the page makes, and the page's latest haptic input with its age.
+import type { CalibrationStorage } from './calibration';
 import type { ContactForce } from './haptic-force';
 import type { DeviceWire } from './emulator/port';
 import type { CableChunk } from './emulator/real-time';
 import { staleForceScale } from './stale-force';
 import { portMatches, type SerialLike, type SerialPortFilter, type SerialPortLike } from './web-serial';
-import type { Grant } from './worker-protocol';
+import type { ErrorInfo, Grant } from './worker-protocol';
 
 /**
  * The serial bytes over a MessagePort to the emulated device's worker (the device end: spidar-device.worker.ts),
@@ -54,22 +55,46 @@ export class GrantedSerial extends EventTarget implements SerialLike {
   }
 }
 
-/** A Storage in the worker (which has no localStorage), seeded from the page's and written through to it. */
-export function mirroredStorage(entries: Record<string, string>, write: (key: string, value: string) => void): Storage {
-  const m = new Map(Object.entries(entries));
-  return {
-    getItem: (k) => m.get(k) ?? null,
-    setItem: (key, value) => {
-      m.set(key, value);
-      write(key, value);
-    },
-    removeItem: (k) => void m.delete(k),
-    clear: () => m.clear(),
-    key: (i) => [...m.keys()][i] ?? null,
-    get length() {
-      return m.size;
-    },
-  };
+/**
+ * The calibration store's storage in the worker, which has no localStorage: the page's entries handed over at
+ * start, and writes the page makes. A write is kept (and its promise resolves) only once the page says its
+ * localStorage took it; it rejects with the page's error otherwise (quota), so a calibration is applied only
+ * when saved, and a later connection in this worker never reads one that was not.
+ */
+export class PageStorage implements CalibrationStorage {
+  private readonly entries: Map<string, string>;
+  private readonly writes = new Map<number, { key: string; value: string; resolve(): void; reject(e: Error): void }>();
+  private nextId = 0;
+
+  /** `write` asks the page to store an entry; the page's answer comes to `answered` with the same id. */
+  constructor(
+    entries: Record<string, string>,
+    private readonly write: (id: number, key: string, value: string) => void,
+  ) {
+    this.entries = new Map(Object.entries(entries));
+  }
+
+  getItem(key: string): string | null {
+    return this.entries.get(key) ?? null;
+  }
+
+  setItem(key: string, value: string): Promise<void> {
+    const id = this.nextId++;
+    return new Promise((resolve, reject) => {
+      this.writes.set(id, { key, value, resolve, reject });
+      this.write(id, key, value);
+    });
+  }
+
+  /** The page stored write `id`, or its localStorage threw `error`. */
+  answered(id: number, error: ErrorInfo | undefined): void {
+    const w = this.writes.get(id);
+    if (!w) return;
+    this.writes.delete(id);
+    if (error) return w.reject(new DOMException(error.message, error.name));
+    this.entries.set(w.key, w.value);
+    w.resolve();
+  }
 }
 
 /** The page's latest contacts (posted after its Sim α steps) and when they came: the FORCE stream's input. */

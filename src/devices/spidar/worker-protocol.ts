@@ -18,8 +18,11 @@ export const STATUS_PERIOD_MS = 8;
 /** The device worker posts its record (frames received, grips, flags) this often, ms. */
 export const MIRROR_PERIOD_MS = 20;
 
+/** An error as it crosses to the other side (a DOMException's name and message). */
+export type ErrorInfo = { name: string; message: string };
+
 /** What the page's Connect gave the worker: the port the user chose (matched by its USB ids), or why none. */
-export type Grant = { info: SerialPortInfo } | { error: { name: string; message: string } };
+export type Grant = { info: SerialPortInfo } | { error: ErrorInfo };
 
 export type HostCall =
   | { op: 'connect'; grant?: Grant }
@@ -46,6 +49,8 @@ export type PageToHost =
   | { type: 'force'; contacts: ContactForce[]; guard: Record<Side, Vec3> }
   | { type: 'settings'; settings: SpidarHostSettings }
   | { type: 'visible'; visible: boolean }
+  /** The answer to the worker's `store` request `id`: kept in localStorage, or the error it threw (quota). */
+  | { type: 'stored'; id: number; error?: ErrorInfo }
   | { type: 'call'; id: number; call: HostCall };
 
 export interface HostMirror {
@@ -63,8 +68,8 @@ export type HostToPage =
   | { type: 'mirror'; mirror: HostMirror }
   | { type: 'notify'; text: Label; level: 'info' | 'error' }
   | { type: 'live'; live: boolean; message: Label }
-  /** Keep this entry in localStorage (the worker's calibration store wrote it). */
-  | { type: 'store'; key: string; value: string }
+  /** Keep this entry in localStorage (the worker's calibration store writes it) and answer with `stored`. */
+  | { type: 'store'; id: number; key: string; value: string }
   | { type: 'reply'; id: number; ok: true; value?: unknown }
   | { type: 'reply'; id: number; ok: false; error: Label; calibration: boolean };
 
