@@ -2,8 +2,9 @@
 // between punches under the manual clock, with the emulated SPIDAR-H connected, and after each fault the checks
 // that the app came through it (issue 11): no NaN in rvh.state(), no FORCE above the clamp, rvh.step answers,
 // predictions resume, and each fault's message shown once.
-import { expect, type Page } from '@playwright/test';
+import { expect, type Page, type Worker } from '@playwright/test';
 import { seededRandom } from '../src/math/random';
+import { poolSize } from '../src/mind/worker-pool';
 import { openApp } from './helpers';
 
 export const CHAOS_QUERY = 'clock=manual&device=emulated';
@@ -45,8 +46,16 @@ export interface ChaosRound {
   linkAfter: string;
 }
 
-/** The page's Sim β workers (in real time the page also runs the SPIDAR-H haptic worker). */
-export const simBetaWorkers = (page: Page) => page.workers().filter((w) => w.url().includes('sim-beta'));
+/**
+ * The page's Sim β workers in use, to make one fail (in real time the page also runs the SPIDAR-H haptic worker).
+ * The pool keeps one more, loaded, as the spare that replaces a dead one (src/mind/sim-beta-worker.ts), started
+ * after the pool's own and again at each replacement: beyond the pool's size, the newest is the spare.
+ */
+export async function simBetaWorkers(page: Page): Promise<Worker[]> {
+  const all = page.workers().filter((w) => w.url().includes('sim-beta'));
+  const size = poolSize(await page.evaluate(() => navigator.hardwareConcurrency));
+  return all.length > size ? all.slice(0, -1) : all;
+}
 
 /** The ways a Sim β worker was seen to fail, each a function to evaluate in the worker. */
 export const WORKER_FAULT = {
@@ -66,7 +75,7 @@ export const WORKER_FAULT = {
 
 async function inject(page: Page, fault: Fault): Promise<void> {
   if (fault === 'worker close' || fault === 'worker hang' || fault === 'worker nan') {
-    for (const w of simBetaWorkers(page)) await w.evaluate(WORKER_FAULT[fault]).catch(() => undefined);
+    for (const w of await simBetaWorkers(page)) await w.evaluate(WORKER_FAULT[fault]).catch(() => undefined);
     return;
   }
   await page.evaluate(async (f) => {

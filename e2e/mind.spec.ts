@@ -156,8 +156,9 @@ for (const [fault, message] of [
     await page.evaluate(() => {
       window.rvh.settings.spontaneousAttacks = false;
     });
-    expect(simBetaWorkers(page)).toHaveLength(1);
-    await simBetaWorkers(page)[0].evaluate(WORKER_FAULT[`worker ${fault}`]);
+    const workers = await simBetaWorkers(page);
+    expect(workers).toHaveLength(1);
+    await workers[0].evaluate(WORKER_FAULT[`worker ${fault}`]);
     const first = await punchHead(page);
     expect(first).toContain('error');
     expect(shown.filter((t) => t.startsWith('[rvh]') && t.includes(message))).toHaveLength(1);
@@ -172,8 +173,9 @@ test('in real time a silent Sim β worker is replaced and the VH answers again',
   await page.evaluate(() => {
     window.rvh.settings.spontaneousAttacks = false;
   });
-  expect(simBetaWorkers(page)).toHaveLength(1);
-  await simBetaWorkers(page)[0].evaluate(WORKER_FAULT['worker hang']);
+  const workers = await simBetaWorkers(page);
+  expect(workers).toHaveLength(1);
+  await workers[0].evaluate(WORKER_FAULT['worker hang']);
   const punch = () =>
     page.evaluate(() => {
       const h = window.rvh.state().vh.head.pos;

@@ -1,7 +1,7 @@
 // A pool of Sim β workers for an ensemble: the K rollouts of a request are shared out among the workers in
 // contiguous runs, each runs its share in turn, and the shares' results are combined in member order. N comes
-// from navigator.hardwareConcurrency, leaving one core to Sim α (at least one worker). A newer request makes the
-// older stale in every worker.
+// from navigator.hardwareConcurrency, leaving one core to Sim α (at least one worker), and one more is kept loaded
+// as the spare that replaces a dead one. A newer request makes the older stale in every worker.
 import type { SceneOptions } from '../body/mjcf';
 import type { ControlGains } from '../control/gains';
 import type { PredictionCallbacks, Predictor } from './predictor';
@@ -12,6 +12,7 @@ import {
   type PredictionRequest,
   type PredictionResult,
 } from './sim-beta';
+import { SpareWorker } from './sim-beta-worker';
 import { WorkerPredictor } from './worker-predictor';
 
 /** Workers for a machine with `cores` logical cores: one is left to Sim α and the page. */
@@ -43,6 +44,8 @@ export function shareOut(req: PredictionRequest, n: number): PredictionRequest[]
 
 export class WorkerPool implements Predictor {
   private readonly workers: WorkerPredictor[];
+  /** One more worker, loaded, for whichever of the pool's is found dead (sim-beta-worker.ts). */
+  private readonly spare: SpareWorker;
 
   constructor(
     scene: SceneOptions,
@@ -52,9 +55,16 @@ export class WorkerPool implements Predictor {
     size: number,
     silenceMs?: number,
   ) {
+    const spare = new SpareWorker({ type: 'init', scene, gains, wasmUrl });
+    this.spare = spare;
     this.workers = Array.from(
       { length: Math.max(1, size) },
-      () => new WorkerPredictor(scene, gains, wasmUrl, onCrash, silenceMs),
+      () => new WorkerPredictor(() => spare.take(), onCrash, silenceMs),
+    );
+    // Started once the pool's own workers are up, so it does not slow their start.
+    void this.whenReady().then(
+      () => spare.fill(),
+      () => spare.fill(),
     );
   }
 
@@ -92,6 +102,7 @@ export class WorkerPool implements Predictor {
   }
 
   dispose(): void {
+    this.spare.dispose();
     for (const w of this.workers) w.dispose();
   }
 }

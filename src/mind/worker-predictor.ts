@@ -1,15 +1,15 @@
 // Sim β in a real Web Worker. Results stream back; a request made while another runs makes that one stale.
 // A crashed worker, one that sends an invalid result, and one that goes silent while a prediction is due (it
-// reports progress after every chunk of ROLLOUT_CHUNK_STEPS steps) is reported, terminated and replaced at once.
-import type { SceneOptions } from '../body/mjcf';
-import type { ControlGains } from '../control/gains';
-import type { FromWorker, ToWorker } from './worker-protocol';
+// reports progress after every chunk of ROLLOUT_CHUNK_STEPS steps) is reported, terminated and replaced at once,
+// by the pool's spare (sim-beta-worker.ts) when it has one.
+import type { FromWorker } from './worker-protocol';
 import type { PredictionCallbacks, Predictor } from './predictor';
 import { resultProblem } from './result-check';
 import { predictionSpeed, type PredictionRequest } from './sim-beta';
+import type { SimBetaWorker } from './sim-beta-worker';
 
-/** A prediction not answered within this wall time means the worker is dead or hung (generous: a restarted
- * worker first loads MuJoCo), ms. */
+/** A prediction not answered within this wall time means the worker is dead or hung (generous: a worker that is
+ * not a loaded spare first loads MuJoCo), ms. */
 export const PREDICTION_TIMEOUT_MS = 15000;
 
 /**
@@ -18,7 +18,7 @@ export const PREDICTION_TIMEOUT_MS = 15000;
  */
 export const WORKER_SILENCE_MS = { realTime: 250, manualClock: 1000 } as const;
 /** How often silence is checked, ms; a check this much later than asked means the page's own thread was busy (the
- * worker's messages may be waiting behind it), so that check gives no verdict. */
+ * worker's messages may be waiting behind it), so without a shared heartbeat that check gives no verdict. */
 const SILENCE_CHECK_MS = 50;
 const CHECK_LATE_MS = 100;
 
@@ -28,15 +28,14 @@ export class WorkerPredictor implements Predictor {
   private lastHeardMs = 0;
   private lastCheckMs = 0;
   private isReady = false;
-  private worker: Worker | undefined;
+  private worker: SimBetaWorker | undefined;
   private ready: Promise<void> | undefined;
   private pending:
     ({ id: number; req: Pick<PredictionRequest, 'id' | 'realTimeS' | 'horizonS'> } & PredictionCallbacks) | undefined;
 
   constructor(
-    private readonly scene: SceneOptions,
-    private readonly gains: ControlGains,
-    private readonly wasmUrl: string,
+    /** A worker on this predictor's model: the pool's spare (loaded already) or a new one. */
+    private readonly spawn: () => SimBetaWorker,
     private readonly onCrash: (message: string) => void,
     private readonly silenceMs: number = WORKER_SILENCE_MS.realTime,
   ) {
@@ -49,14 +48,13 @@ export class WorkerPredictor implements Predictor {
   }
 
   private start(): void {
-    const worker = new Worker(new URL('../workers/sim-beta.worker.ts', import.meta.url), { type: 'module' });
+    const worker = this.spawn();
     this.worker = worker;
     this.isReady = false;
     this.ready = new Promise<void>((resolve, reject) => {
-      worker.onmessage = (ev: MessageEvent<FromWorker>) => {
+      const onMessage = (m: FromWorker) => {
         if (worker !== this.worker) return;
         this.lastHeardMs = performance.now();
-        const m = ev.data;
         if (m.type === 'ready') {
           this.isReady = true;
           resolve();
@@ -81,25 +79,18 @@ export class WorkerPredictor implements Predictor {
           this.fail(m.message);
         }
       };
-      worker.onerror = (ev) => {
-        ev.preventDefault();
-        const message = `the Sim β worker crashed: ${ev.message || 'unknown error'}`;
+      const onCrash = (message: string) => {
         reject(new Error(message));
         this.fail(message);
         worker.terminate();
         if (worker === this.worker) this.worker = undefined;
       };
+      worker.take(onMessage, onCrash);
     });
     this.ready.catch(() => undefined);
-    worker.postMessage({
-      type: 'init',
-      scene: this.scene,
-      gains: this.gains,
-      wasmUrl: this.wasmUrl,
-    } satisfies ToWorker);
   }
 
-  /** Terminate the worker, fail what it had, and start a fresh one at once (it loads MuJoCo meanwhile). */
+  /** Terminate the worker, fail what it had, and take another at once: the pool's spare, loaded already. */
   private replace(message: string): void {
     this.worker?.terminate();
     this.worker = undefined;
@@ -113,14 +104,21 @@ export class WorkerPredictor implements Predictor {
     this.silenceCheck = undefined;
   }
 
-  /** While a prediction is due: a ready worker that has said nothing for silenceMs is dead. */
+  /**
+   * While a prediction is due: a ready worker that has made no progress for silenceMs is dead. Its shared
+   * heartbeat is read from memory, so any check can judge; without one, a late check gives no verdict (the
+   * worker's messages may be waiting behind this busy thread), which on a page drawing a few frames a second can
+   * put the verdict off by seconds.
+   */
   private checkSilence(): void {
     const now = performance.now();
     const late = now - this.lastCheckMs > SILENCE_CHECK_MS + CHECK_LATE_MS;
     this.lastCheckMs = now;
-    if (late || !this.isReady || !this.pending) return;
-    if (now - this.lastHeardMs > this.silenceMs)
-      this.replace(`Sim β was silent for ${Math.round(now - this.lastHeardMs)} ms; the worker was restarted`);
+    const beatMs = this.worker?.lastBeatMs();
+    if ((late && beatMs === undefined) || !this.isReady || !this.pending) return;
+    const heardMs = Math.max(this.lastHeardMs, beatMs ?? -Infinity);
+    if (now - heardMs > this.silenceMs)
+      this.replace(`Sim β was silent for ${Math.round(now - heardMs)} ms; the worker was restarted`);
   }
 
   private fail(message: string): void {
@@ -141,7 +139,7 @@ export class WorkerPredictor implements Predictor {
     );
     this.lastHeardMs = this.lastCheckMs = performance.now();
     this.silenceCheck = setInterval(() => this.checkSilence(), SILENCE_CHECK_MS);
-    this.worker!.postMessage({ type: 'predict', req } satisfies ToWorker, [req.state.buffer]);
+    this.worker!.post({ type: 'predict', req }, [req.state.buffer]);
   }
 
   dispose(): void {

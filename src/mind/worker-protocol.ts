@@ -4,8 +4,18 @@ import type { ControlGains } from '../control/gains';
 import type { PredictedContact } from './decision';
 import type { PredictionRequest, PredictionResult } from './sim-beta';
 
+/**
+ * Shared memory the worker writes after every chunk of a rollout: when it last made progress, in ms of the page's
+ * clock (performance.now() since `pageOriginMs`, the page's performance.timeOrigin). The page reads it without
+ * waiting for messages that its own busy thread may be holding up. Only on a cross-origin-isolated page.
+ */
+export interface Heartbeat {
+  lastBeatMs: Int32Array;
+  pageOriginMs: number;
+}
+
 export type ToWorker =
-  | { type: 'init'; scene: SceneOptions; gains: ControlGains; wasmUrl: string }
+  | { type: 'init'; scene: SceneOptions; gains: ControlGains; wasmUrl: string; heartbeat?: Heartbeat }
   | { type: 'predict'; req: PredictionRequest };
 
 export type FromWorker =

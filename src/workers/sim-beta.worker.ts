@@ -3,13 +3,25 @@
 import { fetchWithProgress, loadMujocoFromBytes } from '../physics/load-mujoco';
 import { ensembleRollout, type PredictionRequest } from '../mind/sim-beta';
 import { World } from '../world/world';
-import type { FromWorker, ToWorker } from '../mind/worker-protocol';
+import type { FromWorker, Heartbeat, ToWorker } from '../mind/worker-protocol';
 
 let beta: World | undefined;
 let latest: PredictionRequest | undefined;
 let running = false;
+let heartbeat: Heartbeat | undefined;
 
 const post = (m: FromWorker) => (self as unknown as Worker).postMessage(m);
+
+/** Alive and progressing, said both ways: in the shared heartbeat (when there is one) and as a message. */
+function progress(id: number): void {
+  if (heartbeat)
+    Atomics.store(
+      heartbeat.lastBeatMs,
+      0,
+      Math.round(performance.timeOrigin + performance.now() - heartbeat.pageOriginMs),
+    );
+  post({ type: 'progress', id });
+}
 
 /** Yield to the event loop without setTimeout's clamping, so queued messages are handled. */
 const channel = new MessageChannel();
@@ -35,7 +47,7 @@ async function run(): Promise<void> {
           break;
         }
         for (const contact of next.value) post({ type: 'contact', id: req.id, contact });
-        post({ type: 'progress', id: req.id });
+        progress(req.id);
         await yieldToMessages();
         if (latest) break;
       }
@@ -51,6 +63,7 @@ self.onmessage = async (ev: MessageEvent<ToWorker>) => {
   const m = ev.data;
   try {
     if (m.type === 'init') {
+      heartbeat = m.heartbeat;
       beta?.dispose();
       beta = undefined;
       const mj = await loadMujocoFromBytes(await fetchWithProgress(m.wasmUrl));
