@@ -1,6 +1,6 @@
 // `npm run bench`: Sim α step time in Node, in headless Chromium and in native MuJoCo of the same version, the
-// predictive action model, legibility, drawing, the SPIDAR-H, and issue 11's soak, haptic rate and chaos run, printed
-// as tables and written to bench/results/. `npm run bench -- soak` (any names of BENCHES) runs only those. Never run
+// predictive action model, legibility, drawing, the SPIDAR-H, and issue 11's soak, haptic rate, chaos run and Sim β
+// worker liveness, printed as tables and written to bench/results/. `npm run bench -- soak` (any names of BENCHES) runs only those. Never run
 // in CI (timings depend on the machine).
 import { execFileSync, spawn } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -26,6 +26,7 @@ import { withChromium } from './chromium';
 import { benchSoak, SOAK_METRICS } from './soak-bench';
 import { benchHaptic, TARGET_FORCE_HZ, TARGET_MAX_FPS, type PerSecond, type Spread } from './haptic-bench';
 import { benchChaos } from './chaos-bench';
+import { benchLiveness, TARGET_BACK_MS, TARGET_STEP_MS, type Spread as LivenessSpread } from './liveness-bench';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const STEPS = Number(process.env.RVH_BENCH_STEPS ?? 5000);
@@ -270,6 +271,48 @@ async function chaosBench(): Promise<void> {
   writeResult('chaos.json', c);
 }
 
+async function livenessBench(): Promise<void> {
+  console.log(
+    '\n== Sim β liveness (issue 11): a worker that dies silently, in real time and under the manual clock ==',
+  );
+  const l = await benchLiveness();
+  const ms = (x: number) => fixed(x, 0);
+  console.log('\nReal time: wall ms from the punch that finds the dead worker (punching every 100 ms until an answer)');
+  console.log(
+    table(
+      ['seed', 'fault', 'verdict', 'prediction back', 'verdict → back'],
+      l.realTime.map((t) => [
+        String(t.seed),
+        t.fault,
+        ms(t.foundMs),
+        `${ms(t.backMs)}${t.timedOut ? ' (gave up)' : ''}`,
+        ms(t.afterVerdictMs),
+      ]),
+    ),
+  );
+  const spread = (s: LivenessSpread) => `${ms(s.median)} median, ${ms(s.max)} max`;
+  console.log(`verdict: ${spread(l.foundMs)}; back: ${spread(l.backMs)}; verdict → back: ${spread(l.afterVerdictMs)}`);
+  console.log(`\nManual clock: wall ms of rvh.step over a punch with Sim β hung (and healthy, on a fresh page)`);
+  console.log(
+    table(
+      ['seed', 'hung', 'healthy', 'hung − healthy', 'errors', 'results'],
+      l.manual.map((t) => [
+        String(t.seed),
+        ms(t.stepMs),
+        ms(t.healthyStepMs),
+        ms(t.stepMs - t.healthyStepMs),
+        String(t.errors),
+        String(t.results),
+      ]),
+    ),
+  );
+  console.log(`hung: ${spread(l.stepMs)}; hung − healthy: ${spread(l.stepExcessMs)}`);
+  console.log(
+    `\nTargets: predictions back within ${TARGET_BACK_MS} ms of wall time after a silent death (max ${ms(l.backMs.max)}); rvh.step over a punch with a hung worker within ${TARGET_STEP_MS} ms (max ${ms(l.stepMs.max)})`,
+  );
+  writeResult('liveness.json', l);
+}
+
 /** Every bench by the name `npm run bench -- <name>` runs; `npm run bench` alone runs them all in this order. */
 const BENCHES: Record<string, () => Promise<void>> = {
   step: stepBench,
@@ -279,6 +322,7 @@ const BENCHES: Record<string, () => Promise<void>> = {
   soak: soakBench,
   haptic: hapticBench,
   chaos: chaosBench,
+  liveness: livenessBench,
 };
 
 /** The benches the arguments name (all of them for none); throws naming the known ones for an unknown name. */
