@@ -152,8 +152,9 @@ describe('calibration: JSON and localStorage', () => {
     const storage = memoryStorage();
     const store = new CalibrationStore(storage);
     expect(store.load(7)).toEqual({});
-    store.save(cal);
-    store.save({ ...cal, deviceId: 8 });
+    // localStorage writes at once: no promise to wait for.
+    expect(store.save(cal)).toBeUndefined();
+    expect(store.save({ ...cal, deviceId: 8 })).toBeUndefined();
     expect(store.load(7).calibration).toEqual(cal);
     expect(store.load(8).calibration?.deviceId).toBe(8);
     const [key] = [...storage.map.keys()];
@@ -251,6 +252,15 @@ describe('calibration: physical ranges', () => {
       },
     });
     expect(() => store.save(cal)).toThrow(
+      'it could not be saved in this browser (The quota has been exceeded.), so it was not applied',
+    );
+  });
+  it('a write the page makes for the haptic worker, refused, rejects with the same sentence', async () => {
+    const store = new CalibrationStore({
+      getItem: () => null,
+      setItem: () => Promise.reject(new DOMException('The quota has been exceeded.', 'QuotaExceededError')),
+    });
+    await expect(store.save(cal)).rejects.toThrow(
       'it could not be saved in this browser (The quota has been exceeded.), so it was not applied',
     );
   });
