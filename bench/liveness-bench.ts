@@ -13,7 +13,7 @@ export const TARGET_BACK_MS = 1000;
 export const TARGET_STEP_MS = 2000;
 /** Under the manual clock: Sim α steps before the punch (the humans settle), and over it. */
 const SETTLE_STEPS = 300;
-const PUNCH_STEPS = 600;
+export const PUNCH_STEPS = 600;
 /** Wall ms between the page's start (real time: the warm-up's answer) and the fault: the pool's spare loads. */
 const SETTLE_MS = 3000;
 /** A real-time trial gives up waiting after this long, wall ms (it then counts as timed out). */
@@ -40,10 +40,15 @@ export interface ManualTrial {
   stepMs: number;
   /** The same step count over the same punch with the worker healthy (a fresh page), wall ms. */
   healthyStepMs: number;
+  /** Wall ms into that step of the verdict (the error event) and of the first result after it (null: none). */
+  verdictMs: number | null;
+  backMs: number | null;
   /** Errors and prediction results in the events of that step. */
   errors: number;
   results: number;
 }
+
+type ManualStep = Pick<ManualTrial, 'stepMs' | 'verdictMs' | 'backMs' | 'errors' | 'results'>;
 
 export interface Spread {
   median: number;
@@ -130,28 +135,35 @@ async function realTimeTrial(
 }
 
 /** Wall ms of rvh.step(PUNCH_STEPS) over a punch, and the errors and results it logged; `hang` hangs Sim β first. */
-async function manualStep(
-  browser: Browser,
-  url: string,
-  seed: number,
-  hang: boolean,
-): Promise<{ stepMs: number; errors: number; results: number }> {
+async function manualStep(browser: Browser, url: string, seed: number, hang: boolean): Promise<ManualStep> {
   const page = await open(browser, url, `clock=manual&seed=${seed}`);
   try {
     await page.evaluate(`window.rvh.step(${SETTLE_STEPS})`);
     await page.waitForTimeout(SETTLE_MS);
     if (hang) await kill(page, 'worker hang');
-    return await page.evaluate<{ stepMs: number; errors: number; results: number }>(`(async () => {
+    // The events are read every 5 ms while the step runs (it yields to the page at least every 100 ms).
+    return await page.evaluate<ManualStep>(`(async () => {
       const from = window.rvh.events().length;
+      const seen = () => window.rvh.events().slice(from);
+      let verdictMs = null;
+      let backMs = null;
       ${PUNCH};
       const t0 = performance.now();
+      const watch = setInterval(() => {
+        const ev = seen();
+        const e = ev.findIndex((x) => x.kind === 'error');
+        if (e >= 0 && verdictMs === null) verdictMs = performance.now() - t0;
+        if (e >= 0 && backMs === null && ev.slice(e).some((x) => x.kind === 'result')) backMs = performance.now() - t0;
+      }, 5);
       await window.rvh.step(${PUNCH_STEPS});
       const stepMs = performance.now() - t0;
-      const seen = window.rvh.events().slice(from);
+      clearInterval(watch);
       return {
         stepMs,
-        errors: seen.filter((e) => e.kind === 'error').length,
-        results: seen.filter((e) => e.kind === 'result').length,
+        verdictMs,
+        backMs,
+        errors: seen().filter((e) => e.kind === 'error').length,
+        results: seen().filter((e) => e.kind === 'result').length,
       };
     })()`);
   } finally {
@@ -182,13 +194,7 @@ export async function benchLiveness(): Promise<LivenessFigures> {
       }
       const hung = await manualStep(browser, url, seed, true);
       const healthy = await manualStep(browser, url, seed, false);
-      manual.push({
-        seed,
-        stepMs: hung.stepMs,
-        healthyStepMs: healthy.stepMs,
-        errors: hung.errors,
-        results: hung.results,
-      });
+      manual.push({ seed, ...hung, healthyStepMs: healthy.stepMs });
       progress(`manual clock, seed ${seed}: ${hung.stepMs.toFixed(0)} ms (healthy ${healthy.stepMs.toFixed(0)} ms)`);
     }
     return {

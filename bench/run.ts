@@ -26,7 +26,13 @@ import { withChromium } from './chromium';
 import { benchSoak, SOAK_METRICS } from './soak-bench';
 import { benchHaptic, TARGET_FORCE_HZ, TARGET_MAX_FPS, type PerSecond, type Spread } from './haptic-bench';
 import { benchChaos } from './chaos-bench';
-import { benchLiveness, TARGET_BACK_MS, TARGET_STEP_MS, type Spread as LivenessSpread } from './liveness-bench';
+import {
+  benchLiveness,
+  PUNCH_STEPS,
+  TARGET_BACK_MS,
+  TARGET_STEP_MS,
+  type Spread as LivenessSpread,
+} from './liveness-bench';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const STEPS = Number(process.env.RVH_BENCH_STEPS ?? 5000);
@@ -292,13 +298,17 @@ async function livenessBench(): Promise<void> {
   );
   const spread = (s: LivenessSpread) => `${ms(s.median)} median, ${ms(s.max)} max`;
   console.log(`verdict: ${spread(l.foundMs)}; back: ${spread(l.backMs)}; verdict → back: ${spread(l.afterVerdictMs)}`);
-  console.log(`\nManual clock: wall ms of rvh.step over a punch with Sim β hung (and healthy, on a fresh page)`);
+  console.log(
+    `\nManual clock: wall ms of rvh.step(${PUNCH_STEPS}) over a punch with Sim β hung (verdict and first result after it, into the step), and healthy on a fresh page`,
+  );
   console.log(
     table(
-      ['seed', 'hung', 'healthy', 'hung − healthy', 'errors', 'results'],
+      ['seed', 'hung', 'verdict', 'prediction back', 'healthy', 'hung − healthy', 'errors', 'results'],
       l.manual.map((t) => [
         String(t.seed),
         ms(t.stepMs),
+        t.verdictMs === null ? '—' : ms(t.verdictMs),
+        t.backMs === null ? '—' : ms(t.backMs),
         ms(t.healthyStepMs),
         ms(t.stepMs - t.healthyStepMs),
         String(t.errors),
