@@ -46,7 +46,7 @@ export interface BalanceGains {
   heightKd: number;
   /** The least share of the weight each foot keeps, so that friction holds it where it stands. */
   minFootLoadShare: number;
-  /** How far a waist target (a step back) may move the centre of mass over planted feet, m. */
+  /** How far a waist target (a step back) may move the centre of mass, and the chest and head with it, m. */
   comShiftMaxM: number;
 }
 

@@ -9,6 +9,7 @@ import { FALL_SHARE, pushChest, RETURN_WITHIN_M } from '../world/push-trial';
 import { World } from '../world/world';
 import { dist } from '../math/vec';
 import { BALANCE } from './gains';
+import { reachTargets, type Reach } from './reach';
 import { balanceForce, footWrenches, type Sole, type TorqueRig } from './torque-controller';
 
 let mj: Mujoco;
@@ -134,6 +135,28 @@ describe('balance on its own feet', () => {
     }
     expect(lowest).toBeGreaterThan(0.97 * z0);
     expect(dist(world.bodyPos('vh', 'head'), head0)).toBeLessThan(0.02);
+    world.dispose();
+  });
+
+  it('steps back only as far as planted feet allow: the chest and head go with the waist, and the VH stays put', () => {
+    const world = new World(mj, TORQUE);
+    for (let i = 0; i < 300; i++) world.step(() => NONE);
+    const z0 = world.bodyPos('vh', 'waist')[2];
+    const com0 = world.centreOfMass('vh');
+    const t0 = world.time;
+    // The mind's step back (0.2 m along the punch in 0.1 s): moved on alone, the trunk leaned out over the heels
+    // and the VH staggered back 27 cm.
+    const reaches: Reach[] = (['waist', 'chest', 'head'] as const).map((role) => {
+      const at = world.bodyPos('vh', role);
+      return { role, from: at, to: [at[0] - 0.2, at[1], at[2]], t0, tf: t0 + 0.1 };
+    });
+    let lowest = z0;
+    for (let i = 0; i < Math.round(2 / TORQUE.timestepS); i++) {
+      world.step((t) => ({ vh: { bodyTargets: reachTargets(reaches, t) }, avatar: { bodyTargets: [] } }));
+      lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
+    }
+    expect(lowest).toBeGreaterThan(0.97 * z0);
+    expect(dist(world.centreOfMass('vh'), com0)).toBeLessThan(BALANCE.comShiftMaxM + 0.01);
     world.dispose();
   });
 

@@ -9,11 +9,13 @@ import { halfAxesM } from '../body/layout';
 import { hinges, strengthNm, type SceneOptions } from '../body/mjcf';
 import { scaleFor, standingJointGains } from '../body/posture';
 import { clamp, cross, type Vec3 } from '../math/vec';
+import type { Role } from '../body/roles';
 import type { BodyView } from '../physics/body-view';
 import type { BalanceGains } from './gains';
 import {
   groupOfTarget,
   TRACKED_POSTURE_SHARE,
+  type BodyTarget,
   type HumanCommand,
   type HumanRig,
   type PostureGroup,
@@ -115,11 +117,19 @@ function addJacobianTranspose(rig: TorqueRig, nv: number, f: Vec3, m: Vec3 | und
   });
 }
 
+/** A waist target's horizontal shift, shortened to what planted feet allow the centre of mass (comShiftMaxM). */
+function shiftOverFeet(rig: TorqueRig, shift: Vec3): Vec3 {
+  const n = Math.hypot(shift[0], shift[1]);
+  const k = n > rig.balance.comShiftMaxM ? rig.balance.comShiftMaxM / n : 1;
+  return [k * shift[0], k * shift[1], 0];
+}
+
 /** The ground force that keeps the VH balanced: its weight, and a spring and damper on its centre of mass. */
 export function balanceForce(rig: TorqueRig, com: ArrayLike<number>, comVel: ArrayLike<number>, shift: Vec3): Vec3 {
   const b = rig.balance;
-  const cx = rig.comTarget[0] + clamp(shift[0], -b.comShiftMaxM, b.comShiftMaxM);
-  const cy = rig.comTarget[1] + clamp(shift[1], -b.comShiftMaxM, b.comShiftMaxM);
+  const [sx, sy] = shiftOverFeet(rig, shift);
+  const cx = rig.comTarget[0] + sx;
+  const cy = rig.comTarget[1] + sy;
   return [
     b.comKp * (cx - com[0]) - b.comKd * comVel[0],
     b.comKp * (cy - com[1]) - b.comKd * comVel[1],
@@ -162,6 +172,18 @@ export function footWrenches(
   });
 }
 
+/** The trunk parts that move with the waist in a whole-body move (the step back). */
+const WHOLE_BODY_ROLES: ReadonlySet<Role> = new Set<Role>(['chest', 'head']);
+
+/**
+ * A chest or head target of a whole-body move, held back by the waist's shift beyond the feet: moved on alone, the
+ * trunk would lean out over the heels and throw the VH. Past the limit the body stays, so no horizontal velocity.
+ */
+function withinFeet(t: BodyTarget, excess: Vec3): BodyTarget {
+  if (excess[0] === 0 && excess[1] === 0) return t;
+  return { ...t, pos: [t.pos[0] - excess[0], t.pos[1] - excess[1], t.pos[2]], vel: [0, 0, t.vel[2]] };
+}
+
 /** Writes the VH's motor torques (ctrl) for the coming step; never an applied wrench. */
 export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand): void {
   const { x, v } = scratch;
@@ -180,9 +202,13 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
     rig.torques[i] = view.biasForce(j.dof) + share * j.kpNmPerRad * (j.guardRad - angle);
   });
 
-  for (const t of cmd.bodyTargets) {
-    const body = base.bodies.get(t.role);
-    if (body === undefined || t === moved) continue;
+  const shift: Vec3 = moved ? [moved.pos[0] - base.pelvisPos[0], moved.pos[1] - base.pelvisPos[1], 0] : [0, 0, 0];
+  const allowed = shiftOverFeet(rig, shift);
+  const excess: Vec3 = [shift[0] - allowed[0], shift[1] - allowed[1], 0];
+  for (const target of cmd.bodyTargets) {
+    const body = base.bodies.get(target.role);
+    if (body === undefined || target === moved) continue;
+    const t = moved && WHOLE_BODY_ROLES.has(target.role) ? withinFeet(target, excess) : target;
     const gains = t.brace
       ? base.guardGains
       : t.role === 'head'
@@ -198,7 +224,6 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
 
   const com = view.centreOfMass(base.human, new Float64Array(3));
   const comVel = view.centreOfMassVel(base.human, new Float64Array(3));
-  const shift: Vec3 = moved ? [moved.pos[0] - base.pelvisPos[0], moved.pos[1] - base.pelvisPos[1], 0] : [0, 0, 0];
   const ground = balanceForce(rig, com, comVel, shift);
   const soles = rig.feet.map((f, i) => soleOf(view, f, rig.toes[i])) as [Sole, Sole];
   footWrenches(rig, soles, com, ground).forEach((fw, i) => {
