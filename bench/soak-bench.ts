@@ -253,18 +253,7 @@ async function soakRealtime(browser: Browser, url: string) {
     }
     await sleep(Math.min(nextPunch, nextSample) - Date.now());
   }
-  const run: SoakRun = {
-    clock: 'realtime',
-    minutes: REALTIME_MIN,
-    wallMinutes: (Date.now() - start) / 60_000,
-    punches,
-    punchesRefused: refused,
-    samples,
-    trends: trends(samples),
-    consoleErrors: errors.slice(0, ERRORS_KEPT),
-  };
-  await page.close();
-  return run;
+  return endRun(page, { clock: 'realtime', minutes: REALTIME_MIN, start, punches, refused, samples, errors });
 }
 
 /** (b) Manual clock: a punch every PUNCH_PERIOD_S of simulated time through rvh.step, a sample every minute of it. */
@@ -292,15 +281,23 @@ async function soakManual(browser: Browser, url: string) {
       progress(`manual clock ${(minute * 60).toFixed(0)} / ${MANUAL_SIM_S} simulated s`);
     }
   }
+  return endRun(page, { clock: 'manual', minutes: MANUAL_SIM_S / 60, start, punches, refused, samples, errors });
+}
+
+/** A run's figures from its counts and samples (trends fitted, errors capped); then the page is closed. */
+async function endRun(
+  page: Page,
+  r: Pick<SoakRun, 'clock' | 'minutes' | 'punches' | 'samples'> & { start: number; refused: number; errors: string[] },
+): Promise<SoakRun> {
   const run: SoakRun = {
-    clock: 'manual',
-    minutes: MANUAL_SIM_S / 60,
-    wallMinutes: (Date.now() - start) / 60_000,
-    punches,
-    punchesRefused: refused,
-    samples,
-    trends: trends(samples),
-    consoleErrors: errors.slice(0, ERRORS_KEPT),
+    clock: r.clock,
+    minutes: r.minutes,
+    wallMinutes: (Date.now() - r.start) / 60_000,
+    punches: r.punches,
+    punchesRefused: r.refused,
+    samples: r.samples,
+    trends: trends(r.samples),
+    consoleErrors: r.errors.slice(0, ERRORS_KEPT),
   };
   await page.close();
   return run;

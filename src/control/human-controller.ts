@@ -53,6 +53,12 @@ export function groupOfTarget(role: Role): PostureGroup | undefined {
   return undefined;
 }
 
+/** The task gains a body target is tracked with: a braced guard's, else its body's (head, chest, hand or forearm). */
+export function targetGains(rig: HumanRig, t: BodyTarget): TaskGains {
+  if (t.brace) return rig.guardGains;
+  return t.role === 'head' ? rig.headGains : t.role === 'chest' ? rig.chestGains : rig.handGains;
+}
+
 export function buildRig(
   view: BodyView,
   human: HumanId,
@@ -121,13 +127,7 @@ export function controlHuman(view: BodyView, rig: HumanRig, cmd: HumanCommand): 
     const body = rig.bodies.get(t.role);
     if (body === undefined || t === moved) continue;
     const group = groupOfTarget(t.role);
-    const gains = t.brace
-      ? rig.guardGains
-      : t.role === 'head'
-        ? rig.headGains
-        : t.role === 'chest'
-          ? rig.chestGains
-          : rig.handGains;
+    const gains = targetGains(rig, t);
     view.pos(body, x);
     view.vel(body, v);
     view.addWrench(body, pdForce(x, v, t.pos, t.vel, gains.kp, gains.kd, gains.maxForceN), ZERO);

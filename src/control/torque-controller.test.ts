@@ -48,16 +48,32 @@ describe('the VH’s motors', () => {
   });
 });
 
+/**
+ * After each step: the largest applied wrench component on any VH body and the most any motor exceeded its limit
+ * (issue 12: torque control never applies a wrench and no motor is ever over its strength).
+ */
+function motorWatch(world: World) {
+  const sim = world.sim;
+  const vhBodies = humanRoles(false).map((r) => sim.bodyId('vh', r));
+  const limits = hinges('vh', false).map((h) => ({ a: sim.actuatorId(h.name), limit: strengthNm(h, TORQUE) }));
+  const w = new Float64Array(6);
+  const worst = { wrench: 0, overLimitNm: -Infinity };
+  const sample = () => {
+    for (const b of vhBodies) {
+      sim.appliedWrench(b, w);
+      for (const x of w) worst.wrench = Math.max(worst.wrench, Math.abs(x));
+    }
+    const f = sim.actuatorForces();
+    for (const { a, limit } of limits) worst.overLimitNm = Math.max(worst.overLimitNm, Math.abs(f[a]) - limit);
+  };
+  return { worst, sample };
+}
+
 describe('torque control', () => {
   it('moves the VH by joint torques only: zero xfrc_applied on the VH and no motor above its limit, every step', () => {
     const world = new World(mj, TORQUE);
-    const sim = world.sim;
-    const vhBodies = humanRoles(false).map((r) => sim.bodyId('vh', r));
-    const limits = hinges('vh', false).map((h) => ({ a: sim.actuatorId(h.name), limit: strengthNm(h, TORQUE) }));
-    const w = new Float64Array(6);
+    const watch = motorWatch(world);
     const head0 = world.bodyPos('vh', 'head');
-    let worstWrench = 0;
-    let worstOver = -Infinity;
     const reach = (t: number) => ({
       vh: {
         bodyTargets: [
@@ -78,17 +94,10 @@ describe('torque control', () => {
     });
     for (let i = 0; i < 400; i++) {
       world.step(reach);
-      for (const b of vhBodies) {
-        sim.appliedWrench(b, w);
-        for (const x of w) worstWrench = Math.max(worstWrench, Math.abs(x));
-      }
-      const f = sim.actuatorForces();
-      for (const { a, limit } of limits) {
-        worstOver = Math.max(worstOver, Math.abs(f[a]) - limit);
-      }
+      watch.sample();
     }
-    expect(worstWrench).toBe(0);
-    expect(worstOver).toBeLessThanOrEqual(1e-9);
+    expect(watch.worst.wrench).toBe(0);
+    expect(watch.worst.overLimitNm).toBeLessThanOrEqual(1e-9);
     // The motors did the work: the reaching hand moved towards its target.
     expect(world.bodyPos('vh', 'right_hand')[0]).toBeGreaterThan(head0[0] + 0.1);
     world.dispose();
@@ -98,28 +107,18 @@ describe('torque control', () => {
 describe('balance on its own feet', () => {
   it('stands in guard for 60 s on its motors alone, head within 5 cm, no applied wrench, no motor over its limit', () => {
     const world = new World(mj, TORQUE);
-    const sim = world.sim;
-    const vhBodies = humanRoles(false).map((r) => sim.bodyId('vh', r));
-    const limits = hinges('vh', false).map((h) => ({ a: sim.actuatorId(h.name), limit: strengthNm(h, TORQUE) }));
-    const w = new Float64Array(6);
+    const watch = motorWatch(world);
     const head0 = world.bodyPos('vh', 'head');
-    let worstWrench = 0;
-    let worstOver = -Infinity;
     let worstHeadM = 0;
     const steps = Math.round(60 / TORQUE.timestepS);
     for (let i = 0; i < steps; i++) {
       world.step(() => NONE);
-      for (const b of vhBodies) {
-        sim.appliedWrench(b, w);
-        for (const x of w) worstWrench = Math.max(worstWrench, Math.abs(x));
-      }
-      const f = sim.actuatorForces();
-      for (const { a, limit } of limits) worstOver = Math.max(worstOver, Math.abs(f[a]) - limit);
+      watch.sample();
       worstHeadM = Math.max(worstHeadM, dist(world.bodyPos('vh', 'head'), head0));
     }
     expect(world.time).toBeGreaterThanOrEqual(60 - 1e-9);
-    expect(worstWrench).toBe(0);
-    expect(worstOver).toBeLessThanOrEqual(1e-9);
+    expect(watch.worst.wrench).toBe(0);
+    expect(watch.worst.overLimitNm).toBeLessThanOrEqual(1e-9);
     expect(worstHeadM).toBeLessThan(0.05);
     world.dispose();
   }, 240_000);

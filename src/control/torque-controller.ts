@@ -14,6 +14,7 @@ import type { BodyView } from '../physics/body-view';
 import type { BalanceGains } from './gains';
 import {
   groupOfTarget,
+  targetGains,
   TRACKED_POSTURE_SHARE,
   type BodyTarget,
   type HumanCommand,
@@ -209,13 +210,7 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
     const body = base.bodies.get(target.role);
     if (body === undefined || target === moved) continue;
     const t = moved && WHOLE_BODY_ROLES.has(target.role) ? withinFeet(target, excess) : target;
-    const gains = t.brace
-      ? base.guardGains
-      : t.role === 'head'
-        ? base.headGains
-        : t.role === 'chest'
-          ? base.chestGains
-          : base.handGains;
+    const gains = targetGains(base, t);
     view.pos(body, x);
     view.vel(body, v);
     view.jacobian(body, rig.jacp, rig.jacr);
