@@ -12,7 +12,7 @@ import type { Mujoco } from '../src/physics/load-mujoco';
 import { DivergenceError } from '../src/physics/sim';
 import { studyMind, throwAttack } from '../src/study/record';
 import { ATTACKS, attackKey } from '../src/study/regions';
-import { FALL_SHARE, pushChest, recovered } from '../src/world/push-trial';
+import { FALL_SHARE, pushChest, recovered, recoveredByStepping } from '../src/world/push-trial';
 
 /** The full-body default scene with the VH under one control. */
 export const sceneOf = (vhControl: VhControl): SceneOptions => ({ ...DEFAULT_SCENE, vhControl });
@@ -50,10 +50,14 @@ export async function benchAttacks(mj: Mujoco, scene: SceneOptions, seed = 17): 
   return out;
 }
 
-/** Whether the VH recovers from the push (world/push-trial.ts); a diverged simulation did not. */
+/**
+ * Whether the VH recovers from the push (world/push-trial.ts): back where it stood, or at rest where its steps took
+ * it, watched 6 s; a diverged simulation did not.
+ */
 export function recoversPush(mj: Mujoco, scene: SceneOptions, dir: Vec3, impulseNs: number): boolean {
   try {
-    return recovered(pushChest(mj, scene, dir, impulseNs));
+    const o = pushChest(mj, scene, dir, impulseNs, 6);
+    return recovered(o) || recoveredByStepping(o);
   } catch (e) {
     if (e instanceof DivergenceError) return false;
     throw e;
@@ -64,6 +68,7 @@ export const PUSH_DIRECTIONS: Record<string, Vec3> = {
   'forwards (+x)': [1, 0, 0],
   'sideways (+y)': [0, 1, 0],
   'backwards (−x)': [-1, 0, 0],
+  'backwards and sideways': [-Math.SQRT1_2, Math.SQRT1_2, 0],
 };
 
 /** The largest impulse recovered, bisected to `toleranceNs` below `capNs`; `atCap` when the cap itself is. */

@@ -2,6 +2,7 @@
 <mujoco model="reactive-virtual-human">
   <compiler angle="degree" autolimits="true"/>
   <option timestep="0.001" integrator="implicitfast" noslip_iterations="2"/>
+  <size nuserdata="0"/>
   <default>
     <joint type="hinge" armature="0.01" damping="0.2"/>
     <geom friction="0.9 0.01 0.001" solref="0.01 1"/>

@@ -216,7 +216,7 @@ function actuatorsXml(human: HumanId, opts: SceneOptions): string {
         // A torque motor (force = ctrl) with the joint damper as its velocity term: force = ctrl − kd·q̇, capped.
         const r = fmt(strengthNm(h, opts));
         const kd = fmt(standingJointGains(h.joint, opts.heightM, opts.weightKg).kdNmsPerRad);
-        return `    <general name="${h.name}" joint="${h.name}" gainprm="1" biastype="affine" biasprm="0 0 -${kd}" ctrlrange="-${r} ${r}" forcerange="-${r} ${r}"/>`;
+        return `    <general name="${h.name}" joint="${h.name}" gainprm="1" biastype="affine" biasprm="0 0 -${kd}" forcerange="-${r} ${r}"/>`;
       }
       const kp = POSTURE_STIFFNESS_NM_PER_RAD[h.joint] * scale;
       return `    <position name="${h.name}" joint="${h.name}" kp="${fmt(kp)}" kv="${fmt(kp * POSTURE_DAMPING_RATIO_S)}"/>`;
@@ -239,6 +239,9 @@ function keyframeXml(opts: SceneOptions): string {
   return `    <key name="guard" qpos="${v3(qpos)}" ctrl="${v3(ctrl)}"/>`;
 }
 
+/** Numbers the VH's torque controller keeps in mjData.userdata (its step: control/torque-controller.ts). */
+export const VH_CONTROLLER_STATE_SIZE = 11;
+
 export function generateSceneMjcf(opts: SceneOptions): string {
   const mode = opts.upperBody
     ? 'upper bodies, pelvis held'
@@ -249,6 +252,7 @@ export function generateSceneMjcf(opts: SceneOptions): string {
 <mujoco model="reactive-virtual-human">
   <compiler angle="degree" autolimits="true"/>
   <option timestep="${fmt(opts.timestepS)}" integrator="implicitfast" noslip_iterations="2"/>
+  <size nuserdata="${vhOnTorques(opts) ? VH_CONTROLLER_STATE_SIZE : 0}"/>
   <default>
     <joint type="hinge" armature="0.01" damping="0.2"/>
     <geom friction="0.9 0.01 0.001" solref="0.01 1"/>

@@ -48,6 +48,17 @@ export interface BalanceGains {
   minFootLoadShare: number;
   /** How far a waist target (a step back) may move the centre of mass, and the chest and head with it, m. */
   comShiftMaxM: number;
+  /** A balance step (control/stepping.ts): it starts when the capture point is this far outside the feet, m. */
+  stepTriggerM: 0.03;
+  /** The swing's duration, s, and the swing foot's lift, m. */
+  stepSwingS: number;
+  stepLiftM: number;
+  /** How much lower the centre of mass goes while stepping (bent knees, so the swing leg reaches the floor), m. */
+  stepDropM: number;
+  /** The stepping geometry: least width between the ankles, longest step, the sole beyond the capture point, m. */
+  stepMinWidthM: number;
+  stepMaxLengthM: number;
+  stepBeyondM: number;
 }
 
 export const BALANCE: BalanceGains = {
@@ -57,6 +68,13 @@ export const BALANCE: BalanceGains = {
   heightKd: 300,
   minFootLoadShare: 0.15,
   comShiftMaxM: 0.04,
+  stepTriggerM: 0.03,
+  stepSwingS: 0.3,
+  stepLiftM: 0.05,
+  stepDropM: 0.03,
+  stepMinWidthM: 0.22,
+  stepMaxLengthM: 0.4,
+  stepBeyondM: 0.03,
 };
 
 /** The task-space gains of one human's controller, for the reference human. */

@@ -5,7 +5,7 @@ import { standingJointGains } from '../body/posture';
 import { JOINT_STRENGTH_NM } from '../body/strength';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
-import { FALL_SHARE, pushChest, RETURN_WITHIN_M } from '../world/push-trial';
+import { FALL_SHARE, pushChest, recoveredByStepping, RETURN_WITHIN_M } from '../world/push-trial';
 import { World } from '../world/world';
 import { dist } from '../math/vec';
 import { BALANCE } from './gains';
@@ -28,7 +28,7 @@ describe('the VH’s motors', () => {
       const kd = standingJointGains(h.joint, TORQUE.heightM, TORQUE.weightKg).kdNmsPerRad;
       expect(kd).toBeGreaterThan(0);
       expect(xml).toContain(
-        `<general name="${h.name}" joint="${h.name}" gainprm="1" biastype="affine" biasprm="0 0 -${kd}" ctrlrange="-${r} ${r}" forcerange="-${r} ${r}"/>`,
+        `<general name="${h.name}" joint="${h.name}" gainprm="1" biastype="affine" biasprm="0 0 -${kd}" forcerange="-${r} ${r}"/>`,
       );
     }
     for (const h of hinges('avatar', false)) expect(xml).toContain(`<position name="${h.name}"`);
@@ -169,10 +169,21 @@ describe('balance on its own feet', () => {
     ['backwards', 18, [-1, 0, 0]],
   ] as const)('recovers from a push to the chest %s of %d N·s', (_, impulseNs, dir) => {
     const o = pushChest(mj, TORQUE, [...dir], impulseNs);
-    // The push moved it, it did not fall, and it came back to where it stood.
+    // The push moved it, it did not fall, and it came back to where it stood without a step.
     expect(o.furthestM).toBeGreaterThan(0.01);
     expect(o.lowestShare).toBeGreaterThan(FALL_SHARE);
     expect(o.endM).toBeLessThan(RETURN_WITHIN_M);
+    expect(o.steps).toBe(0);
+  });
+
+  it('steps when a push is too large for its ankles and hips: 30 N·s backwards and to a side, one step, on its feet', () => {
+    for (const side of [1, -1]) {
+      const o = pushChest(mj, TORQUE, [-Math.SQRT1_2, side * Math.SQRT1_2, 0], 30, 6);
+      expect(o.steps).toBeGreaterThanOrEqual(1);
+      expect(recoveredByStepping(o)).toBe(true);
+      // It stands where the step took it, not where it stood.
+      expect(o.endM).toBeGreaterThan(0.05);
+    }
   });
 });
 

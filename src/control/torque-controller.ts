@@ -5,11 +5,13 @@
 // soles (virtual model control on the linear inverted pendulum: the centre of pressure that gives the wanted
 // push on the centre of mass, made sideways by shifting the weight between the feet and forwards by the ankles),
 // each torque capped at its motor's strength. The joint PD keeps the trunk on the pelvis and the legs straight.
-import { halfAxesM } from '../body/layout';
+// When the capture point leaves the feet, one foot steps (control/stepping.ts): the stance foot carries the weight,
+// and the legs' PD targets come from their inverse kinematics (control/leg-ik.ts) instead of the guard's angles.
+import { halfAxesM, layout } from '../body/layout';
 import { hinges, strengthNm, type SceneOptions } from '../body/mjcf';
 import { scaleFor, standingJointGains } from '../body/posture';
-import { clamp, cross, type Vec3 } from '../math/vec';
-import type { Role } from '../body/roles';
+import { clamp, cross, rotateInverse, type Vec3 } from '../math/vec';
+import { SIDES, type Role, type Side } from '../body/roles';
 import type { BodyView } from '../physics/body-view';
 import type { BalanceGains } from './gains';
 import {
@@ -22,6 +24,18 @@ import {
   type PostureGroup,
 } from './human-controller';
 import { pdForce } from './pd';
+import { legAngles, type LegAngles } from './leg-ik';
+import {
+  capturePoint,
+  landingAnkle,
+  nearestOnSole,
+  outsideSupportM,
+  pendulumOmega,
+  swingAnkle,
+  swingFootFor,
+  type FootPrint,
+  type SoleExtent,
+} from './stepping';
 
 interface MotorJoint {
   actuator: number;
@@ -29,8 +43,24 @@ interface MotorJoint {
   guardRad: number;
   /** The joint spring; its damper is the motor's own velocity term (body/posture.ts: standingJointGains). */
   kpNmPerRad: number;
+  kdNmsPerRad: number;
   limitNm: number;
   group: PostureGroup;
+}
+
+/** One leg as the stepping VH drives it: its hip and ankle bodies and the joints its inverse kinematics sets. */
+interface Leg {
+  side: Side;
+  thigh: number;
+  foot: number;
+  /** The hip joint from the waist's frame origin, in the waist's frame, m. */
+  hipOffset: Vec3;
+  /** Indices into the rig's joints. */
+  hipFlexion: number;
+  hipAbduction: number;
+  knee: number;
+  anklePlantarFlexion: number;
+  ankleInversion: number;
 }
 
 export interface TorqueRig {
@@ -38,13 +68,19 @@ export interface TorqueRig {
   joints: MotorJoint[];
   massKg: number;
   gravityMps2: number;
-  /** Each side's foot and toe bodies: the sole they stand on runs from under the one to under the other. */
+  /** Each side's foot body: its box is the sole it stands on (the toe, on its weak joint, bears little). */
   feet: readonly [number, number];
-  toes: readonly [number, number];
   /** Centre-of-pressure reach sideways from the sole's line (the foot's half width), m. */
   copSideM: number;
   comTarget: Vec3;
   balance: BalanceGains;
+  legs: readonly [Leg, Leg];
+  thighM: number;
+  shankM: number;
+  sole: SoleExtent;
+  /** The waist's frame origin's height standing in guard, m; the centre of mass's offset from the ankles' middle. */
+  standingWaistZ: number;
+  comFromAnklesM: [number, number];
   /** The last step's torques, N·m, by joint (the motors' ctrl: before their damper and MuJoCo's clamp). */
   torques: Float64Array;
   jacp: Float64Array;
@@ -57,27 +93,59 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
   const hs = hinges(base.human, false, true);
   const joints = hs.map((h, i) => {
     const actuator = base.posture[i].actuator;
+    const gains = standingJointGains(h.joint, scene.heightM, scene.weightKg);
     return {
       actuator,
       dof: view.actuatorDof(actuator),
       guardRad: h.guardRad,
-      kpNmPerRad: standingJointGains(h.joint, scene.heightM, scene.weightKg).kpNmPerRad,
+      kpNmPerRad: gains.kpNmPerRad,
+      kdNmsPerRad: gains.kdNmsPerRad,
       limitNm: strengthNm(h, scene),
       group: base.posture[i].group,
     };
   });
   const feet = [view.bodyId(base.human, 'left_foot'), view.bodyId(base.human, 'right_foot')] as const;
-  const toes = [view.bodyId(base.human, 'left_toe'), view.bodyId(base.human, 'right_toe')] as const;
   const com = view.centreOfMass(base.human, new Float64Array(3));
+  const waistOrigin = view.origin(base.waist, new Float64Array(3));
+  const waistQuat = view.quat(base.waist, new Float64Array(4));
+  const jointIndex = (side: Side, joint: string, dof: string) =>
+    hs.findIndex((h) => h.side === side && h.joint === joint && h.dof === dof);
+  const legs = SIDES.map((side): Leg => {
+    const thigh = view.bodyId(base.human, `${side}_thigh`);
+    const hip = view.origin(thigh, new Float64Array(3));
+    return {
+      side,
+      thigh,
+      foot: view.bodyId(base.human, `${side}_foot`),
+      hipOffset: rotateInverse(waistQuat, [hip[0] - waistOrigin[0], hip[1] - waistOrigin[1], hip[2] - waistOrigin[2]]),
+      hipFlexion: jointIndex(side, 'hip', 'flexion'),
+      hipAbduction: jointIndex(side, 'hip', 'abduction'),
+      knee: jointIndex(side, 'knee', 'flexion'),
+      anklePlantarFlexion: jointIndex(side, 'ankle', 'plantar_flexion'),
+      ankleInversion: jointIndex(side, 'ankle', 'inversion'),
+    };
+  }) as [Leg, Leg];
+  const ankles = legs.map((l) => view.origin(l.foot, new Float64Array(3)));
+  const lay = layout(scene.heightM);
+  const footAxes = halfAxesM('foot', scene.heightM);
   return {
     base,
     joints,
     massKg: view.humanMassKg(base.human),
     gravityMps2: view.gravityMps2,
     feet,
-    toes,
-    copSideM: halfAxesM('foot', scene.heightM)[1],
+    copSideM: footAxes[1],
     comTarget: [com[0], com[1], com[2]],
+    legs,
+    thighM: -lay.place.shank.pos[2],
+    shankM: -lay.place.foot.pos[2],
+    sole: {
+      heelM: footAxes[0] - lay.place.foot.geomPos[0],
+      toeM: lay.place.toe.pos[0] + lay.place.toe.geomPos[0],
+      halfWidthM: footAxes[1],
+    },
+    standingWaistZ: waistOrigin[2],
+    comFromAnklesM: [com[0] - (ankles[0][0] + ankles[1][0]) / 2, com[1] - (ankles[0][1] + ankles[1][1]) / 2],
     balance: {
       ...balance,
       comKp: balance.comKp * s.force,
@@ -91,18 +159,20 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
   };
 }
 
-/** A foot's sole: its centre (halfway from the foot's centre to the toe's) and half its length, m. */
+/** A foot's sole: its centre (the foot box's, under its centre of mass) and half its length, m. */
 export interface Sole {
   centre: Vec3;
   halfLengthM: number;
 }
 
-function soleOf(view: BodyView, foot: number, toe: number): Sole {
-  const f = view.pos(foot, new Float64Array(3));
-  const t = view.pos(toe, new Float64Array(3));
+function soleOf(view: BodyView, rig: TorqueRig, leg: Leg): Sole {
+  const p = footPrint(view, leg);
+  const { heelM, toeM } = rig.sole;
+  const off = (toeM - heelM) / 2;
+  const f = view.pos(leg.foot, new Float64Array(3));
   return {
-    centre: [(f[0] + t[0]) / 2, (f[1] + t[1]) / 2, f[2]],
-    halfLengthM: Math.hypot(t[0] - f[0], t[1] - f[1]) / 2,
+    centre: [p.ankle[0] + off * Math.cos(p.yawRad), p.ankle[1] + off * Math.sin(p.yawRad), f[2]],
+    halfLengthM: (heelM + toeM) / 2,
   };
 }
 
@@ -126,15 +196,22 @@ function shiftOverFeet(rig: TorqueRig, shift: Vec3): Vec3 {
 }
 
 /** The ground force that keeps the VH balanced: its weight, and a spring and damper on its centre of mass. */
-export function balanceForce(rig: TorqueRig, com: ArrayLike<number>, comVel: ArrayLike<number>, shift: Vec3): Vec3 {
+export function balanceForce(
+  rig: TorqueRig,
+  com: ArrayLike<number>,
+  comVel: ArrayLike<number>,
+  shift: Vec3,
+  stance: { comShift: readonly [number, number]; dropM: number } = { comShift: [0, 0], dropM: 0 },
+): Vec3 {
   const b = rig.balance;
   const [sx, sy] = shiftOverFeet(rig, shift);
-  const cx = rig.comTarget[0] + sx;
-  const cy = rig.comTarget[1] + sy;
+  const cx = rig.comTarget[0] + stance.comShift[0] + sx;
+  const cy = rig.comTarget[1] + stance.comShift[1] + sy;
+  const cz = rig.comTarget[2] - stance.dropM;
   return [
     b.comKp * (cx - com[0]) - b.comKd * comVel[0],
     b.comKp * (cy - com[1]) - b.comKd * comVel[1],
-    rig.massKg * rig.gravityMps2 + b.heightKp * (rig.comTarget[2] - com[2]) - b.heightKd * comVel[2],
+    rig.massKg * rig.gravityMps2 + b.heightKp * (cz - com[2]) - b.heightKd * comVel[2],
   ];
 }
 
@@ -149,6 +226,8 @@ export function footWrenches(
   soles: readonly [Sole, Sole],
   com: ArrayLike<number>,
   ground: Vec3,
+  /** The one foot that carries the weight, while the other swings. */
+  stanceFoot?: 0 | 1,
 ): { force: Vec3; torque: Vec3 }[] {
   const [l, r] = soles.map((s) => s.centre);
   const d = [r[0] - l[0], r[1] - l[1], r[2] - l[2]];
@@ -158,7 +237,7 @@ export function footWrenches(
   const cop = [com[0] - (h * ground[0]) / fz0, com[1] - (h * ground[1]) / fz0];
   const along = ((cop[0] - l[0]) * d[0] + (cop[1] - l[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1]);
   const wr = clamp(along, rig.balance.minFootLoadShare, 1 - rig.balance.minFootLoadShare);
-  const weights = [1 - wr, wr];
+  const weights = stanceFoot === undefined ? [1 - wr, wr] : stanceFoot === 0 ? [1, 0] : [0, 1];
   const mid: Vec3 = [0, 1, 2].map((k) => weights[0] * l[k] + weights[1] * r[k]) as Vec3;
   const arm: Vec3 = [mid[0] - com[0], mid[1] - com[1], mid[2] - com[2]];
   const fz = Math.max(ground[2], 0);
@@ -172,6 +251,175 @@ export function footWrenches(
     };
   });
 }
+
+/** Where the VH's feet are in their step: in the guard stance, one swinging, or both down where a step put them. */
+export interface StepState {
+  phase: 'guard' | 'swing' | 'stepped';
+  /** The swinging (or last swung) foot: 0 left, 1 right. */
+  foot: 0 | 1;
+  t0: number;
+  /** The swing foot's ankle at lift-off and where it lands, m. */
+  from: Vec3;
+  to: Vec3;
+  /** The centre of mass's target moved with the feet, m. */
+  comShift: [number, number];
+}
+
+const GUARD: StepState = { phase: 'guard', foot: 0, t0: 0, from: [0, 0, 0], to: [0, 0, 0], comShift: [0, 0] };
+const PHASES = ['guard', 'swing', 'stepped'] as const;
+
+/** The step state lives in mjData.userdata (body/mjcf.ts: VH_CONTROLLER_STATE_SIZE), so snapshots carry it. */
+function readStep(view: BodyView): StepState {
+  const u = (i: number) => view.userData(i);
+  return {
+    phase: PHASES[u(0)] ?? GUARD.phase,
+    foot: u(1) === 1 ? 1 : 0,
+    t0: u(2),
+    from: [u(3), u(4), u(5)],
+    to: [u(6), u(7), u(8)],
+    comShift: [u(9), u(10)],
+  };
+}
+
+/** The VH's step phase (what a test or bench watches). */
+export function stepPhase(view: BodyView): StepState['phase'] {
+  return readStep(view).phase;
+}
+
+function writeStep(view: BodyView, s: StepState): void {
+  [PHASES.indexOf(s.phase), s.foot, s.t0, ...s.from, ...s.to, ...s.comShift].forEach((x, i) => view.setUserData(i, x));
+}
+
+function footPrint(view: BodyView, leg: Leg): FootPrint {
+  const a = view.origin(leg.foot, new Float64Array(3));
+  const q = view.quat(leg.foot, new Float64Array(4));
+  return {
+    ankle: [a[0], a[1], a[2]],
+    yawRad: Math.atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3])),
+  };
+}
+
+/** Start a step when the capture point leaves the feet; aim it while it swings; end it when the foot is down. */
+function advanceStep(
+  view: BodyView,
+  rig: TorqueRig,
+  step: StepState,
+  com: ArrayLike<number>,
+  comVel: ArrayLike<number>,
+  prints: readonly [FootPrint, FootPrint],
+): void {
+  const b = rig.balance;
+  const omega = pendulumOmega(rig.gravityMps2, com[2]);
+  const cp = capturePoint(com, comVel, omega);
+  const t = view.time;
+  if (step.phase === 'swing') {
+    const share = (t - step.t0) / b.stepSwingS;
+    const stance = prints[1 - step.foot];
+    if (share < AIM_SHARE) {
+      const c = rig.sole;
+      const cop = nearestOnSole(cp, stance, c);
+      const geom = { minWidthM: b.stepMinWidthM, maxLengthM: b.stepMaxLengthM, beyondM: b.stepBeyondM };
+      const [x, y] = landingAnkle(cp, stance, cop, step.foot, c, geom, omega, (1 - share) * b.stepSwingS);
+      step.to = [x, y, step.from[2]];
+    }
+    const down = prints[step.foot].ankle[2] <= step.to[2] + LANDED_WITHIN_M;
+    if ((share >= LAND_FROM_SHARE && down) || share >= LAND_BY_SHARE) {
+      const [l, r] = prints.map((p) => p.ankle);
+      step.phase = 'stepped';
+      step.t0 = t;
+      step.comShift = [
+        (l[0] + r[0]) / 2 + rig.comFromAnklesM[0] - rig.comTarget[0],
+        (l[1] + r[1]) / 2 + rig.comFromAnklesM[1] - rig.comTarget[1],
+      ];
+    }
+    return;
+  }
+  // Just landed, the feet's new support slows the body before another step is judged needed.
+  if (step.phase === 'stepped' && t - step.t0 < SETTLE_S) return;
+  if (outsideSupportM(cp, prints, rig.sole) <= b.stepTriggerM) return;
+  step.foot = swingFootFor(cp, com, prints);
+  step.phase = 'swing';
+  step.t0 = t;
+  step.from = [...prints[step.foot].ankle];
+  step.to = [...prints[step.foot].ankle];
+}
+
+/** How long a landed step stands before the next may start, s. */
+const SETTLE_S = 0.3;
+/** The swing foot's target follows the capture point for this share of the swing, then stays. */
+const AIM_SHARE = 0.6;
+/** The swing foot is down when its ankle is this near its standing height (from this share of the swing), m; or, at the latest, at LAND_BY_SHARE. */
+const LANDED_WITHIN_M = 0.01;
+const LAND_FROM_SHARE = 0.9;
+const LAND_BY_SHARE = 1.6;
+/** Past the swing's end the foot is pressed this far below the floor, so it lands and bears weight, m. */
+const PRESS_M = 0.03;
+
+/** How much lower the stepping VH stands: lowered over the first half of the swing, kept after the step, m. */
+function stepDropM(view: BodyView, rig: TorqueRig, step: StepState): number {
+  const b = rig.balance;
+  if (step.phase === 'guard') return 0;
+  if (step.phase === 'stepped') return b.stepDropM;
+  const s = clamp((view.time - step.t0) / (DROP_SHARE * b.stepSwingS), 0, 1);
+  return b.stepDropM * s * s * (3 - 2 * s);
+}
+const DROP_SHARE = 0.5;
+
+/**
+ * The legs' joint targets of a stepping VH (inverse kinematics, control/leg-ik.ts): the swing foot on its way, each
+ * stance leg holding the waist upright at the stepping height over where its foot stands.
+ */
+function steppingLegTargets(view: BodyView, rig: TorqueRig, step: StepState, out: Map<number, LegTarget>): void {
+  const b = rig.balance;
+  const waist = view.origin(rig.base.waist, new Float64Array(3));
+  const q = view.quat(rig.base.waist, new Float64Array(4));
+  const set = (leg: Leg, d: Vec3, ahead: Vec3 | undefined, stiffness: number) => {
+    const now = legAngles(d, rig.thighM, rig.shankM, leg.side);
+    const next = ahead && legAngles(ahead, rig.thighM, rig.shankM, leg.side);
+    (Object.keys(now) as (keyof LegAngles)[]).forEach((k) => {
+      const rate = next ? (next[k] - now[k]) / AHEAD_S : 0;
+      out.set(leg[JOINT_OF[k]], { rad: now[k], radPerS: rate, stiffness });
+    });
+  };
+  rig.legs.forEach((leg, k) => {
+    if (step.phase === 'swing' && step.foot === k) {
+      const hip = view.origin(leg.thigh, new Float64Array(3));
+      const at = (t: number): Vec3 => {
+        const share = (t - step.t0) / b.stepSwingS;
+        const a = swingAnkle(step.from, step.to, b.stepLiftM, share);
+        if (share >= 1) a[2] -= PRESS_M;
+        return rotateInverse(q, [a[0] - hip[0], a[1] - hip[1], a[2] - hip[2]]);
+      };
+      set(leg, at(view.time), at(view.time + AHEAD_S), SWING_STIFFNESS);
+    } else {
+      const a = view.origin(leg.foot, new Float64Array(3));
+      const o = leg.hipOffset;
+      const z = rig.standingWaistZ - stepDropM(view, rig, step);
+      set(leg, [a[0] - waist[0] - o[0], a[1] - waist[1] - o[1], a[2] - z - o[2]], undefined, 1);
+    }
+  });
+}
+
+/** A leg joint's target while stepping: angle, its rate (fed forward through the motor's damper), and the stiffness. */
+interface LegTarget {
+  rad: number;
+  radPerS: number;
+  stiffness: number;
+}
+
+const JOINT_OF: Record<
+  keyof LegAngles,
+  'hipFlexion' | 'hipAbduction' | 'knee' | 'anklePlantarFlexion' | 'ankleInversion'
+> = {
+  hipFlexionRad: 'hipFlexion',
+  hipAbductionRad: 'hipAbduction',
+  kneeFlexionRad: 'knee',
+  anklePlantarFlexionRad: 'anklePlantarFlexion',
+  ankleInversionRad: 'ankleInversion',
+};
+/** The swing leg's look-ahead for its target rates, s, and its stiffness over the guard's, so it keeps up. */
+const AHEAD_S = 0.01;
+const SWING_STIFFNESS = 3;
 
 /** The trunk parts that move with the waist in a whole-body move (the step back). */
 const WHOLE_BODY_ROLES: ReadonlySet<Role> = new Set<Role>(['chest', 'head']);
@@ -197,10 +445,23 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
     if (g) relaxed.add(g);
   }
 
+  const com = view.centreOfMass(base.human, new Float64Array(3));
+  const comVel = view.centreOfMassVel(base.human, new Float64Array(3));
+  const step = readStep(view);
+  const prints = rig.legs.map((l) => footPrint(view, l)) as [FootPrint, FootPrint];
+  advanceStep(view, rig, step, com, comVel, prints);
+  const legTargets = new Map<number, LegTarget>();
+  if (step.phase !== 'guard') steppingLegTargets(view, rig, step, legTargets);
+
   rig.joints.forEach((j, i) => {
     const share = relaxed.has(j.group) ? TRACKED_POSTURE_SHARE : 1;
     const angle = view.actuatorAngle(j.actuator);
-    rig.torques[i] = view.biasForce(j.dof) + share * j.kpNmPerRad * (j.guardRad - angle);
+    const leg = legTargets.get(i);
+    rig.torques[i] =
+      view.biasForce(j.dof) +
+      (leg
+        ? leg.stiffness * j.kpNmPerRad * (leg.rad - angle) + j.kdNmsPerRad * leg.radPerS
+        : share * j.kpNmPerRad * (j.guardRad - angle));
   });
 
   const shift: Vec3 = moved ? [moved.pos[0] - base.pelvisPos[0], moved.pos[1] - base.pelvisPos[1], 0] : [0, 0, 0];
@@ -217,11 +478,11 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
     addJacobianTranspose(rig, nv, pdForce(x, v, t.pos, t.vel, gains.kp, gains.kd, gains.maxForceN), undefined, 1);
   }
 
-  const com = view.centreOfMass(base.human, new Float64Array(3));
-  const comVel = view.centreOfMassVel(base.human, new Float64Array(3));
-  const ground = balanceForce(rig, com, comVel, shift);
-  const soles = rig.feet.map((f, i) => soleOf(view, f, rig.toes[i])) as [Sole, Sole];
-  footWrenches(rig, soles, com, ground).forEach((fw, i) => {
+  const ground = balanceForce(rig, com, comVel, shift, { comShift: step.comShift, dropM: stepDropM(view, rig, step) });
+  const soles = rig.legs.map((l) => soleOf(view, rig, l)) as [Sole, Sole];
+  const stanceFoot = step.phase === 'swing' ? ((1 - step.foot) as 0 | 1) : undefined;
+  footWrenches(rig, soles, com, ground, stanceFoot).forEach((fw, i) => {
+    if (stanceFoot !== undefined && i !== stanceFoot) return;
     // The wrench acts at the sole's centre; the Jacobian is the foot's, at its centre of mass.
     view.pos(rig.feet[i], x);
     const arm: Vec3 = [soles[i].centre[0] - x[0], soles[i].centre[1] - x[1], soles[i].centre[2] - x[2]];
@@ -231,7 +492,10 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
   });
 
   rig.joints.forEach((j, i) => {
-    rig.torques[i] = clamp(rig.torques[i], -j.limitNm, j.limitNm);
+    // The strength caps what the joint gets: the command less the motor's own damper (a muscle's viscosity).
+    const damperNm = j.kdNmsPerRad * view.dofVel(j.dof);
+    rig.torques[i] = clamp(rig.torques[i], damperNm - j.limitNm, damperNm + j.limitNm);
     view.setCtrl(j.actuator, rig.torques[i]);
   });
+  writeStep(view, step);
 }

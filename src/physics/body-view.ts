@@ -12,6 +12,8 @@ export interface BodyView {
   humanMassKg(human: HumanId): number;
   /** World position of a body's centre of mass (the centre of its ellipsoid). */
   pos(body: number, out: Float64Array): Float64Array;
+  /** World position of a body's frame origin (the joint to its parent). */
+  origin(body: number, out: Float64Array): Float64Array;
   /** World linear velocity of that point. */
   vel(body: number, out: Float64Array): Float64Array;
   /** World orientation quaternion (w x y z). */
@@ -41,6 +43,9 @@ export interface BodyView {
   biasForce(dof: number): number;
   /** Jacobians (3 × nv each, row-major, world frame) of a body's centre of mass: translation and rotation. */
   jacobian(body: number, jacp: Float64Array, jacr: Float64Array): void;
+  /** A controller's own state (mjData.userdata, part of the integration state), by index. */
+  userData(index: number): number;
+  setUserData(index: number, value: number): void;
   /** Centre of mass of a whole human and its velocity. */
   centreOfMass(human: HumanId, out: Float64Array): Float64Array;
   centreOfMassVel(human: HumanId, out: Float64Array): Float64Array;

@@ -66,6 +66,7 @@ export class Sim implements BodyView {
     qfrcBias: Float64Array;
     geomXpos: Float64Array;
     geomXmat: Float64Array;
+    userdata: Float64Array;
   };
   private readonly rootId: Int32Array;
   private readonly actuatorQposAdr: Int32Array;
@@ -137,6 +138,7 @@ export class Sim implements BodyView {
       qfrcBias: d.qfrc_bias as Float64Array,
       geomXpos: d.geom_xpos as Float64Array,
       geomXmat: d.geom_xmat as Float64Array,
+      userdata: d.userdata as Float64Array,
     };
   }
 
@@ -190,6 +192,13 @@ export class Sim implements BodyView {
   /** World position of a body's frame origin (the joint to its parent). */
   origin(body: number, out: Float64Array): Float64Array {
     return copyRow(this.v.xpos, 3 * body, 3, out);
+  }
+  /** A controller's own state, kept in mjData.userdata so that snapshots, Sim β and the replay carry it. */
+  userData(index: number): number {
+    return this.v.userdata[index];
+  }
+  setUserData(index: number, value: number): void {
+    this.v.userdata[index] = value;
   }
   quat(body: number, out: Float64Array): Float64Array {
     return copyRow(this.v.xquat, 4 * body, 4, out);

@@ -1,6 +1,7 @@
 // A push to the VH's chest while it stands in guard (issue 12): how far it went, whether it fell, where it ended.
 // Shared by the torque controller's tests and the torque bench, so both push alike.
-import type { SceneOptions } from '../body/mjcf';
+import { vhOnTorques, type SceneOptions } from '../body/mjcf';
+import { stepPhase } from '../control/torque-controller';
 import { dist, scale, type Vec3 } from '../math/vec';
 import type { Mujoco } from '../physics/load-mujoco';
 import { World } from './world';
@@ -17,6 +18,9 @@ export interface PushOutcome {
   /** The furthest the centre of mass went from where it stood, and where it ended, m. */
   furthestM: number;
   endM: number;
+  /** Balance steps the VH took (torque control), and the centre of mass's speed at the end, m/s. */
+  steps: number;
+  endSpeedMps: number;
 }
 
 /** Settled 0.5 s in guard, then `impulseNs` to the chest in 10 ms along `dir`, then watched `watchS`. */
@@ -30,15 +34,30 @@ export function pushChest(mj: Mujoco, scene: SceneOptions, dir: Vec3, impulseNs:
     const forceN = scale(dir, impulseNs / (pushSteps * world.timestep));
     let lowest = z0;
     let furthestM = 0;
+    let steps = 0;
+    let swinging = false;
     for (let i = 0; i < Math.round(watchS / world.timestep); i++) {
       world.step(() => NONE, i < pushSteps ? { human: 'vh', role: 'chest', forceN } : undefined);
       lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
       furthestM = Math.max(furthestM, dist(world.centreOfMass('vh'), com0));
+      const swing = vhOnTorques(scene) && stepPhase(world.sim) === 'swing';
+      if (swing && !swinging) steps++;
+      swinging = swing;
     }
-    return { lowestShare: lowest / z0, furthestM, endM: dist(world.centreOfMass('vh'), com0) };
+    const end = world.centreOfMass('vh');
+    const dt = world.timestep;
+    world.step(() => NONE);
+    const endSpeedMps = dist(world.centreOfMass('vh'), end) / dt;
+    return { lowestShare: lowest / z0, furthestM, endM: dist(end, com0), steps, endSpeedMps };
   } finally {
     world.dispose();
   }
 }
 
 export const recovered = (o: PushOutcome): boolean => o.lowestShare > FALL_SHARE && o.endM < RETURN_WITHIN_M;
+
+/** At rest: the centre of mass slower than this at the end of the watch, m/s. */
+export const AT_REST_MPS = 0.05;
+/** Recovered by stepping: it stepped, did not fall, and stands at rest where its steps took it. */
+export const recoveredByStepping = (o: PushOutcome): boolean =>
+  o.steps > 0 && o.lowestShare > FALL_SHARE && o.endSpeedMps < AT_REST_MPS;

@@ -1,0 +1,92 @@
+import { beforeAll, describe, expect, it } from 'vitest';
+import { DEFAULT_SCENE } from '../body/mjcf';
+import { SIDES } from '../body/roles';
+import type { Mujoco } from '../physics/load-mujoco';
+import { nodeMujoco } from '../physics/node-mujoco';
+import { World } from '../world/world';
+import { rotateInverse } from '../math/vec';
+import { legAngles } from './leg-ik';
+import { landingAnkle, nearestOnSole, outsideSupportM, swingFootFor, type FootPrint } from './stepping';
+
+const SOLE = { heelM: 0.04, toeM: 0.16, halfWidthM: 0.03 };
+const foot = (x: number, y: number): FootPrint => ({ ankle: [x, y, 0.07], yawRad: 0 });
+const FEET: [FootPrint, FootPrint] = [foot(0, 0.15), foot(0, -0.15)];
+
+describe('the support polygon and the capture point', () => {
+  it('measures how far a point is outside the feet (negative inside)', () => {
+    expect(outsideSupportM([0.05, 0], FEET, SOLE)).toBeCloseTo(-0.09, 9);
+    expect(outsideSupportM([-0.1, 0], FEET, SOLE)).toBeCloseTo(0.06, 9);
+    expect(outsideSupportM([0.05, 0.3], FEET, SOLE)).toBeCloseTo(0.12, 9);
+  });
+
+  it('steps with the foot the body falls towards, the trailing one straight back, the one it does not stand on', () => {
+    expect(swingFootFor([-0.1, 0.2], [0, 0, 0.9], FEET)).toBe(0);
+    expect(swingFootFor([-0.1, -0.2], [0, 0, 0.9], FEET)).toBe(1);
+    expect(swingFootFor([-0.3, 0], [0, 0, 0.9], [foot(-0.05, 0.15), foot(0, -0.15)])).toBe(0);
+    // Just landed on the left foot far back: the right foot, which bears little, steps next.
+    expect(swingFootFor([-0.3, 0.2], [-0.25, 0.1, 0.9], [foot(-0.35, 0.15), foot(0, -0.15)])).toBe(1);
+  });
+
+  it('puts the stance foot’s centre of pressure at the sole point nearest the capture point', () => {
+    expect(nearestOnSole([-0.3, 0.5], FEET[0], SOLE)).toEqual([-0.04, 0.18]);
+    expect(nearestOnSole([0.05, 0.16], FEET[0], SOLE)).toEqual([0.05, 0.16]);
+  });
+
+  it('lands the stepping foot beyond where the capture point will be, never crossing the legs or too far', () => {
+    const geom = { minWidthM: 0.22, maxLengthM: 0.4, beyondM: 0.03 };
+    const stance = FEET[1];
+    // Already landing (no time left): the sole's centre goes 3 cm beyond the capture point, away from the stance foot.
+    const [x, y] = landingAnkle([-0.1, 0.1], stance, [-0.04, -0.15], 0, SOLE, geom, 3.2, 0);
+    const centre = x + (SOLE.toeM - SOLE.heelM) / 2;
+    expect(Math.hypot(centre + 0.1, y - 0.1)).toBeCloseTo(0.03, 9);
+    expect(centre).toBeLessThan(-0.1);
+    // A capture point straight behind the stance foot: the step keeps the legs' width.
+    const behind = landingAnkle([-0.2, -0.15], stance, [-0.04, -0.15], 0, SOLE, geom, 3.2, 0);
+    expect(behind[1]).toBeCloseTo(-0.15 + 0.22, 9);
+    // Far away: no longer than a step.
+    const far = landingAnkle([-2, 0.1], stance, [-0.04, -0.15], 0, SOLE, geom, 3.2, 0.2);
+    expect(Math.hypot(far[0], far[1] + 0.15)).toBeCloseTo(0.4, 9);
+  });
+});
+
+let mj: Mujoco;
+beforeAll(async () => {
+  mj = await nodeMujoco();
+});
+
+describe('the leg’s inverse kinematics', () => {
+  it('gives back the joint angles MuJoCo’s own kinematics put each ankle at, standing and after a step', () => {
+    const world = new World(mj, { ...DEFAULT_SCENE, vhControl: 'torque' });
+    const sim = world.sim;
+    const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
+    const deg = (name: string) => (sim.actuatorAngle(sim.actuatorId(`vh/${name}`)) * 180) / Math.PI;
+    const check = () => {
+      const q = world.bodyQuat('vh', 'waist');
+      for (const side of SIDES) {
+        const hip = sim.origin(sim.bodyId('vh', `${side}_thigh`), new Float64Array(3));
+        const ankle = sim.origin(sim.bodyId('vh', `${side}_foot`), new Float64Array(3));
+        const d = rotateInverse(q, [ankle[0] - hip[0], ankle[1] - hip[1], ankle[2] - hip[2]]);
+        const a = legAngles(d, 0.3961, 0.3961, side);
+        const toDeg = (r: number) => (r * 180) / Math.PI;
+        // Within 1°: the hip's own rotation, which the inverse kinematics leaves at zero, turns the leg a little.
+        expect(Math.abs(toDeg(a.hipFlexionRad) - deg(`${side}_hip_flexion`))).toBeLessThan(1);
+        expect(Math.abs(toDeg(a.hipAbductionRad) - deg(`${side}_hip_abduction`))).toBeLessThan(1);
+        expect(Math.abs(toDeg(a.kneeFlexionRad) - Math.abs(deg(`${side}_knee_flexion`)))).toBeLessThan(1);
+      }
+    };
+    for (let i = 0; i < 300; i++) world.step(() => NONE);
+    check();
+    // Pushed back and to the left, it steps: the legs stand apart and bent.
+    for (let i = 0; i < 10; i++) world.step(() => NONE, { human: 'vh', role: 'chest', forceN: [-2121, 2121, 0] });
+    for (let i = 0; i < 2000; i++) world.step(() => NONE);
+    expect(deg('left_knee_flexion')).toBeGreaterThan(5);
+    check();
+    world.dispose();
+  });
+
+  it('straightens the leg towards a point out of reach', () => {
+    const a = legAngles([0.3, 0, -1], 0.4, 0.4, 'left');
+    expect(a.kneeFlexionRad).toBeCloseTo(0, 6);
+    expect(a.hipFlexionRad).toBeCloseTo(Math.atan2(0.3, 1), 6);
+  });
+});
