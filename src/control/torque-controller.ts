@@ -68,7 +68,7 @@ export interface TorqueRig {
   joints: MotorJoint[];
   massKg: number;
   gravityMps2: number;
-  /** Each side's foot body: its box is the sole it stands on (the toe, on its weak joint, bears little). */
+  /** Each side's foot body; its sole runs from the foot box's heel to under the toe's centre (rig.sole). */
   feet: readonly [number, number];
   /** Centre-of-pressure reach sideways from the sole's line (the foot's half width), m. */
   copSideM: number;
@@ -78,8 +78,9 @@ export interface TorqueRig {
   thighM: number;
   shankM: number;
   sole: SoleExtent;
-  /** The waist's frame origin's height standing in guard, m; the centre of mass's offset from the ankles' middle. */
+  /** The waist's frame origin's height standing in guard, m. */
   standingWaistZ: number;
+  /** The centre of mass's offset from the ankles' middle standing in guard, m: kept over the feet after a step. */
   comFromAnklesM: [number, number];
   /** The last step's torques, N·m, by joint (the motors' ctrl: before their damper and MuJoCo's clamp). */
   torques: Float64Array;
