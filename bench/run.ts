@@ -347,7 +347,7 @@ async function torqueBench(): Promise<void> {
     recovered: controls.map((c) => ({ control: c, ...largestRecovered(mj, sceneOf(c), dir, capNs) })),
   }));
   console.log(
-    `\nPush recovery: the largest 10 ms push to the chest recovered, N·s (bisected to 0.5, cap ${capNs}; waist above 0.7 of its height for 4 s, centre of mass back within 2 cm):`,
+    `\nPush recovery: the largest 10 ms push to the chest recovered, N·s (bisected to 0.5, cap ${capNs}; waist above 0.7 of its height for 6 s, then back within 2 cm of where it stood, or at rest where its steps took it):`,
   );
   console.log(
     table(
