@@ -59,6 +59,10 @@ export interface BalanceGains {
   stepMinWidthM: number;
   stepMaxLengthM: number;
   stepBeyondM: number;
+  /** How far outwards of the capture point the stepping sole's centre lands sideways, m. */
+  stepSideBeyondM: number;
+  /** The least share of the weight each foot keeps once the VH steps: the body must be able to go over onto one. */
+  steppingMinFootLoadShare: number;
 }
 
 export const BALANCE: BalanceGains = {
@@ -75,6 +79,8 @@ export const BALANCE: BalanceGains = {
   stepMinWidthM: 0.22,
   stepMaxLengthM: 0.4,
   stepBeyondM: 0.03,
+  stepSideBeyondM: 0.07,
+  steppingMinFootLoadShare: 0.02,
 };
 
 /** The task-space gains of one human's controller, for the reference human. */

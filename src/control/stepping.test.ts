@@ -33,7 +33,7 @@ describe('the support polygon and the capture point', () => {
   });
 
   it('lands the stepping foot beyond where the capture point will be, never crossing the legs or too far', () => {
-    const geom = { minWidthM: 0.22, maxLengthM: 0.4, beyondM: 0.03 };
+    const geom = { minWidthM: 0.22, maxLengthM: 0.4, beyondM: 0.03, sideBeyondM: 0.02 };
     const stance = FEET[1];
     // Already landing (no time left): the sole's centre goes 3 cm beyond the capture point, away from the stance foot.
     const [x, y] = landingAnkle([-0.1, 0.1], stance, [-0.04, -0.15], 0, SOLE, geom, 3.2, 0);

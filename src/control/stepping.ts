@@ -114,8 +114,10 @@ export interface StepGeometry {
   minWidthM: number;
   /** The longest step from the stance foot's ankle, m. */
   maxLengthM: number;
-  /** How far beyond the capture point the stepping sole's centre lands, so the point ends inside the support, m. */
+  /** How far beyond the capture point the stepping sole's centre lands, away from the stance foot, m. */
   beyondM: number;
+  /** How far outwards of the capture point the stepping sole's centre lands sideways, m. */
+  sideBeyondM: number;
 }
 
 /**
@@ -141,7 +143,8 @@ export function landingAnkle(
   const soleCentreM = (sole.toeM - sole.heelM) / 2;
   let x = future[0] + (geom.beyondM * dx) / d - soleCentreM;
   const outwards = swing === 0 ? 1 : -1;
-  let y = future[1] + (geom.beyondM * dy) / d;
+  // Sideways the sole goes outwards past the capture point, so the point ends on its inner half.
+  let y = future[1] + outwards * geom.sideBeyondM;
   if (outwards * (y - stance.ankle[1]) < geom.minWidthM) y = stance.ankle[1] + outwards * geom.minWidthM;
   const lx = x - stance.ankle[0];
   const ly = y - stance.ankle[1];

@@ -58,6 +58,7 @@ interface Leg {
   /** Indices into the rig's joints. */
   hipFlexion: number;
   hipAbduction: number;
+  hipRotation: number;
   knee: number;
   anklePlantarFlexion: number;
   ankleInversion: number;
@@ -78,8 +79,9 @@ export interface TorqueRig {
   thighM: number;
   shankM: number;
   sole: SoleExtent;
-  /** The waist's frame origin's height standing in guard, m. */
+  /** The waist's and the ankles' frame origins' heights standing in guard, m. */
   standingWaistZ: number;
+  standingAnkleZ: number;
   /** The centre of mass's offset from the ankles' middle standing in guard, m: kept over the feet after a step. */
   comFromAnklesM: [number, number];
   /** The last step's torques, N·m, by joint (the motors' ctrl: before their damper and MuJoCo's clamp). */
@@ -121,6 +123,7 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
       hipOffset: rotateInverse(waistQuat, [hip[0] - waistOrigin[0], hip[1] - waistOrigin[1], hip[2] - waistOrigin[2]]),
       hipFlexion: jointIndex(side, 'hip', 'flexion'),
       hipAbduction: jointIndex(side, 'hip', 'abduction'),
+      hipRotation: jointIndex(side, 'hip', 'internal_rotation'),
       knee: jointIndex(side, 'knee', 'flexion'),
       anklePlantarFlexion: jointIndex(side, 'ankle', 'plantar_flexion'),
       ankleInversion: jointIndex(side, 'ankle', 'inversion'),
@@ -146,6 +149,7 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
       halfWidthM: footAxes[1],
     },
     standingWaistZ: waistOrigin[2],
+    standingAnkleZ: (ankles[0][2] + ankles[1][2]) / 2,
     comFromAnklesM: [com[0] - (ankles[0][0] + ankles[1][0]) / 2, com[1] - (ankles[0][1] + ankles[1][1]) / 2],
     balance: {
       ...balance,
@@ -229,6 +233,8 @@ export function footWrenches(
   ground: Vec3,
   /** The one foot that carries the weight, while the other swings. */
   stanceFoot?: 0 | 1,
+  /** The least share of the weight each foot keeps (default: the guard's). */
+  minShare?: number,
 ): { force: Vec3; torque: Vec3 }[] {
   const [l, r] = soles.map((s) => s.centre);
   const d = [r[0] - l[0], r[1] - l[1], r[2] - l[2]];
@@ -237,7 +243,8 @@ export function footWrenches(
   const h = com[2] - (l[2] + r[2]) / 2;
   const cop = [com[0] - (h * ground[0]) / fz0, com[1] - (h * ground[1]) / fz0];
   const along = ((cop[0] - l[0]) * d[0] + (cop[1] - l[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1]);
-  const wr = clamp(along, rig.balance.minFootLoadShare, 1 - rig.balance.minFootLoadShare);
+  const least = minShare ?? rig.balance.minFootLoadShare;
+  const wr = clamp(along, least, 1 - least);
   const weights = stanceFoot === undefined ? [1 - wr, wr] : stanceFoot === 0 ? [1, 0] : [0, 1];
   const mid: Vec3 = [0, 1, 2].map((k) => weights[0] * l[k] + weights[1] * r[k]) as Vec3;
   const arm: Vec3 = [mid[0] - com[0], mid[1] - com[1], mid[2] - com[2]];
@@ -264,9 +271,22 @@ export interface StepState {
   to: Vec3;
   /** The centre of mass's target moved with the feet, m. */
   comShift: [number, number];
+  /** Where each foot's ankle was put down (at the swing's start and at its landing), m. */
+  planted: [Vec3, Vec3];
 }
 
-const GUARD: StepState = { phase: 'guard', foot: 0, t0: 0, from: [0, 0, 0], to: [0, 0, 0], comShift: [0, 0] };
+const GUARD: StepState = {
+  phase: 'guard',
+  foot: 0,
+  t0: 0,
+  from: [0, 0, 0],
+  to: [0, 0, 0],
+  comShift: [0, 0],
+  planted: [
+    [0, 0, 0],
+    [0, 0, 0],
+  ],
+};
 const PHASES = ['guard', 'swing', 'stepped'] as const;
 
 /** The step state lives in mjData.userdata (body/mjcf.ts: VH_CONTROLLER_STATE_SIZE), so snapshots carry it. */
@@ -279,6 +299,10 @@ function readStep(view: BodyView): StepState {
     from: [u(3), u(4), u(5)],
     to: [u(6), u(7), u(8)],
     comShift: [u(9), u(10)],
+    planted: [
+      [u(11), u(12), u(13)],
+      [u(14), u(15), u(16)],
+    ],
   };
 }
 
@@ -288,7 +312,9 @@ export function stepPhase(view: BodyView): StepState['phase'] {
 }
 
 function writeStep(view: BodyView, s: StepState): void {
-  [PHASES.indexOf(s.phase), s.foot, s.t0, ...s.from, ...s.to, ...s.comShift].forEach((x, i) => view.setUserData(i, x));
+  [PHASES.indexOf(s.phase), s.foot, s.t0, ...s.from, ...s.to, ...s.comShift, ...s.planted[0], ...s.planted[1]].forEach(
+    (x, i) => view.setUserData(i, x),
+  );
 }
 
 function footPrint(view: BodyView, leg: Leg): FootPrint {
@@ -299,6 +325,17 @@ function footPrint(view: BodyView, leg: Leg): FootPrint {
     yawRad: Math.atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3])),
   };
 }
+
+/**
+ * The one foot on the floor when the other is off it (the body rolled over onto one foot): a wrench on a foot in
+ * the air would only swing its leg.
+ */
+function loneFootDown(rig: TorqueRig, prints: readonly [FootPrint, FootPrint]): 0 | 1 | undefined {
+  const up = prints.map((p) => p.ankle[2] > rig.standingAnkleZ + OFF_FLOOR_M);
+  return up[0] === up[1] ? undefined : up[0] ? 1 : 0;
+}
+/** A foot whose ankle is this far above its standing height is off the floor, m. */
+const OFF_FLOOR_M = 0.01;
 
 /** Start a step when the capture point leaves the feet; aim it while it swings; end it when the foot is down. */
 function advanceStep(
@@ -318,8 +355,15 @@ function advanceStep(
     const stance = prints[1 - step.foot];
     if (share < AIM_SHARE) {
       const c = rig.sole;
-      const cop = nearestOnSole(cp, stance, c);
-      const geom = { minWidthM: b.stepMinWidthM, maxLengthM: b.stepMaxLengthM, beyondM: b.stepBeyondM };
+      // The stance foot's centre of pressure: at the heel or toe nearest the capture point; sideways, on a narrow
+      // sole, under the ankle (taken at its inner edge, the VH stepped too short and fell over the landed foot).
+      const cop: [number, number] = [nearestOnSole(cp, stance, c)[0], stance.ankle[1]];
+      const geom = {
+        minWidthM: b.stepMinWidthM,
+        maxLengthM: b.stepMaxLengthM,
+        beyondM: b.stepBeyondM,
+        sideBeyondM: b.stepSideBeyondM,
+      };
       const [x, y] = landingAnkle(cp, stance, cop, step.foot, c, geom, omega, (1 - share) * b.stepSwingS);
       step.to = [x, y, step.from[2]];
     }
@@ -328,10 +372,9 @@ function advanceStep(
       const [l, r] = prints.map((p) => p.ankle);
       step.phase = 'stepped';
       step.t0 = t;
-      step.comShift = [
-        (l[0] + r[0]) / 2 + rig.comFromAnklesM[0] - rig.comTarget[0],
-        (l[1] + r[1]) / 2 + rig.comFromAnklesM[1] - rig.comTarget[1],
-      ];
+      step.planted = [[...l], [...r]];
+      // The centre of mass is held where the step caught it: the capture point is inside the new support.
+      step.comShift = [cp[0] - rig.comTarget[0], cp[1] - rig.comTarget[1]];
     }
     return;
   }
@@ -343,6 +386,7 @@ function advanceStep(
   step.t0 = t;
   step.from = [...prints[step.foot].ankle];
   step.to = [...prints[step.foot].ankle];
+  step.planted = [[...prints[0].ankle], [...prints[1].ankle]];
 }
 
 /** How long a landed step stands before the next may start, s. */
@@ -370,7 +414,13 @@ const DROP_SHARE = 0.5;
  * The legs' joint targets of a stepping VH (inverse kinematics, control/leg-ik.ts): the swing foot on its way, each
  * stance leg holding the waist upright at the stepping height over where its foot stands.
  */
-function steppingLegTargets(view: BodyView, rig: TorqueRig, step: StepState, out: Map<number, LegTarget>): void {
+function steppingLegTargets(
+  view: BodyView,
+  rig: TorqueRig,
+  step: StepState,
+  load: readonly [number, number],
+  out: Map<number, LegTarget>,
+): void {
   const b = rig.balance;
   const waist = view.origin(rig.base.waist, new Float64Array(3));
   const q = view.quat(rig.base.waist, new Float64Array(4));
@@ -392,13 +442,50 @@ function steppingLegTargets(view: BodyView, rig: TorqueRig, step: StepState, out
         return rotateInverse(q, [a[0] - hip[0], a[1] - hip[1], a[2] - hip[2]]);
       };
       set(leg, at(view.time), at(view.time + AHEAD_S), SWING_STIFFNESS);
+      levelFoot(view, rig, leg, out, SWING_STIFFNESS);
     } else {
-      const a = view.origin(leg.foot, new Float64Array(3));
+      const a = step.planted[k];
       const o = leg.hipOffset;
       const z = rig.standingWaistZ - stepDropM(view, rig, step);
-      set(leg, [a[0] - waist[0] - o[0], a[1] - waist[1] - o[1], a[2] - z - o[2]], undefined, 1);
+      const upright: Vec3 = [a[0] - waist[0] - o[0], a[1] - waist[1] - o[1], a[2] - z - o[2]];
+      // A loaded leg rights the pelvis over its foot; a light one, held to the upright pelvis as stiffly, would be
+      // swung by a tilted pelvis instead and drag its foot, so it holds the foot where it stands, by its load.
+      const hip = view.origin(leg.thigh, new Float64Array(3));
+      const asIs = rotateInverse(q, [a[0] - hip[0], a[1] - hip[1], a[2] - hip[2]]);
+      const w = clamp(2 * load[leg.side === 'left' ? 0 : 1], 0, 1);
+      set(leg, [0, 1, 2].map((i) => asIs[i] + w * (upright[i] - asIs[i])) as Vec3, undefined, 1);
+      levelFoot(view, rig, leg, out, 1, false);
     }
   });
+}
+
+/**
+ * A stepping VH's foot kept level and pointing ahead in the world, whatever the pelvis does: the swing foot lands
+ * flat on its sole, and a stance foot does not roll onto its edge. The ankle and the hip's rotation are set from the
+ * foot's own tilt and yaw (the leg's inverse kinematics takes the pelvis as upright).
+ */
+function levelFoot(
+  view: BodyView,
+  rig: TorqueRig,
+  leg: Leg,
+  out: Map<number, LegTarget>,
+  stiffness: number,
+  turn = true,
+): void {
+  const q = view.quat(leg.foot, new Float64Array(4));
+  const [w, x, y, z] = q;
+  const roll = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
+  const pitch = Math.asin(clamp(2 * (w * y - z * x), -1, 1));
+  const yaw = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+  // The joints' axes (body/mjcf.ts): plantar flexion about +y; inversion about −x on the left, +x on the right; hip
+  // rotation about −z on the left, +z on the right.
+  const outwards = leg.side === 'left' ? 1 : -1;
+  const angle = (i: number) => view.actuatorAngle(rig.joints[i].actuator);
+  const keep = (i: number, rad: number) => out.set(i, { rad, radPerS: 0, stiffness });
+  keep(leg.anklePlantarFlexion, angle(leg.anklePlantarFlexion) - pitch);
+  keep(leg.ankleInversion, angle(leg.ankleInversion) + outwards * roll);
+  // A planted foot is not turned: its hip's rotation stays the guard's, which holds the trunk's yaw over it.
+  if (turn) keep(leg.hipRotation, angle(leg.hipRotation) + outwards * yaw);
 }
 
 /** A leg joint's target while stepping: angle, its rate (fed forward through the motor's damper), and the stiffness. */
@@ -451,8 +538,17 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
   const step = readStep(view);
   const prints = rig.legs.map((l) => footPrint(view, l)) as [FootPrint, FootPrint];
   advanceStep(view, rig, step, com, comVel, prints);
+  const shift: Vec3 = moved ? [moved.pos[0] - base.pelvisPos[0], moved.pos[1] - base.pelvisPos[1], 0] : [0, 0, 0];
+  const ground = balanceForce(rig, com, comVel, shift, { comShift: step.comShift, dropM: stepDropM(view, rig, step) });
+  const soles = rig.legs.map((l) => soleOf(view, rig, l)) as [Sole, Sole];
+  const stanceFoot = step.phase === 'swing' ? ((1 - step.foot) as 0 | 1) : loneFootDown(rig, prints);
+  const least = step.phase === 'guard' ? rig.balance.minFootLoadShare : rig.balance.steppingMinFootLoadShare;
+  const wrenches = footWrenches(rig, soles, com, ground, stanceFoot, least);
   const legTargets = new Map<number, LegTarget>();
-  if (step.phase !== 'guard') steppingLegTargets(view, rig, step, legTargets);
+  if (step.phase !== 'guard') {
+    const load = wrenches.map((w) => w.force[2] / Math.max(ground[2], 1e-9)) as [number, number];
+    steppingLegTargets(view, rig, step, load, legTargets);
+  }
 
   rig.joints.forEach((j, i) => {
     const share = relaxed.has(j.group) ? TRACKED_POSTURE_SHARE : 1;
@@ -465,7 +561,6 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
         : share * j.kpNmPerRad * (j.guardRad - angle));
   });
 
-  const shift: Vec3 = moved ? [moved.pos[0] - base.pelvisPos[0], moved.pos[1] - base.pelvisPos[1], 0] : [0, 0, 0];
   const allowed = shiftOverFeet(rig, shift);
   const excess: Vec3 = [shift[0] - allowed[0], shift[1] - allowed[1], 0];
   for (const target of cmd.bodyTargets) {
@@ -479,10 +574,7 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
     addJacobianTranspose(rig, nv, pdForce(x, v, t.pos, t.vel, gains.kp, gains.kd, gains.maxForceN), undefined, 1);
   }
 
-  const ground = balanceForce(rig, com, comVel, shift, { comShift: step.comShift, dropM: stepDropM(view, rig, step) });
-  const soles = rig.legs.map((l) => soleOf(view, rig, l)) as [Sole, Sole];
-  const stanceFoot = step.phase === 'swing' ? ((1 - step.foot) as 0 | 1) : undefined;
-  footWrenches(rig, soles, com, ground, stanceFoot).forEach((fw, i) => {
+  wrenches.forEach((fw, i) => {
     if (stanceFoot !== undefined && i !== stanceFoot) return;
     // The wrench acts at the sole's centre; the Jacobian is the foot's, at its centre of mass.
     view.pos(rig.feet[i], x);
