@@ -35,11 +35,13 @@ describe('the support polygon and the capture point', () => {
   it('lands the stepping foot beyond where the capture point will be, never crossing the legs or too far', () => {
     const geom = { minWidthM: 0.22, maxLengthM: 0.4, beyondM: 0.03, sideBeyondM: 0.02 };
     const stance = FEET[1];
-    // Already landing (no time left): the sole's centre goes 3 cm beyond the capture point, away from the stance foot.
+    // Already landing (no time left): the sole's centre 3 cm beyond the capture point, away from the stance foot, and
+    // 2 cm outwards of it.
     const [x, y] = landingAnkle([-0.1, 0.1], stance, [-0.04, -0.15], 0, SOLE, geom, 3.2, 0);
     const centre = x + (SOLE.toeM - SOLE.heelM) / 2;
-    expect(Math.hypot(centre + 0.1, y - 0.1)).toBeCloseTo(0.03, 9);
-    expect(centre).toBeLessThan(-0.1);
+    const away = [-0.1, 0.25].map((c) => c / Math.hypot(0.1, 0.25));
+    expect(centre).toBeCloseTo(-0.1 + 0.03 * away[0], 9);
+    expect(y).toBeCloseTo(0.1 + 0.02, 9);
     // A capture point straight behind the stance foot: the step keeps the legs' width.
     const behind = landingAnkle([-0.2, -0.15], stance, [-0.04, -0.15], 0, SOLE, geom, 3.2, 0);
     expect(behind[1]).toBeCloseTo(-0.15 + 0.22, 9);
@@ -55,33 +57,56 @@ beforeAll(async () => {
 });
 
 describe('the leg’s inverse kinematics', () => {
-  it('gives back the joint angles MuJoCo’s own kinematics put each ankle at, standing and after a step', () => {
+  it('gives back the joint angles MuJoCo’s own kinematics put each ankle at, standing', () => {
     const world = new World(mj, { ...DEFAULT_SCENE, vhControl: 'torque' });
     const sim = world.sim;
     const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
     const deg = (name: string) => (sim.actuatorAngle(sim.actuatorId(`vh/${name}`)) * 180) / Math.PI;
-    const check = () => {
-      const q = world.bodyQuat('vh', 'waist');
-      for (const side of SIDES) {
-        const hip = sim.origin(sim.bodyId('vh', `${side}_thigh`), new Float64Array(3));
-        const ankle = sim.origin(sim.bodyId('vh', `${side}_foot`), new Float64Array(3));
-        const d = rotateInverse(q, [ankle[0] - hip[0], ankle[1] - hip[1], ankle[2] - hip[2]]);
-        const a = legAngles(d, 0.3961, 0.3961, side);
-        const toDeg = (r: number) => (r * 180) / Math.PI;
-        // Within 1°: the hip's own rotation, which the inverse kinematics leaves at zero, turns the leg a little.
-        expect(Math.abs(toDeg(a.hipFlexionRad) - deg(`${side}_hip_flexion`))).toBeLessThan(1);
-        expect(Math.abs(toDeg(a.hipAbductionRad) - deg(`${side}_hip_abduction`))).toBeLessThan(1);
-        expect(Math.abs(toDeg(a.kneeFlexionRad) - Math.abs(deg(`${side}_knee_flexion`)))).toBeLessThan(1);
-      }
-    };
     for (let i = 0; i < 300; i++) world.step(() => NONE);
-    check();
-    // Pushed back and to the left, it steps: the legs stand apart and bent.
-    for (let i = 0; i < 10; i++) world.step(() => NONE, { human: 'vh', role: 'chest', forceN: [-2121, 2121, 0] });
-    for (let i = 0; i < 2000; i++) world.step(() => NONE);
-    expect(deg('left_knee_flexion')).toBeGreaterThan(5);
-    check();
+    const q = world.bodyQuat('vh', 'waist');
+    for (const side of SIDES) {
+      const hip = sim.origin(sim.bodyId('vh', `${side}_thigh`), new Float64Array(3));
+      const ankle = sim.origin(sim.bodyId('vh', `${side}_foot`), new Float64Array(3));
+      const d = rotateInverse(q, [ankle[0] - hip[0], ankle[1] - hip[1], ankle[2] - hip[2]]);
+      const a = legAngles(d, 0.3961, 0.3961, side);
+      const toDeg = (r: number) => (r * 180) / Math.PI;
+      expect(Math.abs(toDeg(a.hipFlexionRad) - deg(`${side}_hip_flexion`))).toBeLessThan(0.2);
+      expect(Math.abs(toDeg(a.hipAbductionRad) - deg(`${side}_hip_abduction`))).toBeLessThan(0.2);
+      expect(Math.abs(toDeg(a.kneeFlexionRad) - Math.abs(deg(`${side}_knee_flexion`)))).toBeLessThan(0.2);
+    }
     world.dispose();
+  });
+
+  it('puts the ankle back where it was, by the model’s joint axes, for bent legs', () => {
+    // The model's leg (body/mjcf.ts): flexion about −y, abduction about +x (left) or −x (right), knee about +y.
+    const rotY = (a: number, v: number[]) => [
+      Math.cos(a) * v[0] + Math.sin(a) * v[2],
+      v[1],
+      -Math.sin(a) * v[0] + Math.cos(a) * v[2],
+    ];
+    const rotX = (a: number, v: number[]) => [
+      v[0],
+      Math.cos(a) * v[1] - Math.sin(a) * v[2],
+      Math.sin(a) * v[1] + Math.cos(a) * v[2],
+    ];
+    const ankleAt = (flex: number, abd: number, knee: number, outwards: number) => {
+      const shank = rotY(knee, [0, 0, -0.4]);
+      return rotY(-flex, rotX(outwards * abd, [shank[0], shank[1], shank[2] - 0.4]));
+    };
+    for (const [flex, abd, knee] of [
+      [0.3, 0.1, 0.6],
+      [-0.4, 0.2, 0.9],
+      [0.1, -0.15, 0.3],
+    ]) {
+      for (const side of SIDES) {
+        const outwards = side === 'left' ? 1 : -1;
+        const a = legAngles(ankleAt(flex, abd, knee, outwards) as [number, number, number], 0.4, 0.4, side);
+        expect(a.hipFlexionRad).toBeCloseTo(flex, 9);
+        expect(a.hipAbductionRad).toBeCloseTo(abd, 9);
+        expect(a.kneeFlexionRad).toBeCloseTo(knee, 9);
+        expect(a.anklePlantarFlexionRad).toBeCloseTo(flex - knee, 9);
+      }
+    }
   });
 
   it('straightens the leg towards a point out of reach', () => {

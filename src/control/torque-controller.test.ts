@@ -176,14 +176,18 @@ describe('balance on its own feet', () => {
     expect(o.steps).toBe(0);
   });
 
-  it('steps when a push is too large for its ankles and hips: 30 N·s backwards and to a side, one step, on its feet', () => {
-    for (const side of [1, -1]) {
-      const o = pushChest(mj, TORQUE, [-Math.SQRT1_2, side * Math.SQRT1_2, 0], 30, 6);
-      expect(o.steps).toBeGreaterThanOrEqual(1);
-      expect(recoveredByStepping(o)).toBe(true);
-      // It stands where the step took it, not where it stood.
-      expect(o.endM).toBeGreaterThan(0.05);
-    }
+  // The largest caught by stepping (`npm run bench -- torque`): forwards 40 N·s and more, backwards and to a side 35;
+  // straight backwards and sideways it falls from 30 and 35 (docs/body-strength.md).
+  it.each([
+    ['forwards', [1, 0, 0]],
+    ['backwards and to the left', [-Math.SQRT1_2, Math.SQRT1_2, 0]],
+    ['backwards and to the right', [-Math.SQRT1_2, -Math.SQRT1_2, 0]],
+  ] as const)('steps when a push is too large for its ankles and hips: 30 N·s %s, one step, on its feet', (_, dir) => {
+    const o = pushChest(mj, TORQUE, [...dir], 30, 6);
+    expect(o.steps).toBe(1);
+    expect(recoveredByStepping(o)).toBe(true);
+    // It stands where the step took it, not where it stood.
+    expect(o.endM).toBeGreaterThan(0.05);
   });
 });
 
