@@ -159,10 +159,8 @@ describe('balance on its own feet', () => {
     world.dispose();
   });
 
-  // The largest impulses recovered (10 ms pushes to within 2 cm of where it stood, `npm run bench -- torque`): about
-  // 7 N·s forwards, 22 N·s sideways (it stays on its feet to 30) and 20 N·s backwards (body/guard-stance.ts:
-  // BALANCED_STANCE_OFFSET_DEG); on the feet's ellipsoids, before they stood on soles, 7.5, 22 and 15. The tests push
-  // a little under them.
+  // In place (no step) it recovers from about 8 N·s forwards, 30 sideways and 24 backwards (docs/body-strength.md); the
+  // tests push a little under the figures of before it stepped.
   it.each([
     ['forwards', 5.5, [1, 0, 0]],
     ['sideways', 21, [0, 1, 0]],
