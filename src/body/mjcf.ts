@@ -240,7 +240,7 @@ function keyframeXml(opts: SceneOptions): string {
 }
 
 /** Numbers the VH's torque controller keeps in mjData.userdata (its step: control/torque-controller.ts). */
-export const VH_CONTROLLER_STATE_SIZE = 17;
+export const VH_CONTROLLER_STATE_SIZE = 18;
 
 export function generateSceneMjcf(opts: SceneOptions): string {
   const mode = opts.upperBody

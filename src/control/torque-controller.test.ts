@@ -180,13 +180,18 @@ describe('balance on its own feet', () => {
     ['forwards', [1, 0, 0]],
     ['backwards and to the left', [-Math.SQRT1_2, Math.SQRT1_2, 0]],
     ['backwards and to the right', [-Math.SQRT1_2, -Math.SQRT1_2, 0]],
-  ] as const)('steps when a push is too large for its ankles and hips: 30 N·s %s, one step, on its feet', (_, dir) => {
-    const o = pushChest(mj, TORQUE, [...dir], 30, 6);
-    expect(o.steps).toBe(1);
-    expect(recoveredByStepping(o)).toBe(true);
-    // It stands where the step took it, not where it stood.
-    expect(o.endM).toBeGreaterThan(0.05);
-  });
+  ] as const)(
+    'steps when a push is too large for its ankles and hips: 30 N·s %s, one step, then back into guard',
+    (_, dir) => {
+      const o = pushChest(mj, TORQUE, [...dir], 30, 6);
+      expect(o.steps).toBe(1);
+      expect(recoveredByStepping(o)).toBe(true);
+      // At rest, the other foot brought back beside the stepping one: in guard where the step took it.
+      expect(o.returns).toBe(1);
+      expect(o.endsInGuard).toBe(true);
+      expect(o.endM).toBeGreaterThan(0.05);
+    },
+  );
 });
 
 describe('the balance formulas', () => {

@@ -79,6 +79,8 @@ export interface TorqueRig {
   thighM: number;
   shankM: number;
   sole: SoleExtent;
+  /** The right ankle to the left one standing in guard, m. */
+  guardAnkleWidth: [number, number];
   /** The waist's and the ankles' frame origins' heights standing in guard, m. */
   standingWaistZ: number;
   standingAnkleZ: number;
@@ -150,6 +152,7 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
     },
     standingWaistZ: waistOrigin[2],
     standingAnkleZ: (ankles[0][2] + ankles[1][2]) / 2,
+    guardAnkleWidth: [ankles[0][0] - ankles[1][0], ankles[0][1] - ankles[1][1]],
     comFromAnklesM: [com[0] - (ankles[0][0] + ankles[1][0]) / 2, com[1] - (ankles[0][1] + ankles[1][1]) / 2],
     balance: {
       ...balance,
@@ -273,6 +276,8 @@ export interface StepState {
   comShift: [number, number];
   /** Where each foot's ankle was put down (at the swing's start and at its landing), m. */
   planted: [Vec3, Vec3];
+  /** The swing brings the feet back into the guard stance (after a balance step, once the body is at rest). */
+  returning: boolean;
 }
 
 const GUARD: StepState = {
@@ -286,6 +291,7 @@ const GUARD: StepState = {
     [0, 0, 0],
     [0, 0, 0],
   ],
+  returning: false,
 };
 const PHASES = ['guard', 'swing', 'stepped'] as const;
 
@@ -303,18 +309,28 @@ function readStep(view: BodyView): StepState {
       [u(11), u(12), u(13)],
       [u(14), u(15), u(16)],
     ],
+    returning: u(17) === 1,
   };
 }
 
-/** The VH's step phase (what a test or bench watches). */
-export function stepPhase(view: BodyView): StepState['phase'] {
-  return readStep(view).phase;
+/** The VH's step phase, and whether its swing is one back into guard (what a test or bench watches). */
+export function stepStatus(view: BodyView): { phase: StepState['phase']; returning: boolean } {
+  const s = readStep(view);
+  return { phase: s.phase, returning: s.returning };
 }
 
 function writeStep(view: BodyView, s: StepState): void {
-  [PHASES.indexOf(s.phase), s.foot, s.t0, ...s.from, ...s.to, ...s.comShift, ...s.planted[0], ...s.planted[1]].forEach(
-    (x, i) => view.setUserData(i, x),
-  );
+  [
+    PHASES.indexOf(s.phase),
+    s.foot,
+    s.t0,
+    ...s.from,
+    ...s.to,
+    ...s.comShift,
+    ...s.planted[0],
+    ...s.planted[1],
+    s.returning ? 1 : 0,
+  ].forEach((x, i) => view.setUserData(i, x));
 }
 
 function footPrint(view: BodyView, leg: Leg): FootPrint {
@@ -353,7 +369,7 @@ function advanceStep(
   if (step.phase === 'swing') {
     const share = (t - step.t0) / b.stepSwingS;
     const stance = prints[1 - step.foot];
-    if (share < AIM_SHARE) {
+    if (share < AIM_SHARE && !step.returning) {
       const c = rig.sole;
       // The stance foot's centre of pressure: at the heel or toe nearest the capture point; sideways, on a narrow
       // sole, under the ankle (taken at its inner edge, the VH stepped too short and fell over the landed foot).
@@ -365,29 +381,69 @@ function advanceStep(
         sideBeyondM: b.stepSideBeyondM,
       };
       const [x, y] = landingAnkle(cp, stance, cop, step.foot, c, geom, omega, (1 - share) * b.stepSwingS);
-      step.to = [x, y, step.from[2]];
+      step.to = [x, y, rig.standingAnkleZ];
     }
     const down = prints[step.foot].ankle[2] <= step.to[2] + LANDED_WITHIN_M;
     if ((share >= LAND_FROM_SHARE && down) || share >= LAND_BY_SHARE) {
       const [l, r] = prints.map((p) => p.ankle);
-      step.phase = 'stepped';
       step.t0 = t;
       step.planted = [[...l], [...r]];
-      // The centre of mass is held where the step caught it: the capture point is inside the new support.
-      step.comShift = [cp[0] - rig.comTarget[0], cp[1] - rig.comTarget[1]];
+      if (step.returning) {
+        // Back in the guard stance: its joint angles fit the feet again, and the centre of mass goes where the
+        // guard has it over them.
+        step.phase = 'guard';
+        step.returning = false;
+        step.comShift = [
+          (l[0] + r[0]) / 2 + rig.comFromAnklesM[0] - rig.comTarget[0],
+          (l[1] + r[1]) / 2 + rig.comFromAnklesM[1] - rig.comTarget[1],
+        ];
+      } else {
+        step.phase = 'stepped';
+        // The centre of mass is held where the step caught it: the capture point is inside the new support.
+        step.comShift = [cp[0] - rig.comTarget[0], cp[1] - rig.comTarget[1]];
+      }
     }
     return;
   }
   // Just landed, the feet's new support slows the body before another step is judged needed.
   if (step.phase === 'stepped' && t - step.t0 < SETTLE_S) return;
-  if (outsideSupportM(cp, prints, rig.sole) <= b.stepTriggerM) return;
-  step.foot = swingFootFor(cp, com, prints);
+  const outside = outsideSupportM(cp, prints, rig.sole);
+  if (outside > b.stepTriggerM) {
+    step.foot = swingFootFor(cp, com, prints);
+    const a = prints[step.foot].ankle;
+    startSwing(step, t, prints, [a[0], a[1], rig.standingAnkleZ], false);
+    return;
+  }
+  // At rest after a balance step: the foot the body is not over steps back beside the other, as in guard.
+  const speed = Math.hypot(comVel[0], comVel[1]);
+  if (step.phase !== 'stepped' || t - step.t0 < RETURN_AFTER_S || speed > RETURN_BELOW_MPS) return;
+  if (outside > -RETURN_INSIDE_M) return;
+  const foot = swingFootFor(cp, com, prints);
+  const other = prints[1 - foot].ankle;
+  const w = rig.guardAnkleWidth;
+  const side = foot === 0 ? 1 : -1;
+  const to: Vec3 = [other[0] + side * w[0], other[1] + side * w[1], rig.standingAnkleZ];
+  step.foot = foot;
+  // The centre of mass over the stance foot's sole while the other swings.
+  const sole = rig.sole;
+  step.comShift = [other[0] + (sole.toeM - sole.heelM) / 2 - rig.comTarget[0], other[1] - rig.comTarget[1]];
+  startSwing(step, t, prints, to, true);
+}
+
+function startSwing(step: StepState, t: number, prints: readonly [FootPrint, FootPrint], to: Vec3, returning: boolean) {
   step.phase = 'swing';
   step.t0 = t;
   step.from = [...prints[step.foot].ankle];
-  step.to = [...prints[step.foot].ankle];
+  step.to = [...to];
   step.planted = [[...prints[0].ankle], [...prints[1].ankle]];
+  step.returning = returning;
 }
+
+/** After a balance step the feet go back into the guard stance once the body has stood this long, s, this still. */
+const RETURN_AFTER_S = 0.6;
+const RETURN_BELOW_MPS = 0.1;
+/** ... and with its capture point at least this far inside the feet, m. */
+const RETURN_INSIDE_M = 0.03;
 
 /** How long a landed step stands before the next may start, s. */
 const SETTLE_S = 0.3;
@@ -538,7 +594,9 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
   const step = readStep(view);
   const prints = rig.legs.map((l) => footPrint(view, l)) as [FootPrint, FootPrint];
   advanceStep(view, rig, step, com, comVel, prints);
-  const shift: Vec3 = moved ? [moved.pos[0] - base.pelvisPos[0], moved.pos[1] - base.pelvisPos[1], 0] : [0, 0, 0];
+  // A waist target's shift from where the guard has the waist now (its steps may have moved it).
+  const [gx, gy] = [base.pelvisPos[0] + step.comShift[0], base.pelvisPos[1] + step.comShift[1]];
+  const shift: Vec3 = moved ? [moved.pos[0] - gx, moved.pos[1] - gy, 0] : [0, 0, 0];
   const ground = balanceForce(rig, com, comVel, shift, { comShift: step.comShift, dropM: stepDropM(view, rig, step) });
   const soles = rig.legs.map((l) => soleOf(view, rig, l)) as [Sole, Sole];
   const stanceFoot = step.phase === 'swing' ? ((1 - step.foot) as 0 | 1) : loneFootDown(rig, prints);

@@ -1,7 +1,7 @@
 // A push to the VH's chest while it stands in guard (issue 12): how far it went, whether it fell, where it ended.
 // Shared by the torque controller's tests and the torque bench, so both push alike.
 import { vhOnTorques, type SceneOptions } from '../body/mjcf';
-import { stepPhase } from '../control/torque-controller';
+import { stepStatus } from '../control/torque-controller';
 import { dist, scale, type Vec3 } from '../math/vec';
 import type { Mujoco } from '../physics/load-mujoco';
 import { World } from './world';
@@ -18,8 +18,11 @@ export interface PushOutcome {
   /** The furthest the centre of mass went from where it stood, and where it ended, m. */
   furthestM: number;
   endM: number;
-  /** Balance steps the VH took (torque control), and the centre of mass's speed at the end, m/s. */
+  /** Balance steps the VH took (torque control), steps back into guard, whether it ended in guard, and the centre
+   * of mass's speed at the end, m/s. */
   steps: number;
+  returns: number;
+  endsInGuard: boolean;
   endSpeedMps: number;
 }
 
@@ -35,20 +38,27 @@ export function pushChest(mj: Mujoco, scene: SceneOptions, dir: Vec3, impulseNs:
     let lowest = z0;
     let furthestM = 0;
     let steps = 0;
+    let returns = 0;
     let swinging = false;
+    const torque = vhOnTorques(scene);
     for (let i = 0; i < Math.round(watchS / world.timestep); i++) {
       world.step(() => NONE, i < pushSteps ? { human: 'vh', role: 'chest', forceN } : undefined);
       lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
       furthestM = Math.max(furthestM, dist(world.centreOfMass('vh'), com0));
-      const swing = vhOnTorques(scene) && stepPhase(world.sim) === 'swing';
-      if (swing && !swinging) steps++;
+      const status = torque ? stepStatus(world.sim) : undefined;
+      const swing = status?.phase === 'swing';
+      if (swing && !swinging) {
+        if (status?.returning) returns++;
+        else steps++;
+      }
       swinging = swing;
     }
     const end = world.centreOfMass('vh');
     const dt = world.timestep;
     world.step(() => NONE);
     const endSpeedMps = dist(world.centreOfMass('vh'), end) / dt;
-    return { lowestShare: lowest / z0, furthestM, endM: dist(end, com0), steps, endSpeedMps };
+    const endsInGuard = !torque || stepStatus(world.sim).phase === 'guard';
+    return { lowestShare: lowest / z0, furthestM, endM: dist(end, com0), steps, returns, endsInGuard, endSpeedMps };
   } finally {
     world.dispose();
   }
