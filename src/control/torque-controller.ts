@@ -10,7 +10,7 @@
 import { halfAxesM, layout } from '../body/layout';
 import { hinges, strengthNm, type SceneOptions } from '../body/mjcf';
 import { scaleFor, standingJointGains } from '../body/posture';
-import { clamp, cross, rotateInverse, type Vec3 } from '../math/vec';
+import { clamp, cross, rollPitchYaw, rotateInverse, type Vec3 } from '../math/vec';
 import { SIDES, type Role, type Side } from '../body/roles';
 import type { BodyView } from '../physics/body-view';
 import type { BalanceGains } from './gains';
@@ -173,8 +173,7 @@ export interface Sole {
   halfLengthM: number;
 }
 
-function soleOf(view: BodyView, rig: TorqueRig, leg: Leg): Sole {
-  const p = footPrint(view, leg);
+function soleOf(view: BodyView, rig: TorqueRig, leg: Leg, p: FootPrint): Sole {
   const { heelM, toeM } = rig.sole;
   const off = (toeM - heelM) / 2;
   const f = view.pos(leg.foot, new Float64Array(3));
@@ -280,26 +279,13 @@ export interface StepState {
   returning: boolean;
 }
 
-const GUARD: StepState = {
-  phase: 'guard',
-  foot: 0,
-  t0: 0,
-  from: [0, 0, 0],
-  to: [0, 0, 0],
-  comShift: [0, 0],
-  planted: [
-    [0, 0, 0],
-    [0, 0, 0],
-  ],
-  returning: false,
-};
 const PHASES = ['guard', 'swing', 'stepped'] as const;
 
 /** The step state lives in mjData.userdata (body/mjcf.ts: VH_CONTROLLER_STATE_SIZE), so snapshots carry it. */
 function readStep(view: BodyView): StepState {
   const u = (i: number) => view.userData(i);
   return {
-    phase: PHASES[u(0)] ?? GUARD.phase,
+    phase: PHASES[u(0)] ?? 'guard',
     foot: u(1) === 1 ? 1 : 0,
     t0: u(2),
     from: [u(3), u(4), u(5)],
@@ -338,7 +324,7 @@ function footPrint(view: BodyView, leg: Leg): FootPrint {
   const q = view.quat(leg.foot, new Float64Array(4));
   return {
     ankle: [a[0], a[1], a[2]],
-    yawRad: Math.atan2(2 * (q[0] * q[3] + q[1] * q[2]), 1 - 2 * (q[2] * q[2] + q[3] * q[3])),
+    yawRad: rollPitchYaw(q)[2],
   };
 }
 
@@ -475,6 +461,7 @@ function steppingLegTargets(
   rig: TorqueRig,
   step: StepState,
   load: readonly [number, number],
+  dropM: number,
   out: Map<number, LegTarget>,
 ): void {
   const b = rig.balance;
@@ -502,7 +489,7 @@ function steppingLegTargets(
     } else {
       const a = step.planted[k];
       const o = leg.hipOffset;
-      const z = rig.standingWaistZ - stepDropM(view, rig, step);
+      const z = rig.standingWaistZ - dropM;
       const upright: Vec3 = [a[0] - waist[0] - o[0], a[1] - waist[1] - o[1], a[2] - z - o[2]];
       // A loaded leg rights the pelvis over its foot; a light one, held to the upright pelvis as stiffly, would be
       // swung by a tilted pelvis instead and drag its foot, so it holds the foot where it stands, by its load.
@@ -528,11 +515,7 @@ function levelFoot(
   stiffness: number,
   turn = true,
 ): void {
-  const q = view.quat(leg.foot, new Float64Array(4));
-  const [w, x, y, z] = q;
-  const roll = Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y));
-  const pitch = Math.asin(clamp(2 * (w * y - z * x), -1, 1));
-  const yaw = Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z));
+  const [roll, pitch, yaw] = rollPitchYaw(view.quat(leg.foot, new Float64Array(4)));
   // The joints' axes (body/mjcf.ts): plantar flexion about +y; inversion about −x on the left, +x on the right; hip
   // rotation about −z on the left, +z on the right.
   const outwards = leg.side === 'left' ? 1 : -1;
@@ -597,15 +580,16 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
   // A waist target's shift from where the guard has the waist now (its steps may have moved it).
   const [gx, gy] = [base.pelvisPos[0] + step.comShift[0], base.pelvisPos[1] + step.comShift[1]];
   const shift: Vec3 = moved ? [moved.pos[0] - gx, moved.pos[1] - gy, 0] : [0, 0, 0];
-  const ground = balanceForce(rig, com, comVel, shift, { comShift: step.comShift, dropM: stepDropM(view, rig, step) });
-  const soles = rig.legs.map((l) => soleOf(view, rig, l)) as [Sole, Sole];
+  const dropM = stepDropM(view, rig, step);
+  const ground = balanceForce(rig, com, comVel, shift, { comShift: step.comShift, dropM });
+  const soles = rig.legs.map((l, i) => soleOf(view, rig, l, prints[i])) as [Sole, Sole];
   const stanceFoot = step.phase === 'swing' ? ((1 - step.foot) as 0 | 1) : loneFootDown(rig, prints);
   const least = step.phase === 'guard' ? rig.balance.minFootLoadShare : rig.balance.steppingMinFootLoadShare;
   const wrenches = footWrenches(rig, soles, com, ground, stanceFoot, least);
   const legTargets = new Map<number, LegTarget>();
   if (step.phase !== 'guard') {
     const load = wrenches.map((w) => w.force[2] / Math.max(ground[2], 1e-9)) as [number, number];
-    steppingLegTargets(view, rig, step, load, legTargets);
+    steppingLegTargets(view, rig, step, load, dropM, legTargets);
   }
 
   rig.joints.forEach((j, i) => {

@@ -46,6 +46,16 @@ export function quatErrorVec(target: ArrayLike<number>, q: ArrayLike<number>): V
 }
 
 /** Rotate v by the inverse of unit quaternion q: a world direction in the frame q describes. */
+/** Roll, pitch and yaw (about x, y, z, applied z-y-x) of a unit quaternion (w x y z), rad. */
+export function rollPitchYaw(q: ArrayLike<number>): Vec3 {
+  const [w, x, y, z] = [q[0], q[1], q[2], q[3]];
+  return [
+    Math.atan2(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)),
+    Math.asin(clamp(2 * (w * y - z * x), -1, 1)),
+    Math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)),
+  ];
+}
+
 export function rotateInverse(q: ArrayLike<number>, v: ArrayLike<number>): Vec3 {
   const [w, x, y, z] = [q[0], -q[1], -q[2], -q[3]];
   const tx = 2 * (y * v[2] - z * v[1]);

@@ -54,9 +54,8 @@ export function pushChest(mj: Mujoco, scene: SceneOptions, dir: Vec3, impulseNs:
       swinging = swing;
     }
     const end = world.centreOfMass('vh');
-    const dt = world.timestep;
-    world.step(() => NONE);
-    const endSpeedMps = dist(world.centreOfMass('vh'), end) / dt;
+    const v = world.sim.centreOfMassVel('vh', new Float64Array(3));
+    const endSpeedMps = Math.hypot(v[0], v[1], v[2]);
     const endsInGuard = !torque || stepStatus(world.sim).phase === 'guard';
     return { lowestShare: lowest / z0, furthestM, endM: dist(end, com0), steps, returns, endsInGuard, endSpeedMps };
   } finally {
