@@ -14,12 +14,14 @@ export const GUARD_STANCE_DEG: Record<JointName, Record<string, number>> = {
 };
 
 /**
- * The legs' tilt added for a VH that stands on its own feet (torque control): feet about 10 cm back under the
- * pelvis, flat, so that the centre of mass is over the soles (the guard stance's own is behind the heels, held up by
- * the pelvis), nearer the heels, since punches push it backwards. On its box soles (10 ms pushes to the chest,
- * largest recovered, forwards / sideways / backwards): 5° 12 / 19 / 13 N·s, 7° 7.5 / 30 / 20.5, 8° 4.5 / 28 / 24.
+ * The stance of a VH that stands on its own feet (torque control): the ankles a little back of under the hips, so
+ * that the centre of mass is over the soles, nearer the heels, since punches push it backwards; the knees a little
+ * bent, the width the guard's hip abduction gives. Shares of the leg's length (hip to ankle); the leg's angles come
+ * of its inverse kinematics (body/leg-ik.ts), the feet flat. Straight legs are singular: the joints' torques then have
+ * no say in how the weight is shared between the feet, and the centre of pressure does not go where balance asks
+ * (docs/body-strength.md, the stance).
  */
-export const BALANCED_STANCE_OFFSET_DEG: Partial<Record<JointName, Record<string, number>>> = {
-  hip: { flexion: -7 },
-  ankle: { plantar_flexion: -7 },
+export const BALANCED_STANCE = {
+  feetBackShare: 0.11,
+  reachShare: 0.95,
 };

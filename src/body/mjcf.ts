@@ -1,5 +1,6 @@
 // Generates the boxing scene's MJCF from the body parameter table, height and weight (paper 2.3, appendix A).
-import { BALANCED_STANCE_OFFSET_DEG, GUARD_STANCE_DEG } from './guard-stance';
+import { BALANCED_STANCE, GUARD_STANCE_DEG } from './guard-stance';
+import { legAngles } from './leg-ik';
 import { halfAxesM, layout, linkMassKg, defaultDistanceM } from './layout';
 import { BODY_PARAMS, type JointName, type LinkName, type Vec3 } from './params';
 import { JOINT_STRENGTH_NM } from './strength';
@@ -110,6 +111,7 @@ export interface HingeInfo {
 /** The hinges of one human in MJCF order; `balanced`: the stance of a human on its own feet (torque control). */
 export function hinges(human: HumanId, upperBody: boolean, balanced = false): HingeInfo[] {
   const out: HingeInfo[] = [];
+  const legs = balanced ? { left: balancedLegRad('left'), right: balancedLegRad('right') } : undefined;
   const visit = (link: LinkName, side?: Side) => {
     for (const { joint, child } of TREE[link]) {
       if (upperBody && LEG_JOINTS.has(joint)) continue;
@@ -122,10 +124,8 @@ export function hinges(human: HumanId, upperBody: boolean, balanced = false): Hi
             dof: dof.name,
             side: s,
             guardRad:
-              ((GUARD_STANCE_DEG[joint][dof.name] +
-                (balanced ? (BALANCED_STANCE_OFFSET_DEG[joint]?.[dof.name] ?? 0) : 0)) *
-                Math.PI) /
-              180,
+              (legs && s ? legs[s][`${joint}/${dof.name}`] : undefined) ??
+              (GUARD_STANCE_DEG[joint][dof.name] * Math.PI) / 180,
           });
         }
         visit(child, s);
@@ -179,6 +179,38 @@ export function guardWaistHeightM(opts: SceneOptions): number {
   return lay.waistHeightM - (opts.upperBody ? 0 : legLength * (1 - Math.cos(abduction)));
 }
 
+/** The stance of a VH on its own feet (torque control): each ankle, from its hip, as a share of the leg's length. */
+function balancedAnkleShares(side: Side): Vec3 {
+  const b = BALANCED_STANCE;
+  const across = Math.sin((GUARD_STANCE_DEG.hip.abduction * Math.PI) / 180);
+  const down = Math.sqrt(b.reachShare * b.reachShare - b.feetBackShare * b.feetBackShare - across * across);
+  return [-b.feetBackShare, side === 'left' ? across : -across, -down];
+}
+
+/** The leg hinges' angles of the balanced stance, rad, by `joint/dof`: the leg's inverse kinematics, feet flat. */
+function balancedLegRad(side: Side): Record<string, number> {
+  const lay = layout(REFERENCE_HEIGHT_M);
+  const thighM = -lay.place.shank.pos[2];
+  const shankM = -lay.place.foot.pos[2];
+  const a = balancedAnkleShares(side).map((x) => x * (thighM + shankM)) as Vec3;
+  const leg = legAngles(a, thighM, shankM, side);
+  return {
+    'hip/flexion': leg.hipFlexionRad,
+    'hip/abduction': leg.hipAbductionRad,
+    'knee/flexion': leg.kneeFlexionRad,
+    // Flat on the floor: the ankle undoes the leg's pitch and roll.
+    'ankle/plantar_flexion': leg.hipFlexionRad - leg.kneeFlexionRad,
+    'ankle/inversion': leg.hipAbductionRad,
+  };
+}
+
+/** The VH's pelvis height standing on its own feet: its hips as far above its ankles as the stance puts them. */
+function balancedWaistHeightM(opts: SceneOptions): number {
+  const lay = layout(opts.heightM);
+  const legM = -lay.place.shank.pos[2] - lay.place.foot.pos[2];
+  return lay.waistHeightM - legM * (1 + balancedAnkleShares('left')[2]);
+}
+
 export function sceneDistanceM(opts: SceneOptions): number {
   return opts.distanceM ?? defaultDistanceM(opts.heightM);
 }
@@ -191,7 +223,7 @@ export interface HumanPlacement {
 
 /** VH at the origin facing +x; avatar at (D, 0) facing −x (docs/design-notes.md §2). */
 export function humanPlacement(human: HumanId, opts: SceneOptions): HumanPlacement {
-  const z = guardWaistHeightM(opts);
+  const z = human === 'vh' && vhOnTorques(opts) ? balancedWaistHeightM(opts) : guardWaistHeightM(opts);
   return human === 'vh'
     ? { pos: [0, 0, z], quat: [1, 0, 0, 0] }
     : { pos: [sceneDistanceM(opts), 0, z], quat: [0, 0, 0, 1] };

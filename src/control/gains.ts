@@ -49,7 +49,7 @@ export interface BalanceGains {
   /** How far a waist target (a step back) may move the centre of mass, and the chest and head with it, m. */
   comShiftMaxM: number;
   /** A balance step (control/stepping.ts): it starts when the capture point is this far outside the feet, m. */
-  stepTriggerM: 0.03;
+  stepTriggerM: number;
   /** The swing's duration, s, and the swing foot's lift, m. */
   stepSwingS: number;
   stepLiftM: number;
@@ -77,7 +77,7 @@ export const BALANCE: BalanceGains = {
   stepLiftM: 0.05,
   stepDropM: 0.03,
   stepMinWidthM: 0.22,
-  stepMaxLengthM: 0.4,
+  stepMaxLengthM: 0.55,
   stepBeyondM: 0.03,
   stepSideBeyondM: 0.07,
   steppingMinFootLoadShare: 0.02,

@@ -52,6 +52,63 @@ export function nearestOnSole(point: P2, f: FootPrint, s: SoleExtent): P2 {
   return [f.ankle[0] + c * x - n * y, f.ankle[1] + n * x + c * y];
 }
 
+/** The sole's centre, between heel and toe under the ankle's line, m. */
+export function soleCentre(f: FootPrint, s: SoleExtent): P2 {
+  const off = (s.toeM - s.heelM) / 2;
+  return [f.ankle[0] + off * Math.cos(f.yawRad), f.ankle[1] + off * Math.sin(f.yawRad)];
+}
+
+/**
+ * Where a landed step holds the centre of mass: the point nearest the capture point on the line between the two
+ * soles' centres, the middle of the new support. The capture point itself, where the step caught the body, may be at
+ * the support's edge (the body still moved sideways while the foot was in the air), and the ankles cannot hold it there.
+ */
+export function betweenSoles(cp: P2, feet: readonly [FootPrint, FootPrint], s: SoleExtent): P2 {
+  const [a, b] = feet.map((f) => soleCentre(f, s));
+  const ex = b[0] - a[0];
+  const ey = b[1] - a[1];
+  const t = clamp(((cp[0] - a[0]) * ex + (cp[1] - a[1]) * ey) / (ex * ex + ey * ey || 1), 0, 1);
+  return [a[0] + t * ex, a[1] + t * ey];
+}
+
+/**
+ * How two feet carry a centre of pressure: the share of the weight on the left foot, at least `least` on each, and
+ * each foot's own centre of pressure on its sole, together nearest `cop`, and each as near its sole's centre as that
+ * allows (the foot does not roll onto an edge it need not). Of the shares that reach it, the one nearest `preferShare`. A staggered stance reaches forwards through the front foot's toes only with the weight on that foot,
+ * and sideways only with it on the foot on that side: one share for the whole line between the soles did neither.
+ */
+export function shareCop(
+  cop: P2,
+  feet: readonly [FootPrint, FootPrint],
+  sole: SoleExtent,
+  least: number,
+  preferShare: number,
+): { leftShare: number; points: [P2, P2] } {
+  let best = { leftShare: preferShare, points: [cop, cop] as [P2, P2], errorM: Infinity };
+  const shares = Array.from({ length: SHARE_STEPS + 1 }, (_, i) => least + ((1 - 2 * least) * i) / SHARE_STEPS);
+  for (const w of [clamp(preferShare, least, 1 - least), ...shares]) {
+    // From the points nearest the soles' centres that carry it, each foot's point in turn, given the other's.
+    const [cl, cr] = feet.map((f) => soleCentre(f, sole));
+    const k = 1 / (w * w + (1 - w) * (1 - w));
+    const miss = [0, 1].map((i) => k * (cop[i] - w * cl[i] - (1 - w) * cr[i]));
+    let l = nearestOnSole([cl[0] + w * miss[0], cl[1] + w * miss[1]], feet[0], sole);
+    let r = nearestOnSole([cr[0] + (1 - w) * miss[0], cr[1] + (1 - w) * miss[1]], feet[1], sole);
+    for (let k = 0; k < SHARE_ITERATIONS; k++) {
+      l = nearestOnSole([(cop[0] - (1 - w) * r[0]) / w, (cop[1] - (1 - w) * r[1]) / w], feet[0], sole);
+      r = nearestOnSole([(cop[0] - w * l[0]) / (1 - w), (cop[1] - w * l[1]) / (1 - w)], feet[1], sole);
+    }
+    const errorM = Math.hypot(w * l[0] + (1 - w) * r[0] - cop[0], w * l[1] + (1 - w) * r[1] - cop[1]);
+    const nearer = Math.abs(w - preferShare) < Math.abs(best.leftShare - preferShare);
+    if (errorM < best.errorM - SHARE_TOLERANCE_M || (errorM < best.errorM + SHARE_TOLERANCE_M && nearer))
+      best = { leftShare: w, points: [l, r], errorM };
+  }
+  return { leftShare: best.leftShare, points: best.points };
+}
+const SHARE_STEPS = 20;
+const SHARE_ITERATIONS = 6;
+/** Centres of pressure this near are as good, m. */
+const SHARE_TOLERANCE_M = 0.002;
+
 /** Convex hull, counter-clockwise (Andrew's monotone chain). */
 function hull(points: P2[]): P2[] {
   const p = [...points].sort((a, b) => a[0] - b[0] || a[1] - b[1]);

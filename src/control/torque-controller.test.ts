@@ -10,6 +10,7 @@ import { World } from '../world/world';
 import { dist } from '../math/vec';
 import { BALANCE } from './gains';
 import { reachTargets, type Reach } from './reach';
+import type { FootPrint } from './stepping';
 import { balanceForce, footWrenches, type Sole, type TorqueRig } from './torque-controller';
 
 let mj: Mujoco;
@@ -159,10 +160,10 @@ describe('balance on its own feet', () => {
     world.dispose();
   });
 
-  // In place (no step) it recovers from about 8 N·s forwards, 30 sideways and 24 backwards (docs/body-strength.md); the
-  // tests push a little under the figures of before it stepped.
+  // In place (no step) it recovers from about 5 N·s forwards, 25 sideways and 25 backwards (docs/body-strength.md); the
+  // tests push a little under those.
   it.each([
-    ['forwards', 5.5, [1, 0, 0]],
+    ['forwards', 4, [1, 0, 0]],
     ['sideways', 21, [0, 1, 0]],
     ['backwards', 18, [-1, 0, 0]],
   ] as const)('recovers from a push to the chest %s of %d N·s', (_, impulseNs, dir) => {
@@ -174,31 +175,35 @@ describe('balance on its own feet', () => {
     expect(o.steps).toBe(0);
   });
 
-  // The largest caught by stepping (`npm run bench -- torque`): forwards 40 N·s and more, backwards and to a side 35;
-  // straight backwards and sideways it falls from 30 and 35 (docs/body-strength.md).
+  // Caught by one step (`npm run bench -- torque`, docs/body-strength.md): forwards up to 35 N·s, backwards and to
+  // either side up to 40.
   it.each([
     ['forwards', [1, 0, 0]],
     ['backwards and to the left', [-Math.SQRT1_2, Math.SQRT1_2, 0]],
     ['backwards and to the right', [-Math.SQRT1_2, -Math.SQRT1_2, 0]],
-  ] as const)(
-    'steps when a push is too large for its ankles and hips: 30 N·s %s, one step, then back into guard',
-    (_, dir) => {
-      const o = pushChest(mj, TORQUE, [...dir], 30, 6);
-      expect(o.steps).toBe(1);
-      expect(recoveredByStepping(o)).toBe(true);
-      // At rest, the other foot brought back beside the stepping one: in guard where the step took it.
-      expect(o.returns).toBe(1);
-      expect(o.endsInGuard).toBe(true);
-      expect(o.endM).toBeGreaterThan(0.05);
-    },
-  );
+  ] as const)('steps when a push is too large for its ankles and hips: 30 N·s %s, one step, then at rest', (_, dir) => {
+    const o = pushChest(mj, TORQUE, [...dir], 30, 6);
+    expect(o.steps).toBe(1);
+    expect(recoveredByStepping(o)).toBe(true);
+    expect(o.endM).toBeGreaterThan(0.05);
+  });
+
+  it('steps back into guard once its body is over one foot: 40 N·s backwards, one step, then the other foot beside it', () => {
+    const o = pushChest(mj, TORQUE, [-1, 0, 0], 40, 6);
+    expect(o.steps).toBe(1);
+    expect(o.returns).toBe(1);
+    expect(recoveredByStepping(o)).toBe(true);
+    expect(o.endsInGuard).toBe(true);
+  });
 });
 
 describe('the balance formulas', () => {
+  // Soles 12 cm long, 6 cm wide, their centres 4 cm ahead of the ankles.
+  const sole = { heelM: 0.02, toeM: 0.1, halfWidthM: 0.03 };
   const rig = {
     massKg: 65,
     gravityMps2: 9.81,
-    copSideM: 0.03,
+    sole,
     comTarget: [0.02, 0, 0.93],
     balance: BALANCE,
   } as unknown as TorqueRig;
@@ -213,29 +218,33 @@ describe('the balance formulas', () => {
     expect(far[0]).toBeCloseTo(-BALANCE.comKp * BALANCE.comShiftMaxM, 9);
   });
 
+  const prints: [FootPrint, FootPrint] = [
+    { ankle: [0, 0.15, 0.03], yawRad: 0 },
+    { ankle: [0, -0.15, 0.03], yawRad: 0 },
+  ];
   const soles: [Sole, Sole] = [
-    { centre: [0.04, 0.15, 0.03], halfLengthM: 0.06 },
-    { centre: [0.04, -0.15, 0.03], halfLengthM: 0.06 },
+    { centre: [0.04, 0.15, 0.03] },
+    { centre: [0.04, -0.15, 0.03] },
   ];
 
   it('shares the weight by where the centre of pressure must be, and keeps it on the soles', () => {
-    const even = footWrenches(rig, soles, [0.04, 0, 0.93], [0, 0, 600]);
+    const even = footWrenches(rig, prints, soles, [0.04, 0, 0.93], [0, 0, 600]);
     expect(even[0].force).toEqual([0, 0, 300]);
     expect(even[1].force).toEqual([0, 0, 300]);
     expect(even[0].torque[1]).toBeCloseTo(0, 9);
-    const left = footWrenches(rig, soles, [0.04, 0.075, 0.93], [0, 0, 600]);
+    const left = footWrenches(rig, prints, soles, [0.04, 0.075, 0.93], [0, 0, 600]);
     expect(left[0].force[2]).toBeCloseTo(450, 9);
     // A push to the right is the weight shifted to the left foot (the centre of pressure left of the centre of mass).
-    const pushRight = footWrenches(rig, soles, [0.04, 0, 0.93], [0, -60, 600]);
+    const pushRight = footWrenches(rig, prints, soles, [0.04, 0, 0.93], [0, -60, 600]);
     expect(pushRight[0].force[2]).toBeGreaterThan(300);
     // Each foot keeps some weight, so friction holds it.
-    const far = footWrenches(rig, soles, [0.04, 0.5, 0.93], [0, 0, 600]);
+    const far = footWrenches(rig, prints, soles, [0.04, 0.5, 0.93], [0, 0, 600]);
     expect(far[1].force[2]).toBeCloseTo(600 * BALANCE.minFootLoadShare, 9);
     // The centre of mass 5 cm ahead of the soles: the ground's moment tips it back (−y), the load on the toes;
     // capped where the centre of pressure reaches the sole's front.
-    const ahead = footWrenches(rig, soles, [0.09, 0, 0.93], [0, 0, 600]);
+    const ahead = footWrenches(rig, prints, soles, [0.09, 0, 0.93], [0, 0, 600]);
     expect(ahead[0].torque[1]).toBeCloseTo(-0.5 * 600 * 0.05, 9);
-    const tooFar = footWrenches(rig, soles, [0.3, 0, 0.93], [0, 0, 600]);
+    const tooFar = footWrenches(rig, prints, soles, [0.3, 0, 0.93], [0, 0, 600]);
     expect(tooFar[0].torque[1]).toBeCloseTo(-300 * 0.06, 9);
   });
 });

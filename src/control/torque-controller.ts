@@ -10,7 +10,7 @@
 import { halfAxesM, layout } from '../body/layout';
 import { hinges, strengthNm, type SceneOptions } from '../body/mjcf';
 import { scaleFor, standingJointGains } from '../body/posture';
-import { clamp, cross, rollPitchYaw, rotateInverse, type Vec3 } from '../math/vec';
+import { boxLowestZ, clamp, cross, rollPitchYaw, rotateInverse, type Vec3 } from '../math/vec';
 import { SIDES, type Role, type Side } from '../body/roles';
 import type { BodyView } from '../physics/body-view';
 import type { BalanceGains } from './gains';
@@ -24,9 +24,12 @@ import {
   type PostureGroup,
 } from './human-controller';
 import { pdForce } from './pd';
-import { legAngles, type LegAngles } from './leg-ik';
+import { legAngles, type LegAngles } from '../body/leg-ik';
 import {
+  betweenSoles,
   capturePoint,
+  shareCop,
+  soleCentre,
   landingAnkle,
   nearestOnSole,
   outsideSupportM,
@@ -71,8 +74,6 @@ export interface TorqueRig {
   gravityMps2: number;
   /** Each side's foot body; its sole runs from the foot box's heel to under the toe's centre (rig.sole). */
   feet: readonly [number, number];
-  /** Centre-of-pressure reach sideways from the sole's line (the foot's half width), m. */
-  copSideM: number;
   comTarget: Vec3;
   balance: BalanceGains;
   legs: readonly [Leg, Leg];
@@ -84,6 +85,9 @@ export interface TorqueRig {
   /** The waist's and the ankles' frame origins' heights standing in guard, m. */
   standingWaistZ: number;
   standingAnkleZ: number;
+  /** The sole box's half axes, m, and its lowest corner's height standing in guard (on the floor), m. */
+  soleHalfAxes: Vec3;
+  standingSoleZ: number;
   /** The centre of mass's offset from the ankles' middle standing in guard, m: kept over the feet after a step. */
   comFromAnklesM: [number, number];
   /** The last step's torques, N·m, by joint (the motors' ctrl: before their damper and MuJoCo's clamp). */
@@ -140,7 +144,6 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
     massKg: view.humanMassKg(base.human),
     gravityMps2: view.gravityMps2,
     feet,
-    copSideM: footAxes[1],
     comTarget: [com[0], com[1], com[2]],
     legs,
     thighM: -lay.place.shank.pos[2],
@@ -152,6 +155,8 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
     },
     standingWaistZ: waistOrigin[2],
     standingAnkleZ: (ankles[0][2] + ankles[1][2]) / 2,
+    soleHalfAxes: footAxes,
+    standingSoleZ: soleLowestZ(view, feet[0], footAxes),
     guardAnkleWidth: [ankles[0][0] - ankles[1][0], ankles[0][1] - ankles[1][1]],
     comFromAnklesM: [com[0] - (ankles[0][0] + ankles[1][0]) / 2, com[1] - (ankles[0][1] + ankles[1][1]) / 2],
     balance: {
@@ -167,20 +172,14 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
   };
 }
 
-/** A foot's sole: its centre (the foot box's, under its centre of mass) and half its length, m. */
+/** A foot's sole: its centre (between heel and toe under the ankle's line, at the foot box's centre's height). */
 export interface Sole {
   centre: Vec3;
-  halfLengthM: number;
 }
 
 function soleOf(view: BodyView, rig: TorqueRig, leg: Leg, p: FootPrint): Sole {
-  const { heelM, toeM } = rig.sole;
-  const off = (toeM - heelM) / 2;
-  const f = view.pos(leg.foot, new Float64Array(3));
-  return {
-    centre: [p.ankle[0] + off * Math.cos(p.yawRad), p.ankle[1] + off * Math.sin(p.yawRad), f[2]],
-    halfLengthM: (heelM + toeM) / 2,
-  };
+  const [x, y] = soleCentre(p, rig.sole);
+  return { centre: [x, y, view.pos(leg.foot, new Float64Array(3))[2]] };
 }
 
 const scratch = { x: new Float64Array(3), v: new Float64Array(3) };
@@ -223,13 +222,15 @@ export function balanceForce(
 }
 
 /**
- * Share the ground force between the two feet: each carries the share of the weight that puts their weighted
- * centre under the wanted centre of pressure, and the moment left over goes to the ankles, capped where the
- * centre of pressure would leave the sole (the foot would roll). Only the weight is pushed for: the horizontal
- * force comes of the centre of pressure, since the legs pushing sideways would fold the body at the hips.
+ * Share the ground force between the two feet: the centre of pressure that gives the asked-for push on the centre of
+ * mass (the linear inverted pendulum), carried by the share of the weight on each foot and each foot's own centre of
+ * pressure on its sole (control/stepping.ts: shareCop), which its ankle's moment puts there. Only the weight is pushed
+ * for: the horizontal force comes of the centre of pressure, since the legs pushing sideways would fold the body at
+ * the hips.
  */
 export function footWrenches(
   rig: TorqueRig,
+  prints: readonly [FootPrint, FootPrint],
   soles: readonly [Sole, Sole],
   com: ArrayLike<number>,
   ground: Vec3,
@@ -239,26 +240,31 @@ export function footWrenches(
   minShare?: number,
 ): { force: Vec3; torque: Vec3 }[] {
   const [l, r] = soles.map((s) => s.centre);
-  const d = [r[0] - l[0], r[1] - l[1], r[2] - l[2]];
-  // The centre of pressure that gives the asked-for horizontal force (the linear inverted pendulum).
-  const fz0 = Math.max(ground[2], 1e-9);
-  const h = com[2] - (l[2] + r[2]) / 2;
-  const cop = [com[0] - (h * ground[0]) / fz0, com[1] - (h * ground[1]) / fz0];
-  const along = ((cop[0] - l[0]) * d[0] + (cop[1] - l[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1]);
-  const least = minShare ?? rig.balance.minFootLoadShare;
-  const wr = clamp(along, least, 1 - least);
-  const weights = stanceFoot === undefined ? [1 - wr, wr] : stanceFoot === 0 ? [1, 0] : [0, 1];
-  const mid: Vec3 = [0, 1, 2].map((k) => weights[0] * l[k] + weights[1] * r[k]) as Vec3;
-  const arm: Vec3 = [mid[0] - com[0], mid[1] - com[1], mid[2] - com[2]];
   const fz = Math.max(ground[2], 0);
-  const lever = cross(arm, [ground[0], ground[1], fz]);
+  const h = com[2] - (l[2] + r[2]) / 2;
+  const cop: [number, number] = [
+    com[0] - (h * ground[0]) / Math.max(fz, 1e-9),
+    com[1] - (h * ground[1]) / Math.max(fz, 1e-9),
+  ];
+  let weights: [number, number];
+  let points: [number, number][];
+  if (stanceFoot === undefined) {
+    // Of the shares that reach the centre of pressure, the one its projection on the line between the soles gives.
+    const d = [r[0] - l[0], r[1] - l[1]];
+    const along = ((cop[0] - l[0]) * d[0] + (cop[1] - l[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1] || 1);
+    const shared = shareCop(cop, prints, rig.sole, minShare ?? rig.balance.minFootLoadShare, 1 - along);
+    weights = [shared.leftShare, 1 - shared.leftShare];
+    points = shared.points;
+  } else {
+    weights = stanceFoot === 0 ? [1, 0] : [0, 1];
+    points = prints.map((p) => nearestOnSole(cop, p, rig.sole));
+  }
   return weights.map((w, i) => {
     const load = w * fz;
-    const reach = load * soles[i].halfLengthM;
-    return {
-      force: [0, 0, load],
-      torque: [clamp(-w * lever[0], -load * rig.copSideM, load * rig.copSideM), clamp(-w * lever[1], -reach, reach), 0],
-    };
+    // The ground's moment about the sole's centre that puts this foot's load at its point.
+    const dx = points[i][0] - soles[i].centre[0];
+    const dy = points[i][1] - soles[i].centre[1];
+    return { force: [0, 0, load], torque: [dy * load, -dx * load, 0] };
   });
 }
 
@@ -330,14 +336,20 @@ function footPrint(view: BodyView, leg: Leg): FootPrint {
 
 /**
  * The one foot on the floor when the other is off it (the body rolled over onto one foot): a wrench on a foot in
- * the air would only swing its leg.
+ * the air would only swing its leg. A foot is down while its sole's lowest corner is: a foot tipped onto its heel or
+ * toe still stands, and bears weight.
  */
-function loneFootDown(rig: TorqueRig, prints: readonly [FootPrint, FootPrint]): 0 | 1 | undefined {
-  const up = prints.map((p) => p.ankle[2] > rig.standingAnkleZ + OFF_FLOOR_M);
+function loneFootDown(view: BodyView, rig: TorqueRig): 0 | 1 | undefined {
+  const up = rig.feet.map((f) => soleLowestZ(view, f, rig.soleHalfAxes) > rig.standingSoleZ + OFF_FLOOR_M);
   return up[0] === up[1] ? undefined : up[0] ? 1 : 0;
 }
-/** A foot whose ankle is this far above its standing height is off the floor, m. */
+/** A sole whose lowest corner is this far above where it stands is off the floor, m. */
 const OFF_FLOOR_M = 0.01;
+
+/** The foot box's lowest corner: its centre is the foot body's centre of mass (the box is its one geom). */
+function soleLowestZ(view: BodyView, foot: number, halfAxes: Vec3): number {
+  return boxLowestZ(view.pos(foot, new Float64Array(3)), view.quat(foot, new Float64Array(4)), halfAxes);
+}
 
 /** Start a step when the capture point leaves the feet; aim it while it swings; end it when the foot is down. */
 function advanceStep(
@@ -385,8 +397,8 @@ function advanceStep(
         ];
       } else {
         step.phase = 'stepped';
-        // The centre of mass is held where the step caught it: the capture point is inside the new support.
-        step.comShift = [cp[0] - rig.comTarget[0], cp[1] - rig.comTarget[1]];
+        const [x, y] = betweenSoles(cp, prints, rig.sole);
+        step.comShift = [x - rig.comTarget[0], y - rig.comTarget[1]];
       }
     }
     return;
@@ -405,15 +417,19 @@ function advanceStep(
   if (step.phase !== 'stepped' || t - step.t0 < RETURN_AFTER_S || speed > RETURN_BELOW_MPS) return;
   if (outside > -RETURN_INSIDE_M) return;
   const foot = swingFootFor(cp, com, prints);
-  const other = prints[1 - foot].ankle;
-  const w = rig.guardAnkleWidth;
-  const side = foot === 0 ? 1 : -1;
-  const to: Vec3 = [other[0] + side * w[0], other[1] + side * w[1], rig.standingAnkleZ];
+  const stance = prints[1 - foot];
+  // Only with the body already over the stance sole: lifted with it between the feet, the VH fell (the legs cannot
+  // carry the weight over; the ground force alone did not either).
+  const over = nearestOnSole([com[0], com[1]], stance, rig.sole);
+  if (Math.hypot(over[0] - com[0], over[1] - com[1]) > 0) return;
   step.foot = foot;
   // The centre of mass over the stance foot's sole while the other swings.
-  const sole = rig.sole;
-  step.comShift = [other[0] + (sole.toeM - sole.heelM) / 2 - rig.comTarget[0], other[1] - rig.comTarget[1]];
-  startSwing(step, t, prints, to, true);
+  const [x, y] = soleCentre(stance, rig.sole);
+  step.comShift = [x - rig.comTarget[0], y - rig.comTarget[1]];
+  const w = rig.guardAnkleWidth;
+  const side = step.foot === 0 ? 1 : -1;
+  const a = stance.ankle;
+  startSwing(step, t, prints, [a[0] + side * w[0], a[1] + side * w[1], rig.standingAnkleZ], true);
 }
 
 function startSwing(step: StepState, t: number, prints: readonly [FootPrint, FootPrint], to: Vec3, returning: boolean) {
@@ -467,9 +483,11 @@ function steppingLegTargets(
   const b = rig.balance;
   const waist = view.origin(rig.base.waist, new Float64Array(3));
   const q = view.quat(rig.base.waist, new Float64Array(4));
-  const set = (leg: Leg, d: Vec3, ahead: Vec3 | undefined, stiffness: number) => {
-    const now = legAngles(d, rig.thighM, rig.shankM, leg.side);
-    const next = ahead && legAngles(ahead, rig.thighM, rig.shankM, leg.side);
+  const set = (leg: Leg, d: Vec3, ahead: Vec3 | undefined, stiffness: number, turn: boolean) => {
+    // The foot level first: its hip rotation turns the bent knee's plane, which the leg's angles must allow for.
+    const hipRotationRad = levelFoot(view, rig, leg, out, stiffness, turn);
+    const now = legAngles(d, rig.thighM, rig.shankM, leg.side, hipRotationRad);
+    const next = ahead && legAngles(ahead, rig.thighM, rig.shankM, leg.side, hipRotationRad);
     (Object.keys(now) as (keyof LegAngles)[]).forEach((k) => {
       const rate = next ? (next[k] - now[k]) / AHEAD_S : 0;
       out.set(leg[JOINT_OF[k]], { rad: now[k], radPerS: rate, stiffness });
@@ -484,8 +502,7 @@ function steppingLegTargets(
         if (share >= 1) a[2] -= PRESS_M;
         return rotateInverse(q, [a[0] - hip[0], a[1] - hip[1], a[2] - hip[2]]);
       };
-      set(leg, at(view.time), at(view.time + AHEAD_S), SWING_STIFFNESS);
-      levelFoot(view, rig, leg, out, SWING_STIFFNESS);
+      set(leg, at(view.time), at(view.time + AHEAD_S), SWING_STIFFNESS, true);
     } else {
       const a = step.planted[k];
       const o = leg.hipOffset;
@@ -496,8 +513,7 @@ function steppingLegTargets(
       const hip = view.origin(leg.thigh, new Float64Array(3));
       const asIs = rotateInverse(q, [a[0] - hip[0], a[1] - hip[1], a[2] - hip[2]]);
       const w = clamp(2 * load[leg.side === 'left' ? 0 : 1], 0, 1);
-      set(leg, [0, 1, 2].map((i) => asIs[i] + w * (upright[i] - asIs[i])) as Vec3, undefined, 1);
-      levelFoot(view, rig, leg, out, 1, false);
+      set(leg, [0, 1, 2].map((i) => asIs[i] + w * (upright[i] - asIs[i])) as Vec3, undefined, 1, false);
     }
   });
 }
@@ -505,7 +521,7 @@ function steppingLegTargets(
 /**
  * A stepping VH's foot kept level and pointing ahead in the world, whatever the pelvis does: the swing foot lands
  * flat on its sole, and a stance foot does not roll onto its edge. The ankle and the hip's rotation are set from the
- * foot's own tilt and yaw (the leg's inverse kinematics takes the pelvis as upright).
+ * foot's own tilt and yaw. Returns the hip rotation's target, rad.
  */
 function levelFoot(
   view: BodyView,
@@ -513,8 +529,8 @@ function levelFoot(
   leg: Leg,
   out: Map<number, LegTarget>,
   stiffness: number,
-  turn = true,
-): void {
+  turn: boolean,
+): number {
   const [roll, pitch, yaw] = rollPitchYaw(view.quat(leg.foot, new Float64Array(4)));
   // The joints' axes (body/mjcf.ts): plantar flexion about +y; inversion about −x on the left, +x on the right; hip
   // rotation about −z on the left, +z on the right.
@@ -524,7 +540,10 @@ function levelFoot(
   keep(leg.anklePlantarFlexion, angle(leg.anklePlantarFlexion) - pitch);
   keep(leg.ankleInversion, angle(leg.ankleInversion) + outwards * roll);
   // A planted foot is not turned: its hip's rotation stays the guard's, which holds the trunk's yaw over it.
-  if (turn) keep(leg.hipRotation, angle(leg.hipRotation) + outwards * yaw);
+  if (!turn) return rig.joints[leg.hipRotation].guardRad;
+  const rad = angle(leg.hipRotation) + outwards * yaw;
+  keep(leg.hipRotation, rad);
+  return rad;
 }
 
 /** A leg joint's target while stepping: angle, its rate (fed forward through the motor's damper), and the stiffness. */
@@ -534,15 +553,10 @@ interface LegTarget {
   stiffness: number;
 }
 
-const JOINT_OF: Record<
-  keyof LegAngles,
-  'hipFlexion' | 'hipAbduction' | 'knee' | 'anklePlantarFlexion' | 'ankleInversion'
-> = {
+const JOINT_OF: Record<keyof LegAngles, 'hipFlexion' | 'hipAbduction' | 'knee'> = {
   hipFlexionRad: 'hipFlexion',
   hipAbductionRad: 'hipAbduction',
   kneeFlexionRad: 'knee',
-  anklePlantarFlexionRad: 'anklePlantarFlexion',
-  ankleInversionRad: 'ankleInversion',
 };
 /** The swing leg's look-ahead for its target rates, s, and its stiffness over the guard's, so it keeps up. */
 const AHEAD_S = 0.01;
@@ -583,9 +597,9 @@ export function controlTorque(view: BodyView, rig: TorqueRig, cmd: HumanCommand)
   const dropM = stepDropM(view, rig, step);
   const ground = balanceForce(rig, com, comVel, shift, { comShift: step.comShift, dropM });
   const soles = rig.legs.map((l, i) => soleOf(view, rig, l, prints[i])) as [Sole, Sole];
-  const stanceFoot = step.phase === 'swing' ? ((1 - step.foot) as 0 | 1) : loneFootDown(rig, prints);
+  const stanceFoot = step.phase === 'swing' ? ((1 - step.foot) as 0 | 1) : loneFootDown(view, rig);
   const least = step.phase === 'guard' ? rig.balance.minFootLoadShare : rig.balance.steppingMinFootLoadShare;
-  const wrenches = footWrenches(rig, soles, com, ground, stanceFoot, least);
+  const wrenches = footWrenches(rig, prints, soles, com, ground, stanceFoot, least);
   const legTargets = new Map<number, LegTarget>();
   if (step.phase !== 'guard') {
     const load = wrenches.map((w) => w.force[2] / Math.max(ground[2], 1e-9)) as [number, number];

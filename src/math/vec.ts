@@ -45,7 +45,6 @@ export function quatErrorVec(target: ArrayLike<number>, q: ArrayLike<number>): V
   return [(ex / s) * angle, (ey / s) * angle, (ez / s) * angle];
 }
 
-/** Rotate v by the inverse of unit quaternion q: a world direction in the frame q describes. */
 /** Roll, pitch and yaw (about x, y, z, applied z-y-x) of a unit quaternion (w x y z), rad. */
 export function rollPitchYaw(q: ArrayLike<number>): Vec3 {
   const [w, x, y, z] = [q[0], q[1], q[2], q[3]];
@@ -56,10 +55,19 @@ export function rollPitchYaw(q: ArrayLike<number>): Vec3 {
   ];
 }
 
+/** Rotate v by the inverse of unit quaternion q: a world direction in the frame q describes. */
 export function rotateInverse(q: ArrayLike<number>, v: ArrayLike<number>): Vec3 {
   const [w, x, y, z] = [q[0], -q[1], -q[2], -q[3]];
   const tx = 2 * (y * v[2] - z * v[1]);
   const ty = 2 * (z * v[0] - x * v[2]);
   const tz = 2 * (x * v[1] - y * v[0]);
   return [v[0] + w * tx + (y * tz - z * ty), v[1] + w * ty + (z * tx - x * tz), v[2] + w * tz + (x * ty - y * tx)];
+}
+
+/** The height of the lowest corner of a box (centre, orientation q as w x y z, half axes), m. */
+export function boxLowestZ(centre: ArrayLike<number>, q: ArrayLike<number>, halfAxes: ArrayLike<number>): number {
+  const [w, x, y, z] = [q[0], q[1], q[2], q[3]];
+  // The world z row of the box's rotation matrix: how much each half axis reaches down.
+  const row = [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)];
+  return centre[2] - (Math.abs(row[0]) * halfAxes[0] + Math.abs(row[1]) * halfAxes[1] + Math.abs(row[2]) * halfAxes[2]);
 }
