@@ -222,10 +222,7 @@ describe('the balance formulas', () => {
     { ankle: [0, 0.15, 0.03], yawRad: 0 },
     { ankle: [0, -0.15, 0.03], yawRad: 0 },
   ];
-  const soles: [Sole, Sole] = [
-    { centre: [0.04, 0.15, 0.03] },
-    { centre: [0.04, -0.15, 0.03] },
-  ];
+  const soles: [Sole, Sole] = [{ centre: [0.04, 0.15, 0.03] }, { centre: [0.04, -0.15, 0.03] }];
 
   it('shares the weight by where the centre of pressure must be, and keeps it on the soles', () => {
     const even = footWrenches(rig, prints, soles, [0.04, 0, 0.93], [0, 0, 600]);
