@@ -4,7 +4,8 @@ import type { HumanId } from '../body/roles';
 import type { BodyView } from '../physics/body-view';
 import { BALANCE, DEFAULT_CONTROL_GAINS, type ControlGains } from './gains';
 import { buildRig, controlHuman, type HumanCommand, type HumanRig } from './human-controller';
-import { buildTorqueRig, controlTorque, type TorqueRig } from './torque-controller';
+import { controlTorque } from './torque-controller';
+import { buildTorqueRig, type TorqueRig } from './torque-rig';
 
 export type Rigs = Record<HumanId, HumanRig> & {
   /** The VH's motor rig when it runs on joint torques (SceneOptions.vhControl = 'torque'). */

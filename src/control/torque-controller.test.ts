@@ -11,7 +11,8 @@ import { dist } from '../math/vec';
 import { BALANCE } from './gains';
 import { reachTargets, type Reach } from './reach';
 import type { FootPrint } from './stepping';
-import { balanceForce, footWrenches, type Sole, type TorqueRig } from './torque-controller';
+import { balanceForce, footWrenches, type Sole } from './torque-controller';
+import type { TorqueRig } from './torque-rig';
 
 let mj: Mujoco;
 beforeAll(async () => {

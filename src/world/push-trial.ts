@@ -1,7 +1,7 @@
 // A push to the VH's chest while it stands in guard (issue 12): how far it went, whether it fell, where it ended.
 // Shared by the torque controller's tests and the torque bench, so both push alike.
 import { vhOnTorques, type SceneOptions } from '../body/mjcf';
-import { stepStatus } from '../control/torque-controller';
+import { stepStatus } from '../control/torque-step';
 import { dist, scale, type Vec3 } from '../math/vec';
 import type { Mujoco } from '../physics/load-mujoco';
 import { World } from './world';
