@@ -34,6 +34,9 @@ export interface Layout {
   /** Placement by link, for the left side (the right side mirrors y). */
   place: Record<LinkName, BodyPlacement>;
   armLengthM: number;
+  /** Hip to knee and knee to ankle, m. */
+  thighM: number;
+  shankM: number;
 }
 
 /** Fraction of the foot's length behind the ankle. */
@@ -74,6 +77,8 @@ export function layout(heightM: number): Layout {
     headCentreHeightM: headCentre,
     place,
     armLengthM: tall('upper_arm', h) + tall('forearm', h) + tall('hand', h),
+    thighM: tall('thigh', h),
+    shankM: tall('shank', h),
   };
 }
 

@@ -189,9 +189,7 @@ function balancedAnkleShares(side: Side): Vec3 {
 
 /** The leg hinges' angles of the balanced stance, rad, by `joint/dof`: the leg's inverse kinematics, feet flat. */
 function balancedLegRad(side: Side): Record<string, number> {
-  const lay = layout(REFERENCE_HEIGHT_M);
-  const thighM = -lay.place.shank.pos[2];
-  const shankM = -lay.place.foot.pos[2];
+  const { thighM, shankM } = layout(REFERENCE_HEIGHT_M);
   const a = balancedAnkleShares(side).map((x) => x * (thighM + shankM)) as Vec3;
   const leg = legAngles(a, thighM, shankM, side);
   return {
@@ -207,8 +205,7 @@ function balancedLegRad(side: Side): Record<string, number> {
 /** The VH's pelvis height standing on its own feet: its hips as far above its ankles as the stance puts them. */
 function balancedWaistHeightM(opts: SceneOptions): number {
   const lay = layout(opts.heightM);
-  const legM = -lay.place.shank.pos[2] - lay.place.foot.pos[2];
-  return lay.waistHeightM - legM * (1 + balancedAnkleShares('left')[2]);
+  return lay.waistHeightM - (lay.thighM + lay.shankM) * (1 + balancedAnkleShares('left')[2]);
 }
 
 export function sceneDistanceM(opts: SceneOptions): number {

@@ -12,7 +12,7 @@ import type { StepState } from './torque-step';
 const PRESS_M = 0.03;
 
 /**
- * The legs' joint targets of a stepping VH (inverse kinematics, control/leg-ik.ts): the swing foot on its way, each
+ * The legs' joint targets of a stepping VH (inverse kinematics, body/leg-ik.ts): the swing foot on its way, each
  * stance leg holding the waist upright at the stepping height over where its foot stands.
  */
 export function steppingLegTargets(

@@ -116,8 +116,8 @@ export function buildTorqueRig(view: BodyView, base: HumanRig, scene: SceneOptio
     feet,
     comTarget: [com[0], com[1], com[2]],
     legs,
-    thighM: -lay.place.shank.pos[2],
-    shankM: -lay.place.foot.pos[2],
+    thighM: lay.thighM,
+    shankM: lay.shankM,
     sole: {
       heelM: footAxes[0] - lay.place.foot.geomPos[0],
       toeM: lay.place.toe.pos[0] + lay.place.toe.geomPos[0],
