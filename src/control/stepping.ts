@@ -84,25 +84,30 @@ export function shareCop(
   least: number,
   preferShare: number,
 ): { leftShare: number; points: [P2, P2] } {
-  let best = { leftShare: preferShare, points: [cop, cop] as [P2, P2], errorM: Infinity };
-  const shares = Array.from({ length: SHARE_STEPS + 1 }, (_, i) => least + ((1 - 2 * least) * i) / SHARE_STEPS);
-  for (const w of [clamp(preferShare, least, 1 - least), ...shares]) {
-    // From the points nearest the soles' centres that carry it, each foot's point in turn, given the other's.
-    const [cl, cr] = feet.map((f) => soleCentre(f, sole));
+  const [cl, cr] = feet.map((f) => soleCentre(f, sole));
+  // For one share: from the points nearest the soles' centres that carry it, each foot's point in turn, given the
+  // other's.
+  const carry = (w: number) => {
     const k = 1 / (w * w + (1 - w) * (1 - w));
     const miss = [0, 1].map((i) => k * (cop[i] - w * cl[i] - (1 - w) * cr[i]));
     let l = nearestOnSole([cl[0] + w * miss[0], cl[1] + w * miss[1]], feet[0], sole);
     let r = nearestOnSole([cr[0] + (1 - w) * miss[0], cr[1] + (1 - w) * miss[1]], feet[1], sole);
-    for (let k = 0; k < SHARE_ITERATIONS; k++) {
+    for (let i = 0; i < SHARE_ITERATIONS; i++) {
       l = nearestOnSole([(cop[0] - (1 - w) * r[0]) / w, (cop[1] - (1 - w) * r[1]) / w], feet[0], sole);
       r = nearestOnSole([(cop[0] - w * l[0]) / (1 - w), (cop[1] - w * l[1]) / (1 - w)], feet[1], sole);
     }
     const errorM = Math.hypot(w * l[0] + (1 - w) * r[0] - cop[0], w * l[1] + (1 - w) * r[1] - cop[1]);
-    const nearer = Math.abs(w - preferShare) < Math.abs(best.leftShare - preferShare);
-    if (errorM < best.errorM - SHARE_TOLERANCE_M || (errorM < best.errorM + SHARE_TOLERANCE_M && nearer))
-      best = { leftShare: w, points: [l, r], errorM };
+    return { leftShare: w, points: [l, r] as [P2, P2], errorM };
+  };
+  // The preferred share is the nearest feasible one: if it reaches the centre of pressure, no other is chosen.
+  let best = carry(clamp(preferShare, least, 1 - least));
+  if (best.errorM < SHARE_TOLERANCE_M) return best;
+  for (let i = 0; i <= SHARE_STEPS; i++) {
+    const c = carry(least + ((1 - 2 * least) * i) / SHARE_STEPS);
+    const nearer = Math.abs(c.leftShare - preferShare) < Math.abs(best.leftShare - preferShare);
+    if (c.errorM < best.errorM - SHARE_TOLERANCE_M || (c.errorM < best.errorM + SHARE_TOLERANCE_M && nearer)) best = c;
   }
-  return { leftShare: best.leftShare, points: best.points };
+  return best;
 }
 const SHARE_STEPS = 20;
 const SHARE_ITERATIONS = 6;
