@@ -161,8 +161,8 @@ describe('balance on its own feet', () => {
     world.dispose();
   });
 
-  // In place (no step) it recovers from about 5 N·s forwards, 25 sideways and 25 backwards (docs/body-strength.md); the
-  // tests push a little under those.
+  // In place (no step) it recovers from 5 N·s forwards (not 7), 21 sideways (not 25) and 25 backwards (not 30)
+  // (docs/body-strength.md); the tests push at or a little under those.
   it.each([
     ['forwards', 4, [1, 0, 0]],
     ['sideways', 21, [0, 1, 0]],
