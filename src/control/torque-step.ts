@@ -154,8 +154,7 @@ export function advanceStep(
   const stance = prints[1 - foot];
   // Only with the body already over the stance sole: lifted with it between the feet, the VH fell (the legs cannot
   // carry the weight over; the ground force alone did not either).
-  const over = nearestOnSole([com[0], com[1]], stance, rig.sole);
-  if (Math.hypot(over[0] - com[0], over[1] - com[1]) > 0) return;
+  if (outsideSupportM([com[0], com[1]], [stance], rig.sole) > 0) return;
   step.foot = foot;
   // The centre of mass over the stance foot's sole while the other swings.
   const [x, y] = soleCentre(stance, rig.sole);
