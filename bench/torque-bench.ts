@@ -23,6 +23,11 @@ export interface AttackFigure {
   fell: boolean;
   /** Lowest waist height over the standing height, after the punch. */
   lowestShare: number;
+  /**
+   * The impulse the avatar's contacts gave the VH over the 2.5 s, N·s: to set against the largest push recovered (a
+   * block that holds takes the whole shove of the avatar's hand).
+   */
+  impulseNs: Vec3;
 }
 
 /** Settled like a study clip (0.6 s), the attack thrown as the study throws it, then 2.5 s watched. */
@@ -37,13 +42,21 @@ export async function benchAttacks(mj: Mujoco, scene: SceneOptions, seed = 17): 
     throwAttack(w, attack, seededRandom(seed + i));
     const log = new ContactLog();
     let lowest = z0;
+    const impulseNs: Vec3 = [0, 0, 0];
     for (let s = 0; s < Math.round(2.5 / w.timestep); s++) {
       await w.runAwaitingMind(1, log);
       lowest = Math.min(lowest, w.bodyPos('vh', 'waist')[2]);
+      for (const c of w.contacts) for (let k = 0; k < 3; k++) impulseNs[k] -= c.forceOnAvatarN[k] * w.timestep;
     }
     const fist = `${attack.arm}_hand`;
     const landed = log.touched().some((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === fist);
-    out.push({ attack: attackKey(attack), landed, fell: lowest < FALL_SHARE * z0, lowestShare: lowest / z0 });
+    out.push({
+      attack: attackKey(attack),
+      landed,
+      fell: lowest < FALL_SHARE * z0,
+      lowestShare: lowest / z0,
+      impulseNs,
+    });
     w.dispose();
   }
   predictor.dispose();
