@@ -326,18 +326,19 @@ async function torqueBench(): Promise<void> {
   const attacks: { control: string; figures: AttackFigure[] }[] = [];
   for (const c of controls) attacks.push({ control: c, figures: await benchAttacks(mj, sceneOf(c)) });
   console.log(
-    '\nThe study’s 8 attacks with reaction (click-punch speed, seeded, manual clock); fell = waist below 0.7 of its standing height within 2.5 s (lowest share); the horizontal impulse the avatar’s contacts gave the VH, N·s:',
+    '\nThe study’s 8 attacks with reaction (click-punch speed, seeded, manual clock); fell = waist below 0.7 of its standing height within 2.5 s (lowest share); the horizontal impulse the avatar’s contacts gave the VH, N·s; the most its pelvis turned from its heading, °:',
   );
   const yes = (b: boolean) => (b ? 'yes' : 'no');
   console.log(
     table(
-      ['attack', ...controls.flatMap((c) => [`${c}: landed`, 'fell', 'N·s'])],
+      ['attack', ...controls.flatMap((c) => [`${c}: landed`, 'fell', 'N·s', 'turned °'])],
       ATTACKS.map((a, i) => [
         attackKey(a),
         ...attacks.flatMap(({ figures: f }) => [
           yes(f[i].landed),
           `${yes(f[i].fell)} (${f[i].lowestShare.toFixed(2)})`,
           Math.hypot(f[i].impulseNs[0], f[i].impulseNs[1]).toFixed(1),
+          f[i].turnedDeg.toFixed(0),
         ]),
       ]),
     ),

@@ -3,7 +3,7 @@
 // attacks (landed, fell), and the largest push to the chest recovered. Figures are printed, never asserted.
 import { SimAlpha } from '../src/app/sim-alpha';
 import { DEFAULT_SCENE, type SceneOptions, type VhControl } from '../src/body/mjcf';
-import type { Vec3 } from '../src/math/vec';
+import { rollPitchYaw, type Vec3 } from '../src/math/vec';
 import { seededRandom } from '../src/math/random';
 import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
 import { LocalPredictor } from '../src/mind/predictor';
@@ -28,6 +28,8 @@ export interface AttackFigure {
    * block that holds takes the whole shove of the avatar's hand).
    */
   impulseNs: Vec3;
+  /** The most the VH's pelvis turned from the heading it stood with (about the vertical), degrees. */
+  turnedDeg: number;
 }
 
 /** Settled like a study clip (0.6 s), the attack thrown as the study throws it, then 2.5 s watched. */
@@ -43,10 +45,16 @@ export async function benchAttacks(mj: Mujoco, scene: SceneOptions, seed = 17): 
     const log = new ContactLog();
     let lowest = z0;
     const impulseNs: Vec3 = [0, 0, 0];
+    const waist = w.sim.bodyId('vh', 'waist');
+    const q = new Float64Array(4);
+    const heading0 = rollPitchYaw(w.sim.quat(waist, q))[2];
+    let turnedRad = 0;
     for (let s = 0; s < Math.round(2.5 / w.timestep); s++) {
       await w.runAwaitingMind(1, log);
       lowest = Math.min(lowest, w.bodyPos('vh', 'waist')[2]);
       for (const c of w.contacts) for (let k = 0; k < 3; k++) impulseNs[k] -= c.forceOnAvatarN[k] * w.timestep;
+      const turn = rollPitchYaw(w.sim.quat(waist, q))[2] - heading0;
+      turnedRad = Math.max(turnedRad, Math.abs(Math.atan2(Math.sin(turn), Math.cos(turn))));
     }
     const fist = `${attack.arm}_hand`;
     const landed = log.touched().some((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === fist);
@@ -56,6 +64,7 @@ export async function benchAttacks(mj: Mujoco, scene: SceneOptions, seed = 17): 
       fell: lowest < FALL_SHARE * z0,
       lowestShare: lowest / z0,
       impulseNs,
+      turnedDeg: (turnedRad * 180) / Math.PI,
     });
     w.dispose();
   }
