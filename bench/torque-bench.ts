@@ -1,6 +1,7 @@
 // Issue 12's bench: the VH on its motors (vhControl = torque) against the pelvis hold, full bodies, side by side:
 // Sim α step time, Sim β speed, the punch library's landing shares with reaction (manual clock), the study's 8
-// attacks (landed, fell), and the largest push to the chest recovered. Figures are printed, never asserted.
+// attacks (landed, fell, the impulse the VH took, how far it turned), and the largest push to the chest recovered.
+// Figures are printed, never asserted.
 import { SimAlpha } from '../src/app/sim-alpha';
 import { DEFAULT_SCENE, type SceneOptions, type VhControl } from '../src/body/mjcf';
 import { rollPitchYaw, type Vec3 } from '../src/math/vec';
