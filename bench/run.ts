@@ -8,7 +8,7 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { generateSceneMjcf, VH_CONTROLS } from '../src/body/mjcf';
+import { generateSceneMjcf, VH_CONTROLS, type VhControl } from '../src/body/mjcf';
 import { nodeMujoco } from '../src/physics/node-mujoco';
 import { benchSimAlpha, runAll, SCENES, type StepFigures } from './step-bench';
 import type { BrowserBench } from './browser-bench';
@@ -323,10 +323,13 @@ async function torqueBench(): Promise<void> {
     );
     console.log(landingTables(outcomes));
   }
-  const attacks: { control: string; figures: AttackFigure[] }[] = [];
-  for (const c of controls) attacks.push({ control: c, figures: await benchAttacks(mj, sceneOf(c)) });
+  // One seed's 8 attacks mislead (the torque VH's outcomes change with small changes): the table is the first seed's,
+  // the totals are over all four.
+  const attackSeeds = [17, 23, 31, 41];
+  const attacks: { control: VhControl; figures: AttackFigure[] }[] = [];
+  for (const c of controls) attacks.push({ control: c, figures: await benchAttacks(mj, sceneOf(c), attackSeeds[0]) });
   console.log(
-    '\nThe study’s 8 attacks with reaction (click-punch speed, seeded, manual clock); fell = waist below 0.7 of its standing height within 2.5 s (lowest share); the horizontal impulse the avatar’s contacts gave the VH, N·s; the most its pelvis turned from its heading, °:',
+    `\nThe study’s 8 attacks with reaction (click-punch speed, seed ${attackSeeds[0]}, manual clock); fell = waist below 0.7 of its standing height within 2.5 s (lowest share); the horizontal impulse the avatar’s contacts gave the VH, N·s; the most its pelvis turned from its heading, °:`,
   );
   const yes = (b: boolean) => (b ? 'yes' : 'no');
   console.log(
@@ -341,6 +344,24 @@ async function torqueBench(): Promise<void> {
           f[i].turnedDeg.toFixed(0),
         ]),
       ]),
+    ),
+  );
+  const attackTotals: { control: string; fell: number; landed: number; of: number }[] = [];
+  for (const { control, figures } of attacks) {
+    const all = [...figures];
+    for (const seed of attackSeeds.slice(1)) all.push(...(await benchAttacks(mj, sceneOf(control), seed)));
+    attackTotals.push({
+      control,
+      fell: all.filter((f) => f.fell).length,
+      landed: all.filter((f) => f.landed).length,
+      of: all.length,
+    });
+  }
+  console.log(`\nThe study’s attacks over seeds ${attackSeeds.join(', ')}:`);
+  console.log(
+    table(
+      ['VH control', 'fell', 'landed', 'attacks'],
+      attackTotals.map((t) => [t.control, `${t.fell}`, `${t.landed}`, `${t.of}`]),
     ),
   );
   const capNs = 100;
@@ -367,6 +388,7 @@ async function torqueBench(): Promise<void> {
     beta,
     landing,
     attacks,
+    attackTotals,
     push,
   });
 }
