@@ -4,7 +4,7 @@
 // Figures are printed, never asserted.
 import { SimAlpha } from '../src/app/sim-alpha';
 import { DEFAULT_SCENE, type SceneOptions, type VhControl } from '../src/body/mjcf';
-import { rollPitchYaw, type Vec3 } from '../src/math/vec';
+import { rollPitchYaw, wrapAngle, type Vec3 } from '../src/math/vec';
 import { seededRandom } from '../src/math/random';
 import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
 import { LocalPredictor } from '../src/mind/predictor';
@@ -55,7 +55,7 @@ export async function benchAttacks(mj: Mujoco, scene: SceneOptions, seed = 17): 
       lowest = Math.min(lowest, w.bodyPos('vh', 'waist')[2]);
       for (const c of w.contacts) for (let k = 0; k < 3; k++) impulseNs[k] -= c.forceOnAvatarN[k] * w.timestep;
       const turn = rollPitchYaw(w.sim.quat(waist, q))[2] - heading0;
-      turnedRad = Math.max(turnedRad, Math.abs(Math.atan2(Math.sin(turn), Math.cos(turn))));
+      turnedRad = Math.max(turnedRad, Math.abs(wrapAngle(turn)));
     }
     const fist = `${attack.arm}_hand`;
     const landed = log.touched().some((p) => (p.vh === 'head' || p.vh === 'chest') && p.avatar === fist);

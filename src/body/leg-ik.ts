@@ -1,8 +1,8 @@
 // The leg's joint angles that put its ankle at a point below the hip: closed-form inverse kinematics of the model's
 // leg (body/mjcf.ts): hip flexion about −y, then abduction about ±x (outwards positive), then internal rotation about
 // ∓z, knee flexion about +y. The stepping VH holds its legs with these as the joint PD's targets (the guard stance's
-// fixed angles fit only the feet they stood on); its ankles keep the foot level on their own (torque-controller.ts).
-import { clamp, type Vec3 } from '../math/vec';
+// fixed angles fit only the feet they stood on); its ankles keep the foot level on their own (control/torque-legs.ts).
+import { clamp, wrapAngle, type Vec3 } from '../math/vec';
 import type { Side } from './roles';
 
 export interface LegAngles {
@@ -40,9 +40,5 @@ export function legAngles(hipToAnkle: Vec3, thighM: number, shankM: number, side
   const wz = u[1] * Math.sin(a) + u[2] * Math.cos(a);
   // ... and flexion (about −y) swings it forwards or back.
   const flexion = Math.atan2(k * dz, k * dx) - Math.atan2(wz, wx);
-  return { hipFlexionRad: wrap(flexion), hipAbductionRad: wrap(outwards * a), kneeFlexionRad: knee };
-}
-
-function wrap(a: number): number {
-  return Math.atan2(Math.sin(a), Math.cos(a));
+  return { hipFlexionRad: wrapAngle(flexion), hipAbductionRad: wrapAngle(outwards * a), kneeFlexionRad: knee };
 }

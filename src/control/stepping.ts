@@ -74,7 +74,8 @@ export function betweenSoles(cp: P2, feet: readonly [FootPrint, FootPrint], s: S
 /**
  * How two feet carry a centre of pressure: the share of the weight on the left foot, at least `least` on each, and
  * each foot's own centre of pressure on its sole, together nearest `cop`, and each as near its sole's centre as that
- * allows (the foot does not roll onto an edge it need not). Of the shares that reach it, the one nearest `preferShare`. A staggered stance reaches forwards through the front foot's toes only with the weight on that foot,
+ * allows (the foot does not roll onto an edge it need not). Of the shares that reach it, the one nearest
+ * `preferShare`. A staggered stance reaches forwards through the front foot's toes only with the weight on that foot,
  * and sideways only with it on the foot on that side: one share for the whole line between the soles did neither.
  */
 export function shareCop(

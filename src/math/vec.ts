@@ -45,6 +45,11 @@ export function quatErrorVec(target: ArrayLike<number>, q: ArrayLike<number>): V
   return [(ex / s) * angle, (ey / s) * angle, (ez / s) * angle];
 }
 
+/** An angle brought into (−π, π], rad. */
+export function wrapAngle(a: number): number {
+  return Math.atan2(Math.sin(a), Math.cos(a));
+}
+
 /** Roll, pitch and yaw (about x, y, z, applied z-y-x) of a unit quaternion (w x y z), rad. */
 export function rollPitchYaw(q: ArrayLike<number>): Vec3 {
   const [w, x, y, z] = [q[0], q[1], q[2], q[3]];
