@@ -35,7 +35,8 @@ import {
   type Spread as LivenessSpread,
 } from './liveness-bench';
 import { benchLibraryLanding } from './landing-shard';
-import { benchAttacks, largestRecovered, PUSH_DIRECTIONS, sceneOf, type AttackFigure } from './torque-bench';
+import { largestRecovered, PUSH_DIRECTIONS, sceneOf } from './torque-bench';
+import { attackTrials, type AttackOutcome } from '../src/study/attack-trial';
 import { ATTACKS, attackKey } from '../src/study/regions';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
@@ -326,8 +327,8 @@ async function torqueBench(): Promise<void> {
   // One seed's 8 attacks mislead (the torque VH's outcomes change with small changes): the table is the first seed's,
   // the totals are over all four.
   const attackSeeds = [17, 23, 31, 41];
-  const attacks: { control: VhControl; figures: AttackFigure[] }[] = [];
-  for (const c of controls) attacks.push({ control: c, figures: await benchAttacks(mj, sceneOf(c), attackSeeds[0]) });
+  const attacks: { control: VhControl; figures: AttackOutcome[] }[] = [];
+  for (const c of controls) attacks.push({ control: c, figures: await attackTrials(mj, sceneOf(c), attackSeeds[0]) });
   console.log(
     `\nThe study’s 8 attacks with reaction (click-punch speed, seed ${attackSeeds[0]}, manual clock); fell = waist below 0.7 of its standing height within 2.5 s (lowest share); the horizontal impulse the avatar’s contacts gave the VH, N·s; the most its pelvis turned from its heading, °:`,
   );
@@ -349,7 +350,7 @@ async function torqueBench(): Promise<void> {
   const attackTotals: { control: string; fell: number; landed: number; of: number }[] = [];
   for (const { control, figures } of attacks) {
     const all = [...figures];
-    for (const seed of attackSeeds.slice(1)) all.push(...(await benchAttacks(mj, sceneOf(control), seed)));
+    for (const seed of attackSeeds.slice(1)) all.push(...(await attackTrials(mj, sceneOf(control), seed)));
     attackTotals.push({
       control,
       fell: all.filter((f) => f.fell).length,

@@ -2,6 +2,7 @@
 // uppercuts, feints, punches that change target, and a real mouse click-punch.
 import { expect, test, type Page } from '@playwright/test';
 import type { RvhPunch } from '../src/app/automation';
+import { PUNCH_STOP_CONTACT_N } from '../src/input/punch';
 import type { MindEvent } from '../src/mind/events';
 import { openApp } from './helpers';
 
@@ -87,11 +88,14 @@ test.describe('with the default settings', () => {
     expect(o.landed).toEqual([]);
   });
 
-  test('a punch that changes target half-way gets its new region guarded', async ({ page }) => {
+  test('a punch that changes target half-way gets its new region guarded, or meets the guard on its way', async ({
+    page,
+  }) => {
     const o = await throwAt(page, 'head', { hand: 'right', peakSpeedMps: 2 }, 'chest');
     const answered = reactions(o).map((e) => (e.kind === 'reaction' ? e.region : ''));
     expect(answered).toContain('head');
-    expect(answered).toContain('chest');
+    // The head's parrying hand may stand in the new line: the fist stops on it (input/punch.ts) before the chest.
+    if (!answered.includes('chest')) expect(o.blockedPeakN).toBeGreaterThanOrEqual(PUNCH_STOP_CONTACT_N);
     expect(o.landed).toEqual([]);
   });
 

@@ -125,8 +125,9 @@ test('the user view shows the avatar’s gloves and forearms only, and a glove o
     const d = Math.hypot(q.glove.x - q.head.x, q.glove.y - q.head.y);
     if (d > q.radiusPx + 30) continue;
     crossed++;
-    // The face's point nearest the glove, well inside its outline (the jaw is narrower than the head is tall).
-    const k = Math.min(1, (0.45 * q.radiusPx) / d);
+    // The face's point nearest the glove, well inside its outline (the jaw is narrower than the head is tall, and
+    // in shadow under the chin).
+    const k = Math.min(1, (0.3 * q.radiusPx) / d);
     const at = { x: q.head.x + k * (q.glove.x - q.head.x), y: q.head.y + k * (q.glove.y - q.head.y) };
     const [seen] = await colours(page, [at]);
     expect(blue(seen), `the glove over the face is faded (${seen.join(',')})`).toBe(false);

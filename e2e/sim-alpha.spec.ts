@@ -89,7 +89,8 @@ test('rvh.punch arrives at its target within 3 cm at the set time', async ({ pag
         await window.rvh.step(200);
         const s = window.rvh.state();
         const h = s.avatar[`${hand}_hand`].pos;
-        const target: [number, number, number] = [h[0] - 0.25, h[1] * 0.5, h[2] + 0.1];
+        // Out and up past the VH's guard, clear of it: a fist that meets the VH stops there (input/punch.ts).
+        const target: [number, number, number] = [h[0] - 0.1, h[1] * 2.5, h[2] + 0.1];
         const { arriveS } = window.rvh.punch({ hand, target, duration });
         await window.rvh.step(Math.round(duration * 1000));
         const at = window.rvh.state();

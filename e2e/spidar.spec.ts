@@ -171,8 +171,9 @@ test('a contact on the avatar’s hand produces FORCE frames in the right direct
   const pushing = forces.filter((f) => norm(f.right) > 0.5);
   expect(pushing.length).toBeGreaterThan(0);
   // The VH pushes the fist back (+x world), which pulls the user's hand towards them: −y in the device frame;
-  // at the impact almost entirely, later (the fist sliding on the head) with some sideways and downward part.
-  for (const f of pushing.slice(0, 3)) expect(-f.right[1] / norm(f.right)).toBeGreaterThan(0.9);
+  // at the impact mostly (the fist meets the head a little off its centre line), later (the fist sliding on the head)
+  // with some sideways and downward part.
+  for (const f of pushing.slice(0, 3)) expect(-f.right[1] / norm(f.right)).toBeGreaterThan(0.8);
   for (const f of pushing) expect(f.right[1]).toBeLessThan(0);
   expect(Math.max(...pushing.map((f) => norm(f.right)))).toBeCloseTo(MAX_FORCE_N, 3);
 });

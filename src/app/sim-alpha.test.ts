@@ -1,5 +1,6 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { DEFAULT_SCENE } from '../body/mjcf';
+import { PUNCH_STOP_CONTACT_N } from '../input/punch';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
 import { SimAlpha } from './sim-alpha';
@@ -28,4 +29,33 @@ describe('Sim α standing', () => {
     }
     w.dispose();
   });
+});
+
+/** Pressing on at the hand's 250 N to the end of its way out, the fist gave a held guard 54–57 N·s. */
+const IMPULSE_BOUND_NS = 15;
+
+describe('a user punch', () => {
+  it.each(['torque', 'pelvis hold'] as const)(
+    'goes home once the VH’s guard has stopped it, as a punch does, instead of pressing on (%s)',
+    (vhControl) => {
+      const w = new SimAlpha(mj, { ...DEFAULT_SCENE, vhControl });
+      w.run(300);
+      // Through the guarding forearm to the chest behind it: the forearm is in the way.
+      const fa = w.bodyPos('vh', 'right_forearm');
+      const p = w.punch({ hand: 'left', target: [fa[0] - 0.15, fa[1], fa[2]], peakSpeedMps: 5 });
+      let stopS: number | undefined;
+      let impulseNs = 0;
+      while (w.time < p.startS + p.durationS + p.returnS) {
+        const contacts = w.tick().filter((c) => c.avatarRole === 'left_hand');
+        for (const c of contacts) impulseNs += Math.hypot(...c.forceOnAvatarN) * w.timestep;
+        if (stopS === undefined && contacts.some((c) => c.normalForceN >= PUNCH_STOP_CONTACT_N)) stopS = w.time;
+        // Stopped, the user's hand goes home: away from the VH (+x).
+        const going = stopS !== undefined && w.time > stopS + 0.005 && w.time < stopS + p.returnS - 0.005;
+        if (going) expect(w.userHand('left').vel[0]).toBeGreaterThan(0);
+      }
+      expect(stopS).toBeLessThan(p.startS + p.durationS);
+      expect(impulseNs).toBeLessThan(IMPULSE_BOUND_NS);
+      w.dispose();
+    },
+  );
 });

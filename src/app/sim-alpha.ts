@@ -1,12 +1,14 @@
 // Sim α: the real-time World. Its commands each step come from the VH's mind (the reaches) and the avatar's
 // hand plans (a scripted punch, the input source, or guard); its contacts are logged (docs/design-notes.md §1).
 import type { SceneOptions } from '../body/mjcf';
-import { HUMANS, SIDES, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
+import { HUMANS, SIDES, hand, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
 import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
 import { durationForPeakSpeed } from '../control/min-jerk';
 import {
   PUNCH_RETURN_S,
+  PUNCH_STOP_CONTACT_N,
   punchEndS,
+  punchHeld,
   shapedPunch,
   type Punch,
   type PunchRetarget,
@@ -170,21 +172,35 @@ export class SimAlpha implements MindWorld {
     return contacts;
   }
 
-  /** Touches that begin this step, and the VH bodies each running punch's fist met. */
+  /** Touches that begin this step, the VH bodies each running punch's fist met, and the fists stopped (punchHeld). */
   private scoreContacts(contacts: readonly HumanContact[]): void {
     const now = new Set<string>();
+    const stopped = new Set<Punch>();
     for (const c of contacts) {
       const key = `${c.vhRole}|${c.avatarRole}`;
       now.add(key);
       const side = userFistOf(c);
       const punch = side && this.punches.find((p) => p.hand === side);
-      if (punch) this.punchTouches.get(punch)?.add(c.vhRole);
+      if (punch) {
+        this.punchTouches.get(punch)?.add(c.vhRole);
+        if (c.normalForceN >= PUNCH_STOP_CONTACT_N) stopped.add(punch);
+      }
       const touch = this.touching.has(key) ? undefined : touchOf(c);
       if (!touch) continue;
       if (touch.kind === 'on you') this.score.landedOnYou++;
       this.onTouch(touch);
     }
     this.touching = now;
+    for (const p of stopped) this.stop(p);
+  }
+
+  /** A punch whose fist the VH stopped goes home from where the fist is (input/punch.ts: punchHeld). */
+  private stop(p: Punch): void {
+    const held = punchHeld(p, this.world.time, this.bodyPos('avatar', hand(p.hand)));
+    if (held === p) return;
+    this.punches = this.punches.map((q) => (q === p ? held : q));
+    this.punchTouches.set(held, this.punchTouches.get(p) ?? new Set());
+    this.punchTouches.delete(p);
   }
 
   /** A punch that ends (or is replaced) counts as landed, blocked or dodged. */

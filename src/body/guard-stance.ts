@@ -25,3 +25,14 @@ export const BALANCED_STANCE = {
   feetBackShare: 0.11,
   reachShare: 0.95,
 };
+
+/**
+ * The arms of a VH on its own feet, degrees by `joint/dof` (the rest as GUARD_STANCE_DEG): a little lower and
+ * straighter than the guard's 20° and 130°, about where the held VH's joint springs let its arms settle under gravity
+ * (15.9° and 124.8° after 0.6 s). Its motors hold their angles exactly, so at the guard's own angles its hands stood
+ * 3.6 cm further back than the held VH's, and crosses passed over them (docs/body-strength.md).
+ */
+export const BALANCED_ARMS_DEG: Readonly<Record<string, number>> = {
+  'shoulder/flexion': 16,
+  'elbow/flexion': 126,
+};

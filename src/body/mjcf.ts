@@ -1,5 +1,5 @@
 // Generates the boxing scene's MJCF from the body parameter table, height and weight (paper 2.3, appendix A).
-import { BALANCED_STANCE, GUARD_STANCE_DEG } from './guard-stance';
+import { BALANCED_ARMS_DEG, BALANCED_STANCE, GUARD_STANCE_DEG } from './guard-stance';
 import { legAngles } from './leg-ik';
 import { halfAxesM, layout, linkMassKg, defaultDistanceM } from './layout';
 import { BODY_PARAMS, type JointName, type LinkName, type Vec3 } from './params';
@@ -22,7 +22,7 @@ export interface SceneOptions {
   /** The paper's experiment: upper bodies only, pelvis held. */
   upperBody: boolean;
   timestepS: number;
-  /** How the VH is held up and moved in full-body mode; undefined = 'pelvis hold'. Upper bodies keep the hold. */
+  /** How the VH is held up and moved in full-body mode (DEFAULT_SCENE: torque); undefined = 'pelvis hold'. Upper bodies keep the hold. */
   vhControl?: VhControl;
 }
 
@@ -45,6 +45,7 @@ export const DEFAULT_SCENE: SceneOptions = {
   weightKg: REFERENCE_WEIGHT_KG,
   upperBody: false,
   timestepS: 0.001,
+  vhControl: 'torque',
 };
 
 /** Collision bits: a human's geoms touch the other human and the floor, never themselves. */
@@ -116,6 +117,9 @@ export function hinges(human: HumanId, upperBody: boolean, balanced = false): Hi
     for (const { joint, child } of TREE[link]) {
       if (upperBody && LEG_JOINTS.has(joint)) continue;
       const sides: (Side | undefined)[] = BILATERAL.has(joint) && side === undefined ? [...SIDES] : [side];
+      const key = (dof: string) => `${joint}/${dof}`;
+      const guardDeg = (dof: string) =>
+        (balanced ? BALANCED_ARMS_DEG[key(dof)] : undefined) ?? GUARD_STANCE_DEG[joint][dof];
       for (const s of sides) {
         for (const dof of BODY_PARAMS.joints[joint].dofs) {
           out.push({
@@ -123,9 +127,7 @@ export function hinges(human: HumanId, upperBody: boolean, balanced = false): Hi
             joint,
             dof: dof.name,
             side: s,
-            guardRad:
-              (legs && s ? legs[s][`${joint}/${dof.name}`] : undefined) ??
-              (GUARD_STANCE_DEG[joint][dof.name] * Math.PI) / 180,
+            guardRad: (legs && s ? legs[s][key(dof.name)] : undefined) ?? guardDeg(dof.name) * (Math.PI / 180),
           });
         }
         visit(child, s);

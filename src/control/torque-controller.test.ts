@@ -20,6 +20,7 @@ beforeAll(async () => {
 });
 
 const TORQUE: SceneOptions = { ...DEFAULT_SCENE, vhControl: 'torque' };
+const HOLD: SceneOptions = { ...DEFAULT_SCENE, vhControl: 'pelvis hold' };
 const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
 
 describe('the VH’s motors', () => {
@@ -44,8 +45,9 @@ describe('the VH’s motors', () => {
     expect(strengthNm(knee, { ...TORQUE, heightM: 1.7 * 1.1 })).toBeCloseTo(1.21 * strengthNm(knee, TORQUE), 9);
   });
 
-  it('keeps the pelvis hold (position actuators) by default and in upper-body mode', () => {
-    expect(generateSceneMjcf(DEFAULT_SCENE)).not.toContain('<general ');
+  it('runs the full-body VH on its motors by default; the pelvis hold (position actuators) is paper mode and upper bodies', () => {
+    expect(generateSceneMjcf(DEFAULT_SCENE)).toContain('<general ');
+    expect(generateSceneMjcf(HOLD)).not.toContain('<general ');
     expect(generateSceneMjcf({ ...TORQUE, upperBody: true })).not.toContain('<general ');
   });
 });

@@ -152,13 +152,12 @@ export function advanceStep(
   if (outside > -RETURN_INSIDE_M) return;
   const foot = swingFootFor(cp, com, prints);
   const stance = prints[1 - foot];
-  // Only with the body already over the stance sole: lifted with it between the feet, the VH fell (the legs cannot
-  // carry the weight over; the ground force alone did not either).
-  if (outsideSupportM([com[0], com[1]], [stance], rig.sole) > 0) return;
-  step.foot = foot;
-  // The centre of mass over the stance foot's sole while the other swings.
+  // The weight goes over the stance foot's sole first, and stays there while the other swings: lifted with the body
+  // between the feet, the VH fell (the legs cannot carry the weight over; the ground force alone did not either).
   const [x, y] = soleCentre(stance, rig.sole);
   step.comShift = [x - rig.comTarget[0], y - rig.comTarget[1]];
+  if (outsideSupportM([com[0], com[1]], [stance], rig.sole) > OVER_SOLE_M) return;
+  step.foot = foot;
   const w = rig.guardAnkleWidth;
   const side = step.foot === 0 ? 1 : -1;
   const a = stance.ankle;
@@ -179,6 +178,11 @@ const RETURN_AFTER_S = 0.6;
 const RETURN_BELOW_MPS = 0.1;
 /** ... and with its capture point at least this far inside the feet, m. */
 const RETURN_INSIDE_M = 0.03;
+/**
+ * The centre of mass is over the stance sole for the swing back when it is at most this far outside its edge, m: the
+ * feet's centre of pressure cannot carry it right over (it stopped 8 mm short).
+ */
+const OVER_SOLE_M = 0.01;
 
 /** How long a landed step stands before the next may start, s. */
 const SETTLE_S = 0.3;

@@ -1,7 +1,16 @@
 import { describe, expect, it } from 'vitest';
 import { minimumJerk } from '../control/min-jerk';
 import { dist, norm, sub, type Vec3 } from '../math/vec';
-import { punchEndS, punchPeakSpeedMps, punchTarget, punchTurnPoint, shapedPunch, shapeVia, type Punch } from './punch';
+import {
+  punchEndS,
+  punchHeld,
+  punchPeakSpeedMps,
+  punchTarget,
+  punchTurnPoint,
+  shapedPunch,
+  shapeVia,
+  type Punch,
+} from './punch';
 
 const from: Vec3 = [0.5, -0.2, 1.3];
 const target: Vec3 = [0.1, -0.15, 1.5];
@@ -96,5 +105,26 @@ describe('shaped punches', () => {
     const r = shapedPunch({ hand: 'left', from, target, home, startS: 0, peakSpeedMps: 8, retarget });
     expect(punchPeakSpeedMps(r)).toBeCloseTo(8, 9);
     expect(() => shapedPunch({ hand: 'left', from, target: from, home, startS: 0, peakSpeedMps: 4 })).toThrow();
+  });
+});
+
+describe('a punch whose fist the other human holds', () => {
+  const fist: Vec3 = [0.3, -0.18, 1.35];
+  it('goes home from where the fist was stopped, over its return time', () => {
+    const held = punchHeld(base, 1.1, fist);
+    expect(held.held).toEqual({ atS: 1.1, pos: fist });
+    expect(punchEndS(held)).toBeCloseTo(1.1 + base.returnS, 12);
+    for (let t = 1; t < 1.1; t += 0.01) expect(punchTarget(held, t)).toEqual(punchTarget(base, t));
+    for (let t = 1.1; t <= punchEndS(held); t += 0.01) {
+      expect(punchTarget(held, t)).toEqual(minimumJerk(fist, home, 1.1, punchEndS(held), t));
+    }
+    expect(punchTarget(held, punchEndS(held) + 0.01)).toBeUndefined();
+  });
+  it('only on its way out, and only the first time', () => {
+    const held = punchHeld(base, 1.1, fist);
+    expect(punchHeld(held, 1.15, target)).toBe(held);
+    expect(punchHeld(base, 1.2, fist)).toBe(base);
+    expect(punchHeld(base, 0.9, fist)).toBe(base);
+    for (const p of Object.values(shaped)) expect(punchHeld(p, 1.05, fist).held?.pos).toEqual(fist);
   });
 });

@@ -32,6 +32,8 @@ export interface Punch {
   /** A feint: the hand stops at this share of the path (at start + duration) and goes back home. */
   feintShare?: number;
   retarget?: PunchRetarget;
+  /** Where and when the fist was held by the other human long enough to stop (punchHeld): its way out ended there. */
+  held?: { atS: number; pos: Vec3 };
 }
 
 /** Default time to bring the fist back to guard, s. */
@@ -41,7 +43,23 @@ export const PUNCH_RETURN_S = 0.35;
 export const DEFAULT_BEND_SHARE = 0.5;
 
 export function punchEndS(p: Punch): number {
-  return p.startS + p.durationS + p.returnS;
+  return (p.held?.atS ?? p.startS + p.durationS) + p.returnS;
+}
+
+/**
+ * A fist that meets the other human this hard on its way out is stopped (the original's VH attacks stopped on a contact
+ * above 30 N): it goes home from there, as a real punch does, instead of pressing on to its target at the hand's full
+ * force (54–57 N·s into a block that holds, twice a strong boxer's punch), N.
+ */
+export const PUNCH_STOP_CONTACT_N = 30;
+
+/**
+ * The punch, its fist held (stopped) at `pos` at atS: it goes home from there over its return time. Unchanged when it
+ * was already held, or is past its way out.
+ */
+export function punchHeld(p: Punch, atS: number, pos: Vec3): Punch {
+  if (p.held || atS < p.startS || atS >= p.startS + p.durationS) return p;
+  return { ...p, held: { atS, pos: [...pos] } };
 }
 
 /**
@@ -176,6 +194,7 @@ function isPlain(p: Punch): boolean {
 export function punchTarget(p: Punch, t: number): HandTarget | undefined {
   const arrive = p.startS + p.durationS;
   if (t < p.startS || t > punchEndS(p)) return undefined;
+  if (p.held && t >= p.held.atS) return minimumJerk(p.held.pos, p.home, p.held.atS, punchEndS(p), t);
   if (isPlain(p)) {
     if (t <= arrive) return minimumJerk(p.from, p.target, p.startS, arrive, t);
     return minimumJerk(p.target, p.home, arrive, punchEndS(p), t);

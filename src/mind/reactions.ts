@@ -121,10 +121,13 @@ export class Reactions {
     const retarget =
       d.pattern === 1 && prior && (prior.vhRole !== d.vhRole || dist(prior.pos, d.pos) > REVISE_DISTANCE_M);
     const blockArm = this.params.braceOnBlock ? armOf(d.vhRole) : undefined;
+    // An arm already guarding stays the guard for the same punch: swapped for the other one late, the block came
+    // too late (the fist landed 22 ms after the swap).
+    const guarding = SIDES.filter((a) => this.state[a] === 'guard');
     const from = this.fire({
       kind: 'decision',
       pattern: d.pattern,
-      preferredGuard: this.betterGuardArm(w, d),
+      preferredGuard: !retarget && guarding.length === 1 ? guarding[0] : this.betterGuardArm(w, d),
       blockArm,
     });
     if (d.pattern === 3 && blockArm && from[blockArm] === 'wait' && this.state[blockArm] === 'guard') {
@@ -203,23 +206,30 @@ export class Reactions {
     const guardTf = t0 + guardDuration(t0, t1, p.guardU, p.guardMinDurationS);
     for (const arm of SIDES) {
       if (this.state[arm] !== 'guard') continue;
-      // A guard already answering a ① hurries; one braced in place for a ③ moves to meet the ①.
-      if (from[arm] === 'guard' && this.reaches[arm].length && !this.bracedInPlace[arm]) {
-        hurry(arm, guardTf);
-        continue;
-      }
+      // A guard already answering a ① re-aims at the newer prediction's line (and hurries if that is sooner); one
+      // braced in place for a ③ moves to meet the ①.
+      const again = from[arm] === 'guard' && this.reaches[arm].length > 0 && !this.bracedInPlace[arm];
       this.bracedInPlace[arm] = false;
       const fa = w.bodyPos('vh', `${arm}_forearm`);
       const hd = w.bodyPos('vh', `${arm}_hand`);
       // A block puts the forearm across the punch line; a parry puts the hand on it and sweeps across.
       const handTo = moves.arm === 'parry' ? parryTarget(a, d.pos, hd, p.guardS, p.parrySweepM) : undefined;
       const forearmTo = handTo ? add(handTo, sub(fa, hd)) : this.guardPoint(w, d, arm);
+      const to = { forearm: forearmTo, hand: handTo ?? add(forearmTo, sub(hd, fa)) };
+      if (again) {
+        hurry(arm, guardTf);
+        this.reaches[arm] = this.reaches[arm].map((r) => ({
+          ...r,
+          to: r.role === `${arm}_forearm` ? to.forearm : to.hand,
+        }));
+        continue;
+      }
       this.log({ t: t0, kind: 'reaction', id, reaction: moves.arm, region: d.vhRole, arm });
       this.start(
         arm,
         [
-          { role: `${arm}_forearm`, from: fa, to: forearmTo, t0, tf: guardTf, brace: true },
-          { role: `${arm}_hand`, from: hd, to: handTo ?? add(forearmTo, sub(hd, fa)), t0, tf: guardTf, brace: true },
+          { role: `${arm}_forearm`, from: fa, to: to.forearm, t0, tf: guardTf, brace: true },
+          { role: `${arm}_hand`, from: hd, to: to.hand, t0, tf: guardTf, brace: true },
         ],
         guardTf + p.reachHoldS,
       );

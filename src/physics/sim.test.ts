@@ -98,7 +98,8 @@ describe('physics boundary', () => {
     let seen = false;
     for (let i = 0; i < 300 && !seen; i++) {
       for (const c of w.tick()) {
-        if (c.vhRole !== 'head' || c.avatarRole !== 'right_hand' || c.normalForceN < 5) continue;
+        // Whatever the fist meets first (the guard or the head): it snaps back from there (input/punch.ts).
+        if (c.avatarRole !== 'right_hand' || c.normalForceN < 5) continue;
         seen = true;
         // The VH is at −x of the avatar, so the VH pushes the avatar's fist towards +x.
         expect(c.forceOnAvatarN[0]).toBeGreaterThan(0);

@@ -87,7 +87,8 @@ const PRE_SCHEMA_DEFAULTS = {
   weightKg: 65,
   distanceM: null,
   upperBody: false,
-  vhControl: 'pelvis hold',
+  // Issue 12: the VH on its own motors by default; the pelvis hold is paper mode.
+  vhControl: 'torque',
   timestepMs: 1,
   punchPeakSpeedMps: 5,
   mouseDepthM: 0.35,

@@ -140,12 +140,12 @@ const BODY_SPECS = [
   choice({
     ...body,
     key: 'vhControl',
-    default: 'pelvis hold',
+    default: 'torque',
     unit: '',
     choices: VH_CONTROLS,
     label: { en: 'VH control (full bodies)', ja: 'VH の制御（全身）' },
     source:
-      'paper 5.2 and issue 12: pelvis hold = the paper’s held pelvis and task-space forces; torque = joint motors only (human strength, docs/body-strength.md), balance on its feet (experimental: it stands and recovers from pushes, but a dodge can still throw it over)',
+      'paper 5.2 and issue 12: torque (the default) = joint motors only (human strength, docs/body-strength.md), balance on its own feet, a step when pushed; pelvis hold = paper mode, the paper’s held pelvis and task-space forces',
   }),
   num({
     ...sim,
