@@ -8,7 +8,7 @@ import {
   PUNCH_RETURN_S,
   PUNCH_STOP_CONTACT_N,
   punchEndS,
-  punchHeld,
+  punchStopped,
   shapedPunch,
   type Punch,
   type PunchRetarget,
@@ -172,7 +172,7 @@ export class SimAlpha implements MindWorld {
     return contacts;
   }
 
-  /** Touches that begin this step, the VH bodies each running punch's fist met, and the fists stopped (punchHeld). */
+  /** Touches that begin this step, the VH bodies each running punch's fist met, and the fists stopped (punchStopped). */
   private scoreContacts(contacts: readonly HumanContact[]): void {
     const now = new Set<string>();
     const stopped = new Set<Punch>();
@@ -194,12 +194,12 @@ export class SimAlpha implements MindWorld {
     for (const p of stopped) this.stop(p);
   }
 
-  /** A punch whose fist the VH stopped goes home from where the fist is (input/punch.ts: punchHeld). */
+  /** A punch whose fist the VH stopped goes home from where the fist is (input/punch.ts: punchStopped). */
   private stop(p: Punch): void {
-    const held = punchHeld(p, this.world.time, this.bodyPos('avatar', hand(p.hand)));
-    if (held === p) return;
-    this.punches = this.punches.map((q) => (q === p ? held : q));
-    this.punchTouches.set(held, this.punchTouches.get(p) ?? new Set());
+    const stopped = punchStopped(p, this.world.time, this.bodyPos('avatar', hand(p.hand)));
+    if (stopped === p) return;
+    this.punches = this.punches.map((q) => (q === p ? stopped : q));
+    this.punchTouches.set(stopped, this.punchTouches.get(p) ?? new Set());
     this.punchTouches.delete(p);
   }
 

@@ -3,7 +3,7 @@ import { minimumJerk } from '../control/min-jerk';
 import { dist, norm, sub, type Vec3 } from '../math/vec';
 import {
   punchEndS,
-  punchHeld,
+  punchStopped,
   punchPeakSpeedMps,
   punchTarget,
   punchTurnPoint,
@@ -108,23 +108,23 @@ describe('shaped punches', () => {
   });
 });
 
-describe('a punch whose fist the other human holds', () => {
+describe('a punch whose fist the other human stops', () => {
   const fist: Vec3 = [0.3, -0.18, 1.35];
   it('goes home from where the fist was stopped, over its return time', () => {
-    const held = punchHeld(base, 1.1, fist);
-    expect(held.held).toEqual({ atS: 1.1, pos: fist });
-    expect(punchEndS(held)).toBeCloseTo(1.1 + base.returnS, 12);
-    for (let t = 1; t < 1.1; t += 0.01) expect(punchTarget(held, t)).toEqual(punchTarget(base, t));
-    for (let t = 1.1; t <= punchEndS(held); t += 0.01) {
-      expect(punchTarget(held, t)).toEqual(minimumJerk(fist, home, 1.1, punchEndS(held), t));
+    const stopped = punchStopped(base, 1.1, fist);
+    expect(stopped.stopped).toEqual({ atS: 1.1, pos: fist });
+    expect(punchEndS(stopped)).toBeCloseTo(1.1 + base.returnS, 12);
+    for (let t = 1; t < 1.1; t += 0.01) expect(punchTarget(stopped, t)).toEqual(punchTarget(base, t));
+    for (let t = 1.1; t <= punchEndS(stopped); t += 0.01) {
+      expect(punchTarget(stopped, t)).toEqual(minimumJerk(fist, home, 1.1, punchEndS(stopped), t));
     }
-    expect(punchTarget(held, punchEndS(held) + 0.01)).toBeUndefined();
+    expect(punchTarget(stopped, punchEndS(stopped) + 0.01)).toBeUndefined();
   });
   it('only on its way out, and only the first time', () => {
-    const held = punchHeld(base, 1.1, fist);
-    expect(punchHeld(held, 1.15, target)).toBe(held);
-    expect(punchHeld(base, 1.2, fist)).toBe(base);
-    expect(punchHeld(base, 0.9, fist)).toBe(base);
-    for (const p of Object.values(shaped)) expect(punchHeld(p, 1.05, fist).held?.pos).toEqual(fist);
+    const stopped = punchStopped(base, 1.1, fist);
+    expect(punchStopped(stopped, 1.15, target)).toBe(stopped);
+    expect(punchStopped(base, 1.2, fist)).toBe(base);
+    expect(punchStopped(base, 0.9, fist)).toBe(base);
+    for (const p of Object.values(shaped)) expect(punchStopped(p, 1.05, fist).stopped?.pos).toEqual(fist);
   });
 });

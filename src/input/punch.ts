@@ -32,8 +32,8 @@ export interface Punch {
   /** A feint: the hand stops at this share of the path (at start + duration) and goes back home. */
   feintShare?: number;
   retarget?: PunchRetarget;
-  /** Where and when the fist was held by the other human long enough to stop (punchHeld): its way out ended there. */
-  held?: { atS: number; pos: Vec3 };
+  /** Where and when the other human stopped the fist (punchStopped): its way out ended there. */
+  stopped?: { atS: number; pos: Vec3 };
 }
 
 /** Default time to bring the fist back to guard, s. */
@@ -43,7 +43,7 @@ export const PUNCH_RETURN_S = 0.35;
 export const DEFAULT_BEND_SHARE = 0.5;
 
 export function punchEndS(p: Punch): number {
-  return (p.held?.atS ?? p.startS + p.durationS) + p.returnS;
+  return (p.stopped?.atS ?? p.startS + p.durationS) + p.returnS;
 }
 
 /**
@@ -54,12 +54,12 @@ export function punchEndS(p: Punch): number {
 export const PUNCH_STOP_CONTACT_N = 30;
 
 /**
- * The punch, its fist held (stopped) at `pos` at atS: it goes home from there over its return time. Unchanged when it
- * was already held, or is past its way out.
+ * The punch, its fist stopped at `pos` at atS: it goes home from there over its return time. Unchanged when it was
+ * already stopped, or is past its way out.
  */
-export function punchHeld(p: Punch, atS: number, pos: Vec3): Punch {
-  if (p.held || atS < p.startS || atS >= p.startS + p.durationS) return p;
-  return { ...p, held: { atS, pos: [...pos] } };
+export function punchStopped(p: Punch, atS: number, pos: Vec3): Punch {
+  if (p.stopped || atS < p.startS || atS >= p.startS + p.durationS) return p;
+  return { ...p, stopped: { atS, pos: [...pos] } };
 }
 
 /**
@@ -194,7 +194,7 @@ function isPlain(p: Punch): boolean {
 export function punchTarget(p: Punch, t: number): HandTarget | undefined {
   const arrive = p.startS + p.durationS;
   if (t < p.startS || t > punchEndS(p)) return undefined;
-  if (p.held && t >= p.held.atS) return minimumJerk(p.held.pos, p.home, p.held.atS, punchEndS(p), t);
+  if (p.stopped && t >= p.stopped.atS) return minimumJerk(p.stopped.pos, p.home, p.stopped.atS, punchEndS(p), t);
   if (isPlain(p)) {
     if (t <= arrive) return minimumJerk(p.from, p.target, p.startS, arrive, t);
     return minimumJerk(p.target, p.home, arrive, punchEndS(p), t);
