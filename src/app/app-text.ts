@@ -15,6 +15,10 @@ export const APP_TEXT = defineCatalog('app', {
     ja: '{error}。次の予測は新しい Sim β ワーカーが行います。',
   },
   simulationError: { en: 'Simulation error: {error}', ja: 'シミュレーションのエラー: {error}' },
+  vhFell: {
+    en: 'The VH fell at t = {t} s; both humans were reset to guard.',
+    ja: 'VH が t = {t} s で倒れたため、二人とも構えに戻しました。',
+  },
   notApplied: { en: 'Settings not applied: {error}', ja: '設定を適用できませんでした: {error}' },
   urlChoice: {
     en: '{param}={value} is not {choices}; using {fallback}',

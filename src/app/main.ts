@@ -234,6 +234,7 @@ class App {
     // The round's score goes on across a regenerated model.
     if (this.alpha) next.score = this.alpha.score;
     next.onTouch = (t) => this.showTouch(t);
+    next.onFallen = (t) => notify(fill(APP_TEXT.vhFell, { t: t.toFixed(3) }), 'info');
     this.replays.clear();
     next.onStep = () => this.replays.sample(next);
     this.alpha?.dispose();

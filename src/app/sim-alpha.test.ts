@@ -59,3 +59,28 @@ describe('a user punch', () => {
     },
   );
 });
+
+describe('a VH that falls', () => {
+  it('is stood up in guard once it has lain FALLEN_RESET_S, and the page is told', () => {
+    const w = new SimAlpha(mj, { ...DEFAULT_SCENE, vhControl: 'torque' });
+    w.run(300);
+    const standing = w.bodyPos('vh', 'waist')[2];
+    const falls: number[] = [];
+    w.onFallen = (t) => falls.push(t);
+    // 300 N·s to the chest in 10 ms: far beyond any push it recovers (docs/body-strength.md).
+    const none = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
+    for (let i = 0; i < 10; i++) w.world.step(() => none, { human: 'vh', role: 'chest', forceN: [-30000, 0, 0] });
+    let lowest = standing;
+    for (let i = 0; i < 6000 && falls.length === 0; i++) {
+      w.tick();
+      lowest = Math.min(lowest, w.bodyPos('vh', 'waist')[2]);
+    }
+    expect(lowest).toBeLessThan(0.7 * standing);
+    expect(falls).toHaveLength(1);
+    expect(Math.abs(w.bodyPos('vh', 'waist')[2] - standing)).toBeLessThan(0.01);
+    w.run(2000);
+    expect(falls).toHaveLength(1);
+    expect(Math.abs(w.bodyPos('vh', 'waist')[2] - standing)).toBeLessThan(0.01);
+    w.dispose();
+  });
+});

@@ -25,6 +25,7 @@ import type { MindWorld } from '../mind/world-view';
 import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
 import type { HumanContact } from '../physics/sim';
+import { FALL_SHARE } from '../world/push-trial';
 import { World } from '../world/world';
 import { EMPTY_SCORE, punchOutcome, touchOf, userFistOf, type Score, type Touch } from './score';
 
@@ -59,6 +60,9 @@ export interface PunchRequest {
   retarget?: PunchRetarget;
 }
 
+/** How long the VH lies fallen (waist below FALL_SHARE of its standing height) before both humans are reset, s. */
+export const FALLEN_RESET_S = 1;
+
 export class SimAlpha implements MindWorld {
   readonly world: World;
   /** The VH's mind; without one the VH only holds its guard. */
@@ -79,6 +83,11 @@ export class SimAlpha implements MindWorld {
   onTouch: (t: Touch) => void = () => {};
   /** After every step (the page records frames for its replay). */
   onStep: () => void = () => {};
+  /** The VH lay fallen FALLEN_RESET_S and both humans were reset to guard, at Sim α time tS (the page says so). */
+  onFallen: (tS: number) => void = () => {};
+  /** The VH's waist height standing in guard, m, and since when it has been below FALL_SHARE of it, s. */
+  private readonly standingWaistZ: number;
+  private fallenSinceS: number | undefined;
   /** The VH bodies each running user punch's fist has touched. */
   private readonly punchTouches = new Map<Punch, Set<Role>>();
   /** The body pairs touching after the last step (a touch begins when its pair was not). */
@@ -103,6 +112,7 @@ export class SimAlpha implements MindWorld {
     const fist = Math.max(halfAxis('avatar', 'left_hand'), halfAxis('avatar', 'right_hand'));
     const target = (role: 'head' | 'chest') => ({ pos: this.bodyPos('vh', role), reachM: halfAxis('vh', role) + fist });
     this.vhTargets = { head: target('head'), chest: target('chest') };
+    this.standingWaistZ = this.bodyPos('vh', 'waist')[2];
   }
 
   get sim() {
@@ -137,6 +147,7 @@ export class SimAlpha implements MindWorld {
     this.punchTouches.clear();
     this.touching.clear();
     this.touchedSinceReset.clear();
+    this.fallenSinceS = undefined;
     this.mind?.reset();
   }
 
@@ -167,9 +178,26 @@ export class SimAlpha implements MindWorld {
     );
     this.touchedSinceReset.record(t, contacts);
     this.scoreContacts(contacts);
+    this.watchFall();
     this.stepMicros.push((performance.now() - t0) * 1000);
     this.onStep();
     return contacts;
+  }
+
+  /**
+   * A VH on its own feet can fall (a balance its motors cannot keep): lying FALLEN_RESET_S, both humans are reset to
+   * guard, as a person would get up, and the page says so.
+   */
+  private watchFall(): void {
+    const t = this.world.time;
+    if (this.bodyPos('vh', 'waist')[2] >= FALL_SHARE * this.standingWaistZ) {
+      this.fallenSinceS = undefined;
+      return;
+    }
+    this.fallenSinceS ??= t;
+    if (t - this.fallenSinceS < FALLEN_RESET_S) return;
+    this.reset();
+    this.onFallen(t);
   }
 
   /** Touches that begin this step, the VH bodies each running punch's fist met, and the fists stopped (punchStopped). */
