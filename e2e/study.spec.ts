@@ -83,6 +83,8 @@ test('a scripted participant does a short study with the keyboard; export, matri
   await page.reload();
   await page.evaluate(() => window.study.ready);
   await page.click('#show-results');
+  // The answers come back from IndexedDB after the reload: wait for the table they fill.
+  await expect(page.locator('table.confusion[data-kind="ours"][data-condition="reaction"] tbody tr')).toHaveCount(4);
   expect(await readMatrix('reaction')).toHaveLength(4);
   expect(await page.evaluate(() => window.study.answers())).toEqual(stored);
   expect(errors).toEqual([]);
