@@ -3,6 +3,7 @@ import { DEFAULT_SCENE } from '../body/mjcf';
 import { PUNCH_STOP_CONTACT_N } from '../input/punch';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
+import { NO_COMMANDS } from '../world/world';
 import { SimAlpha } from './sim-alpha';
 
 let mj: Mujoco;
@@ -68,8 +69,8 @@ describe('a VH that falls', () => {
     const falls: number[] = [];
     w.onFallen = (t) => falls.push(t);
     // 300 N·s to the chest in 10 ms: far beyond any push it recovers (docs/body-strength.md).
-    const none = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
-    for (let i = 0; i < 10; i++) w.world.step(() => none, { human: 'vh', role: 'chest', forceN: [-30000, 0, 0] });
+    for (let i = 0; i < 10; i++)
+      w.world.step(() => NO_COMMANDS, { human: 'vh', role: 'chest', forceN: [-30000, 0, 0] });
     let lowest = standing;
     for (let i = 0; i < 6000 && falls.length === 0; i++) {
       w.tick();

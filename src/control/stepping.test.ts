@@ -3,7 +3,7 @@ import { DEFAULT_SCENE } from '../body/mjcf';
 import { SIDES } from '../body/roles';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
-import { World } from '../world/world';
+import { NO_COMMANDS, World } from '../world/world';
 import { rotateInverse } from '../math/vec';
 import { legAngles } from '../body/leg-ik';
 import {
@@ -104,9 +104,8 @@ describe('the leg’s inverse kinematics', () => {
   it('gives back the joint angles MuJoCo’s own kinematics put each ankle at, standing', () => {
     const world = new World(mj, { ...DEFAULT_SCENE, vhControl: 'torque' });
     const sim = world.sim;
-    const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
     const deg = (name: string) => (sim.actuatorAngle(sim.actuatorId(`vh/${name}`)) * 180) / Math.PI;
-    for (let i = 0; i < 300; i++) world.step(() => NONE);
+    for (let i = 0; i < 300; i++) world.step(() => NO_COMMANDS);
     const q = world.bodyQuat('vh', 'waist');
     for (const side of SIDES) {
       const hip = sim.origin(sim.bodyId('vh', `${side}_thigh`), new Float64Array(3));

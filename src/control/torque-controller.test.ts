@@ -6,7 +6,7 @@ import { JOINT_STRENGTH_NM } from '../body/strength';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
 import { FALL_SHARE, pushChest, recoveredByStepping, RETURN_WITHIN_M } from '../world/push-trial';
-import { World } from '../world/world';
+import { NO_COMMANDS, World } from '../world/world';
 import { dist } from '../math/vec';
 import { BALANCE } from './gains';
 import { reachTargets, type Reach } from './reach';
@@ -21,7 +21,6 @@ beforeAll(async () => {
 
 const TORQUE: SceneOptions = { ...DEFAULT_SCENE, vhControl: 'torque' };
 const HOLD: SceneOptions = { ...DEFAULT_SCENE, vhControl: 'pelvis hold' };
-const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
 
 describe('the VH’s motors', () => {
   it('gives every VH hinge a motor limited to its strength, its damper implicit; the avatar keeps its posture actuators', () => {
@@ -116,7 +115,7 @@ describe('balance on its own feet', () => {
     let worstHeadM = 0;
     const steps = Math.round(60 / TORQUE.timestepS);
     for (let i = 0; i < steps; i++) {
-      world.step(() => NONE);
+      world.step(() => NO_COMMANDS);
       watch.sample();
       worstHeadM = Math.max(worstHeadM, dist(world.bodyPos('vh', 'head'), head0));
     }
@@ -133,7 +132,7 @@ describe('balance on its own feet', () => {
     const head0 = world.bodyPos('vh', 'head');
     let lowest = z0;
     for (let i = 0; i < Math.round(3 / dt); i++) {
-      world.step(() => NONE);
+      world.step(() => NO_COMMANDS);
       lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
     }
     expect(lowest).toBeGreaterThan(0.97 * z0);
@@ -143,7 +142,7 @@ describe('balance on its own feet', () => {
 
   it('steps back only as far as planted feet allow: the chest and head go with the waist, and the VH stays put', () => {
     const world = new World(mj, TORQUE);
-    for (let i = 0; i < 300; i++) world.step(() => NONE);
+    for (let i = 0; i < 300; i++) world.step(() => NO_COMMANDS);
     const z0 = world.bodyPos('vh', 'waist')[2];
     const com0 = world.centreOfMass('vh');
     const t0 = world.time;

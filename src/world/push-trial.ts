@@ -4,13 +4,12 @@ import { vhOnTorques, type SceneOptions } from '../body/mjcf';
 import { stepStatus } from '../control/torque-step';
 import { dist, scale, type Vec3 } from '../math/vec';
 import type { Mujoco } from '../physics/load-mujoco';
-import { World } from './world';
+import { NO_COMMANDS, World } from './world';
 
 /** Fallen: the waist below this share of its standing height. */
 export const FALL_SHARE = 0.7;
 /** Recovered: back to within this of where the centre of mass stood, m. */
 export const RETURN_WITHIN_M = 0.02;
-const NONE = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
 
 export interface PushOutcome {
   /** The lowest waist height over its standing height. */
@@ -30,7 +29,7 @@ export interface PushOutcome {
 export function pushChest(mj: Mujoco, scene: SceneOptions, dir: Vec3, impulseNs: number, watchS = 4): PushOutcome {
   const world = new World(mj, scene);
   try {
-    for (let i = 0; i < Math.round(0.5 / world.timestep); i++) world.step(() => NONE);
+    for (let i = 0; i < Math.round(0.5 / world.timestep); i++) world.step(() => NO_COMMANDS);
     const z0 = world.bodyPos('vh', 'waist')[2];
     const com0 = world.centreOfMass('vh');
     const pushSteps = Math.round(0.01 / world.timestep);
@@ -42,7 +41,7 @@ export function pushChest(mj: Mujoco, scene: SceneOptions, dir: Vec3, impulseNs:
     let swinging = false;
     const torque = vhOnTorques(scene);
     for (let i = 0; i < Math.round(watchS / world.timestep); i++) {
-      world.step(() => NONE, i < pushSteps ? { human: 'vh', role: 'chest', forceN } : undefined);
+      world.step(() => NO_COMMANDS, i < pushSteps ? { human: 'vh', role: 'chest', forceN } : undefined);
       lowest = Math.min(lowest, world.bodyPos('vh', 'waist')[2]);
       furthestM = Math.max(furthestM, dist(world.centreOfMass('vh'), com0));
       const status = torque ? stepStatus(world.sim) : undefined;

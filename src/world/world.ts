@@ -17,6 +17,9 @@ export interface StepCommands {
   avatar: HumanCommand;
 }
 
+/** Neither human told to do anything: each holds its guard (the tests' and benches' quiet steps). */
+export const NO_COMMANDS: StepCommands = { vh: { bodyTargets: [] }, avatar: { bodyTargets: [] } };
+
 /** A push from outside (a test's or bench's disturbance, not a control): a force on one body for this step. */
 export interface Push {
   human: HumanId;
