@@ -4,7 +4,7 @@
 // punch path (what the hand is told to do) and the avatar's real hand in Sim α (what it does: the PD lags
 // the path, and the fist stops on the VH). Figures are printed, never asserted.
 // Run alone: npx tsx bench/extrapolation-bench.ts [variations]
-import { SimAlpha } from '../src/app/sim-alpha';
+import { SimAlpha } from '../src/game/sim-alpha';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
 import { hand as handRole } from '../src/body/roles';
 import { punchTarget, shapedPunch, type Punch } from '../src/input/punch';

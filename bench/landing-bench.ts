@@ -4,7 +4,7 @@
 // and of landed punches; for feints, the share of reactions revised within 50 ms of the stop. Figures are
 // printed, never asserted. Shared by Node (bench/landing-shard.ts) and Chromium (bench/browser-bench.ts).
 import { Loop } from '../src/app/loop';
-import { SimAlpha } from '../src/app/sim-alpha';
+import { SimAlpha } from '../src/game/sim-alpha';
 import { DEFAULT_SETTINGS } from '../src/settings/settings';
 import { DEFAULT_SCENE, type SceneOptions } from '../src/body/mjcf';
 import type { Role } from '../src/body/roles';

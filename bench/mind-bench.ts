@@ -2,9 +2,9 @@
 // Sim β speed and accuracy per Δt1, the extrapolation error, the whole-system step during prediction, the
 // decision latency, and the share of punches that land with and without reactive motion.
 import { runLive } from './landing-bench';
-import { SimAlpha } from '../src/app/sim-alpha';
+import { SimAlpha } from '../src/game/sim-alpha';
 import { DEFAULT_SCENE, type SceneOptions } from '../src/body/mjcf';
-import { durationForPeakSpeed } from '../src/control/min-jerk';
+import { durationForPeakSpeed } from '../src/math/min-jerk';
 import { dist, type Vec3 } from '../src/math/vec';
 import type { Mujoco } from '../src/physics/load-mujoco';
 import { evalHandFit, fitHand, HandHistory } from '../src/mind/extrapolate';

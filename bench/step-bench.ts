@@ -1,5 +1,5 @@
 // Timing loops shared by the Node and Chromium benchmarks (wall clock; figures are reported, never asserted).
-import { SimAlpha } from '../src/app/sim-alpha';
+import { SimAlpha } from '../src/game/sim-alpha';
 import { RollingStats } from '../src/math/rolling-stats';
 import { DEFAULT_SCENE, generateSceneMjcf, type SceneOptions } from '../src/body/mjcf';
 import type { Mujoco } from '../src/physics/load-mujoco';

@@ -124,7 +124,7 @@ async function exchange(page: Page, random: () => number): Promise<boolean> {
       const rvh = window.rvh;
       const results = () => rvh.events().filter((e) => e.kind === 'result').length;
       const before = results();
-      // A VH on its own feet that a fault threw over is stood up again within FALLEN_RESET_S of lying (SimAlpha).
+      // A VH on its own feet that a fault threw over is stood up again within FALLEN_RESET_S of lying (game/fall-watch.ts).
       if (rvh.state().vh.head.pos[2] < 1) await rvh.step(2000);
       const c = rvh.state().vh[region].pos;
       rvh.punch({ hand, target: [c[0] + 0.05, c[1], c[2]], duration: 0.3 });

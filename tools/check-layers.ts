@@ -1,5 +1,7 @@
 // `npm run check:layers`: the import graph of src/ must point down the layer order of docs/architecture.md,
-// with no loops. Reads every import with the TypeScript scanner (type-only imports count: they couple too).
+// with no loops. Reads every import with the TypeScript scanner (type-only imports count: they couple too), and
+// every `new URL('./x', import.meta.url)` (a worker's entry point: a bundled dependency the scanner cannot see).
+// Tests obey the rule of the folder they live in: a test that reaches up a layer tests the wrong folder.
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -15,13 +17,13 @@ export const LAYERS: readonly (readonly string[])[] = [
   ['world'],
   ['input'],
   ['mind'],
+  ['game'],
   ['devices'],
   ['settings'],
   ['render'],
   ['ui'],
   ['workers'],
-  ['app'],
-  ['study'],
+  ['app', 'study'],
 ];
 
 const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..');
@@ -31,7 +33,7 @@ function sourceFiles(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {
     const p = join(dir, name);
     if (statSync(p).isDirectory()) return sourceFiles(p);
-    return /\.ts$/.test(name) && !/\.test\.ts$/.test(name) ? [p] : [];
+    return /\.ts$/.test(name) ? [p] : [];
   });
 }
 
@@ -46,6 +48,33 @@ function resolveImport(from: string, spec: string): string | undefined {
     }
   }
   return undefined;
+}
+
+/** The relative paths of `new URL('<relative path>', import.meta.url)` in `text`; other URLs are not files of src/. */
+export function urlReferences(fileName: string, text: string): string[] {
+  const out: string[] = [];
+  const visit = (node: ts.Node): void => {
+    if (
+      ts.isNewExpression(node) &&
+      ts.isIdentifier(node.expression) &&
+      node.expression.text === 'URL' &&
+      node.arguments?.length === 2
+    ) {
+      const [spec, base] = node.arguments;
+      if (
+        ts.isStringLiteralLike(spec) &&
+        spec.text.startsWith('.') &&
+        ts.isPropertyAccessExpression(base) &&
+        ts.isMetaProperty(base.expression) &&
+        base.expression.keywordToken === ts.SyntaxKind.ImportKeyword &&
+        base.name.text === 'url'
+      )
+        out.push(spec.text);
+    }
+    ts.forEachChild(node, visit);
+  };
+  visit(ts.createSourceFile(fileName, text, ts.ScriptTarget.Latest, false, ts.ScriptKind.TS));
+  return out;
 }
 
 const folderOf = (file: string): string => relative(SRC, file).split('/')[0];
@@ -66,17 +95,23 @@ export function checkLayers(): LayerReport {
   const unknown = new Set<string>();
   let edges = 0;
   for (const file of files) {
-    const info = ts.preProcessFile(readFileSync(file, 'utf8'), true, true);
-    const targets = info.importedFiles
-      .flatMap((f) => resolveImport(file, f.fileName) ?? [])
-      .filter((t) => t.startsWith(SRC + '/'));
-    graph.set(file, targets);
-    for (const t of targets) {
-      edges++;
-      const [a, b] = [folderOf(file), folderOf(t)];
-      if (rankOf(a) < 0) unknown.add(a);
-      if (rankOf(b) < 0) unknown.add(b);
-      if (a !== b && rankOf(a) <= rankOf(b)) upward.push(`${relative(ROOT, file)} → ${relative(ROOT, t)}`);
+    const text = readFileSync(file, 'utf8');
+    const inSrc = (specs: string[]): string[] =>
+      specs.flatMap((s) => resolveImport(file, s) ?? []).filter((t) => t.startsWith(SRC + '/'));
+    const imports = inSrc(ts.preProcessFile(text, true, true).importedFiles.map((f) => f.fileName));
+    const urls = inSrc(urlReferences(file, text));
+    graph.set(file, [...imports, ...urls]);
+    for (const [targets, how] of [
+      [imports, ''],
+      [urls, ' (new URL)'],
+    ] as const) {
+      for (const t of targets) {
+        edges++;
+        const [a, b] = [folderOf(file), folderOf(t)];
+        if (rankOf(a) < 0) unknown.add(a);
+        if (rankOf(b) < 0) unknown.add(b);
+        if (a !== b && rankOf(a) <= rankOf(b)) upward.push(`${relative(ROOT, file)} → ${relative(ROOT, t)}${how}`);
+      }
     }
   }
   return {

@@ -3,12 +3,13 @@ import type { Vec3 } from '../math/vec';
 import type { TouchedPair } from '../physics/contact-log';
 import type { SpidarApi } from '../devices/spidar/api';
 import type { Settings } from '../settings/settings';
-import type { PunchRequest, SimAlphaSnapshot } from './sim-alpha';
+import type { SimAlphaSnapshot } from '../game/sim-alpha';
+import type { PunchRequest } from '../input/punch';
 import type { MindEvent } from '../mind/events';
 import { fill } from '../i18n/catalog';
 import { APP_TEXT, refusal } from './app-text';
 import { checkPunch } from './punch-check';
-import type { Score } from './score';
+import type { Score } from '../game/score';
 
 /** rvh.punch: a straight punch, or a shaped one (hook, uppercut, feint, retarget); peak speed from the setting. */
 export type RvhPunch = Omit<PunchRequest, 'peakSpeedMps'> & { peakSpeedMps?: number };
@@ -26,7 +27,7 @@ export interface RvhApi {
   /** The VH–avatar body pairs that touched since the last reset, whatever the clock (a live session's hits). */
   touched(): TouchedPair[];
   /** The round's score (punches landed on the VH, the VH's landed on you, blocked, dodged) and the feedback fired. */
-  score(): Score & { feedback: number };
+  score(): Score;
   /** The mind's log: predictions, their results, decisions (pattern, importance, times, bodies, states), attacks. */
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
@@ -55,7 +56,7 @@ export interface AutomationHost {
   manualClock: boolean;
   step(n: number): Promise<TouchedPair[]>;
   touched(): TouchedPair[];
-  score(): Score & { feedback: number };
+  score(): Score;
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
   reset(): void;

@@ -8,7 +8,7 @@ import { poolSize, WorkerPool } from '../mind/worker-pool';
 import type { Mujoco } from '../physics/load-mujoco';
 import type { ViewOptions } from '../render/view';
 import { controlGainsOf, mindParamsOf, type Settings } from '../settings/settings';
-import { SimAlpha } from './sim-alpha';
+import { SimAlpha } from '../game/sim-alpha';
 import type { UrlOptions } from './url-options';
 
 export function sceneOptionsOf(s: Settings): SceneOptions {

@@ -6,7 +6,7 @@ import { APP_TEXT, refusal } from './app-text';
 import { HUMANS, humanRoles } from '../body/roles';
 import type { Predictor } from '../mind/predictor';
 import type { PredictionRequest, PredictionResult } from '../mind/sim-beta';
-import type { SimAlpha } from './sim-alpha';
+import type { SimAlpha } from '../game/sim-alpha';
 
 export interface FidelityFigure {
   steps: number;

@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { DivergenceError } from '../physics/sim';
 import { Loop, type LoopParts } from './loop';
-import type { SimAlpha } from './sim-alpha';
+import type { SimAlpha } from '../game/sim-alpha';
 
 /** A Sim α stand-in: 1 ms steps, and a mind whose prediction is late from `lateAtS` until `arrive()`. */
 function fakeWorld(lateAtS: number) {

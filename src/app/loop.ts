@@ -14,7 +14,7 @@ import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import { DivergenceError } from '../physics/sim';
 import { advanceAccumulator } from './clock';
 import { EARLY_DIVERGENCE_S, LAST_GOOD_AFTER_S } from './divergence';
-import type { SimAlpha } from './sim-alpha';
+import type { SimAlpha } from '../game/sim-alpha';
 
 export interface LoopParts {
   /** The current Sim α (it is rebuilt when the model changes). */

@@ -44,7 +44,7 @@ import { installAutomation } from './automation';
 import { buildMind, buildSimAlpha, PredictorCache, viewOptionsOf } from './builder';
 import { compareSimBeta, type FidelityFigure } from './fidelity';
 import { startTicker } from './ticker';
-import { vhGaze } from './gaze';
+import { vhGaze } from '../render/vh-gaze';
 import { REPLAY_TEXT, ReplayPlayer, ReplayRecorder, type ReplayFrame } from './replay';
 import { divergenceMessage, loadLastGood, revertTarget, saveLastGood } from './divergence';
 import { Loop } from './loop';
@@ -60,13 +60,13 @@ import {
   spidarSettingsOf,
   type Settings,
 } from '../settings/settings';
-import type { SimAlpha } from './sim-alpha';
+import type { SimAlpha } from '../game/sim-alpha';
 import { parseUrlOptions, type UrlOptions } from './url-options';
 import { avatarEye } from '../render/eye';
 import { AdaptiveQuality } from '../render/adaptive-quality';
 import { RollingStats } from '../math/rolling-stats';
 import { playTouch } from '../ui/sound';
-import type { Touch } from './score';
+import type { Touch } from '../game/score';
 
 /** The sharpest the view draws: the screen's own pixel ratio, at most 2. */
 const MAX_PIXEL_RATIO = Math.min(window.devicePixelRatio, 2);
@@ -232,8 +232,8 @@ class App {
   private buildWorld(): void {
     const next = buildSimAlpha(this.mj, this.settings);
     // The round's score goes on across a regenerated model.
-    if (this.alpha) next.score = this.alpha.score;
-    next.onTouch = (t) => this.showTouch(t);
+    if (this.alpha) next.referee = this.alpha.referee;
+    next.referee.onTouch = (t) => this.showTouch(t);
     next.onFallen = (t) => notify(fill(APP_TEXT.vhFell, { t: t.toFixed(3) }), 'info');
     this.replays.clear();
     next.onStep = () => this.replays.sample(next);
@@ -256,7 +256,6 @@ class App {
 
   /** A touch that has just begun: the hit body glows, a sound plays; a hit on you flashes the screen's edge. */
   private showTouch(t: Touch): void {
-    this.feedbackCount++;
     playTouch(t.kind);
     if (t.kind === 'landed') this.view.flash('vh', t.vhRole);
     if (t.kind === 'on you') {
@@ -264,8 +263,6 @@ class App {
       setTimeout(() => document.body.classList.remove('hit-on-you'), EDGE_FLASH_MS);
     }
   }
-  /** Feedback fired so far (rvh.score()). */
-  feedbackCount = 0;
   /** Draw time per frame, µs, apart from Sim α's step time; and the quality it sets. */
   private readonly drawMicros = new RollingStats(240);
   private readonly quality = new AdaptiveQuality(MAX_PIXEL_RATIO, true);
@@ -508,7 +505,7 @@ installAutomation(
     manualClock: url.manualClock,
     step: (n) => need().loop.step(n),
     touched: () => need().alpha.touchedSinceReset.touched(),
-    score: () => ({ ...need().alpha.score, feedback: need().feedbackCount }),
+    score: () => ({ ...need().alpha.score }),
     events: () => need().alpha.mind?.events() ?? [],
     state: () => need().alpha.snapshot(),
     reset: () => need().alpha.reset(),

@@ -8,7 +8,7 @@ import { add, scale } from '../math/vec';
 import type { View } from '../render/view';
 import type { Settings } from '../settings/settings';
 import type { Loop } from './loop';
-import type { SimAlpha } from './sim-alpha';
+import type { SimAlpha } from '../game/sim-alpha';
 
 /** A click-punch aims this far beyond the surface point, so the fist lands rather than stops at the skin, m. */
 const PUNCH_FOLLOW_THROUGH_M = 0.05;

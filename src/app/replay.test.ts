@@ -2,7 +2,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { DEFAULT_SCENE } from '../body/mjcf';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
-import { SimAlpha } from './sim-alpha';
+import { SimAlpha } from '../game/sim-alpha';
 import {
   EXCHANGE_LEAD_S,
   EXCHANGE_MAX_S,

@@ -4,9 +4,9 @@
 import { HUMANS, type HumanId } from '../body/roles';
 import { defineCatalog } from '../i18n/catalog';
 import type { Vec3 } from '../math/vec';
-import type { SimAlpha } from './sim-alpha';
+import type { SimAlpha } from '../game/sim-alpha';
 import { FRAME_S } from './loop';
-import { vhGaze } from './gaze';
+import { vhGaze } from '../render/vh-gaze';
 
 /** How much of Sim α's past is kept, s. */
 export const REPLAY_KEEP_S = 6;

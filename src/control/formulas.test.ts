@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { durationForPeakSpeed, minimumJerk } from './min-jerk';
+import { durationForPeakSpeed, minimumJerk } from '../math/min-jerk';
 import { pdForce, pdTorque } from './pd';
 import { quatErrorVec } from '../math/vec';
 

@@ -1,7 +1,7 @@
 // A reach (paper 2.5, 3.6): a body, a target position and a target time, followed on a minimum-jerk path.
 import type { Role } from '../body/roles';
 import type { BodyTarget } from './human-controller';
-import { minimumJerk } from './min-jerk';
+import { minimumJerk } from '../math/min-jerk';
 import type { Vec3 } from '../math/vec';
 
 export interface Reach {

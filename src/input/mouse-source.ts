@@ -2,7 +2,7 @@
 // of the avatar, the wheel moves that plane nearer or farther, a key or button switches hands, and a click
 // throws a fast punch at the point under the cursor (the punch itself is run by Sim α).
 import type { Side } from '../body/roles';
-import { durationForPeakSpeed, minimumJerk } from '../control/min-jerk';
+import { durationForPeakSpeed, minimumJerk } from '../math/min-jerk';
 import { add, dist, scale, sub, type Vec3 } from '../math/vec';
 import type { HandTarget, InputSource } from './source';
 

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { minimumJerk } from '../control/min-jerk';
+import { minimumJerk } from '../math/min-jerk';
 import { dist, norm, sub, type Vec3 } from '../math/vec';
 import {
   punchEndS,

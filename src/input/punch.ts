@@ -4,8 +4,8 @@
 // minimum-jerk. A feint runs the phase only to a share of the path; a retargeted punch leaves its path
 // half-way on a minimum-jerk move from its current position, velocity and acceleration to a new target.
 import type { Side } from '../body/roles';
-import { minimumJerk } from '../control/min-jerk';
-import { add, norm, scale, sub, type Vec3 } from '../math/vec';
+import { durationForPeakSpeed, minimumJerk } from '../math/min-jerk';
+import { add, dist, norm, scale, sub, type Vec3 } from '../math/vec';
 import type { HandTarget } from './source';
 
 export type PunchShape = 'straight' | 'hook' | 'uppercut';
@@ -250,4 +250,45 @@ export function shapedPunch(spec: ShapedPunchSpec): Punch {
     throw new Error('a shaped punch needs a positive peak speed and distance');
   }
   return { ...p, durationS };
+}
+
+/** A punch asked for by its target and speed (rvh.punch, a click), before it is built from where the hand is. */
+export interface PunchRequest {
+  hand: Side;
+  target: Vec3;
+  /** Seconds from now until the fist arrives; default from the peak speed. */
+  duration?: number;
+  /** Peak hand speed when no duration is given, m/s (the click-punch setting). */
+  peakSpeedMps?: number;
+  /** A curved path; straight by default. */
+  shape?: PunchShape;
+  /** How far a hook or uppercut bends, as a share of the distance. */
+  bendShare?: number;
+  /** A feint: the hand stops at this share of its path and goes back. */
+  feintShare?: number;
+  /** The punch switches to another target at a share of its path. */
+  retarget?: PunchRetarget;
+}
+
+/**
+ * The punch a request asks for, from the hand's point `from` at startS: a straight minimum-jerk punch, or a shaped
+ * one (hook, uppercut, feint, retarget); it goes home to `home`. Throws, in words, on a request that makes none.
+ */
+export function requestedPunch(req: PunchRequest, from: Vec3, home: Vec3, startS: number): Punch {
+  if (req.duration === undefined && req.peakSpeedMps === undefined) {
+    throw new Error('a punch needs a duration or a peak speed');
+  }
+  if (!req.target.every(Number.isFinite)) throw new Error('a punch needs a finite target');
+  const shaped = req.shape !== undefined || req.feintShare !== undefined || req.retarget !== undefined;
+  let p: Punch;
+  if (shaped) {
+    const spec = { ...req, from, target: [...req.target] as Vec3, home, startS, peakSpeedMps: req.peakSpeedMps ?? 1 };
+    p = shapedPunch(spec);
+    if (req.duration !== undefined) p = { ...p, durationS: req.duration };
+  } else {
+    const durationS = req.duration ?? durationForPeakSpeed(dist(from, req.target), req.peakSpeedMps ?? NaN);
+    p = { hand: req.hand, from, target: [...req.target], home, startS, durationS, returnS: PUNCH_RETURN_S };
+  }
+  if (!(p.durationS > 0)) throw new Error('a punch needs a positive duration');
+  return p;
 }

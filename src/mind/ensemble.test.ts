@@ -1,5 +1,5 @@
 import { beforeAll, describe, expect, it } from 'vitest';
-import { SimAlpha } from '../app/sim-alpha';
+import { SimAlpha } from '../game/sim-alpha';
 import { DEFAULT_SCENE } from '../body/mjcf';
 import { seededRandom } from '../math/random';
 import type { Mujoco } from '../physics/load-mujoco';

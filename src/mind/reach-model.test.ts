@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { minimumJerk } from '../control/min-jerk';
+import { minimumJerk } from '../math/min-jerk';
 import { punchTarget, shapedPunch } from '../input/punch';
 import { seededRandom } from '../math/random';
 import { dist, sub, type Vec3 } from '../math/vec';

@@ -90,7 +90,7 @@ describe('physics boundary', () => {
   });
 
   it('gives the contact force on the avatar pushing it away from the VH', async () => {
-    const { SimAlpha } = await import('../app/sim-alpha');
+    const { SimAlpha } = await import('../game/sim-alpha');
     const w = new SimAlpha(mj, DEFAULT_SCENE);
     w.run(100);
     const head = w.bodyPos('vh', 'head');

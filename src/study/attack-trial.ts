@@ -1,7 +1,7 @@
 // The study's 8 attacks (paper 4.3) thrown at a VH in Sim α under the manual clock, as a study clip throws them: what
 // each did to the VH (landed, threw it, the impulse it took, how far it turned). The torque VH's tests and bench share it.
 import type { SceneOptions } from '../body/mjcf';
-import { SimAlpha } from '../app/sim-alpha';
+import { SimAlpha } from '../game/sim-alpha';
 import { rollPitchYaw, wrapAngle, type Vec3 } from '../math/vec';
 import { seededRandom } from '../math/random';
 import { DEFAULT_MIND_PARAMS } from '../mind/params';

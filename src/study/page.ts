@@ -2,7 +2,7 @@
 // with the avatar hidden, answers kept in IndexedDB, results beside the paper's Fig. 17 and 18, export and import,
 // and the automated observer. window.study is its automation hook for the e2e tests.
 import wasmUrl from '@mujoco/mujoco/mujoco.wasm?url';
-import { SimAlpha } from '../app/sim-alpha';
+import { SimAlpha } from '../game/sim-alpha';
 import { DEFAULT_SCENE } from '../body/mjcf';
 import { DEFAULT_MIND_PARAMS } from '../mind/params';
 import { LocalPredictor } from '../mind/predictor';

@@ -1,8 +1,8 @@
 // Clips for the legibility study (paper 4.3): real Sim α runs, seeded, under the manual clock, through the same
 // code as the app (SimAlpha, its Mind, Sim β), stored as pose trajectories of the VH: its bodies (for the automated
 // observer) and its geoms' poses (for an exact replay in three.js). Nothing is re-simulated at replay.
-import { vhGaze } from '../app/gaze';
-import { SimAlpha } from '../app/sim-alpha';
+import { vhGaze } from '../render/vh-gaze';
+import { SimAlpha } from '../game/sim-alpha';
 import { DEFAULT_SCENE, type SceneOptions } from '../body/mjcf';
 import { humanRoles, type Side } from '../body/roles';
 import { seededRandom } from '../math/random';

@@ -1,13 +1,13 @@
 import { beforeAll, describe, expect, it } from 'vitest';
-import { SimAlpha } from '../app/sim-alpha';
+import { SimAlpha } from './sim-alpha';
 import { DEFAULT_SCENE } from '../body/mjcf';
 import { seededRandom } from '../math/random';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
-import { Mind } from './mind';
-import { DEFAULT_MIND_PARAMS } from './params';
-import type { Predictor } from './predictor';
-import type { PredictionRequest } from './sim-beta';
+import { Mind } from '../mind/mind';
+import { DEFAULT_MIND_PARAMS } from '../mind/params';
+import type { Predictor } from '../mind/predictor';
+import type { PredictionRequest } from '../mind/sim-beta';
 
 let mj: Mujoco;
 beforeAll(async () => {

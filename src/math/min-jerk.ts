@@ -1,5 +1,5 @@
 // Minimum-jerk reach (paper appendix C, Flash & Hogan): x(t) = x0 + (xf − x0)(10τ³ − 15τ⁴ + 6τ⁵).
-import type { Vec3 } from '../math/vec';
+import type { Vec3 } from './vec';
 
 export interface TrajectoryPoint {
   pos: Vec3;

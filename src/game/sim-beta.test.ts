@@ -1,12 +1,12 @@
 import { beforeAll, describe, expect, it } from 'vitest';
-import { SimAlpha } from '../app/sim-alpha';
+import { SimAlpha } from './sim-alpha';
 import { DEFAULT_SCENE } from '../body/mjcf';
 import type { HumanId, Role } from '../body/roles';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
 import { World } from '../world/world';
-import { resultProblem } from './result-check';
-import { runRollout, type PredictionRequest, type PredictionResult } from './sim-beta';
+import { resultProblem } from '../mind/result-check';
+import { runRollout, type PredictionRequest, type PredictionResult } from '../mind/sim-beta';
 
 let mj: Mujoco;
 beforeAll(async () => {

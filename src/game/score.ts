@@ -11,9 +11,11 @@ export interface Score {
   landedOnYou: number;
   blocked: number;
   dodged: number;
+  /** Touches shown and played so far (each begun touch of touchOf). */
+  feedback: number;
 }
 
-export const EMPTY_SCORE: Readonly<Score> = { landed: 0, landedOnYou: 0, blocked: 0, dodged: 0 };
+export const EMPTY_SCORE: Readonly<Score> = { landed: 0, landedOnYou: 0, blocked: 0, dodged: 0, feedback: 0 };
 
 /** A new touch the page shows: where, and what it means. */
 export interface Touch {

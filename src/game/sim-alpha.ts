@@ -3,31 +3,21 @@
 import type { SceneOptions } from '../body/mjcf';
 import { HUMANS, SIDES, hand, humanRoles, type HumanId, type Role, type Side } from '../body/roles';
 import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
-import { durationForPeakSpeed } from '../control/min-jerk';
-import {
-  PUNCH_RETURN_S,
-  PUNCH_STOP_CONTACT_N,
-  punchEndS,
-  punchStopped,
-  shapedPunch,
-  type Punch,
-  type PunchRetarget,
-  type PunchShape,
-} from '../input/punch';
+import { punchEndS, punchStopped, requestedPunch, type Punch, type PunchRequest } from '../input/punch';
 import { IDLE_SOURCE, type InputSource } from '../input/source';
 import { RollingStats } from '../math/rolling-stats';
-import { dist, type Vec3 } from '../math/vec';
+import type { Vec3 } from '../math/vec';
 import { stepCommands } from '../mind/commands';
-import { handPlanTarget, type HandPlan } from '../mind/hand-plan';
+import { avatarHandTarget, type AvatarHandPlan } from '../input/hand-plan';
 import type { Mind, MindSnapshot } from '../mind/mind';
 import type { ThreatTarget } from '../mind/trigger';
 import type { MindWorld } from '../mind/world-view';
 import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
 import type { HumanContact } from '../physics/sim';
-import { FALL_SHARE } from '../world/push-trial';
 import { World } from '../world/world';
-import { EMPTY_SCORE, punchOutcome, touchOf, userFistOf, type Score, type Touch } from './score';
+import { FallWatch } from './fall-watch';
+import { Referee } from './referee';
 
 export interface BodyState {
   pos: Vec3;
@@ -43,26 +33,6 @@ export interface SimAlphaSnapshot {
   mind?: MindSnapshot;
 }
 
-export interface PunchRequest {
-  hand: Side;
-  target: Vec3;
-  /** Seconds from now until the fist arrives; default from the peak speed. */
-  duration?: number;
-  /** Peak hand speed when no duration is given, m/s (the click-punch setting). */
-  peakSpeedMps?: number;
-  /** A curved path (src/input/punch.ts); straight by default. */
-  shape?: PunchShape;
-  /** How far a hook or uppercut bends, as a share of the distance. */
-  bendShare?: number;
-  /** A feint: the hand stops at this share of its path and goes back. */
-  feintShare?: number;
-  /** The punch switches to another target at a share of its path. */
-  retarget?: PunchRetarget;
-}
-
-/** How long the VH lies fallen (waist below FALL_SHARE of its standing height) before both humans are reset, s. */
-export const FALLEN_RESET_S = 1;
-
 export class SimAlpha implements MindWorld {
   readonly world: World;
   /** The VH's mind; without one the VH only holds its guard. */
@@ -77,21 +47,13 @@ export class SimAlpha implements MindWorld {
   readonly stepMicros = new RollingStats(4096);
   /** Every body pair that touched since the last reset, in any clock (rvh.touched()). */
   readonly touchedSinceReset = new ContactLog();
-  /** The round's score (rvh.score()); a reset of the humans keeps it. */
-  score: Score = { ...EMPTY_SCORE };
-  /** Each touch that has just begun (the page flashes and plays it). */
-  onTouch: (t: Touch) => void = () => {};
+  /** The round's score and its touches (the page's rules: game/referee.ts); a reset of the humans keeps the score. */
+  referee = new Referee();
   /** After every step (the page records frames for its replay). */
   onStep: () => void = () => {};
   /** The VH lay fallen FALLEN_RESET_S and both humans were reset to guard, at Sim α time tS (the page says so). */
   onFallen: (tS: number) => void = () => {};
-  /** The VH's waist height standing in guard, m, and since when it has been below FALL_SHARE of it, s. */
-  private readonly standingWaistZ: number;
-  private fallenSinceS: number | undefined;
-  /** The VH bodies each running user punch's fist has touched. */
-  private readonly punchTouches = new Map<Punch, Set<Role>>();
-  /** The body pairs touching after the last step (a touch begins when its pair was not). */
-  private touching = new Set<string>();
+  private readonly fallWatch: FallWatch;
 
   constructor(
     mj: Mujoco,
@@ -112,7 +74,7 @@ export class SimAlpha implements MindWorld {
     const fist = Math.max(halfAxis('avatar', 'left_hand'), halfAxis('avatar', 'right_hand'));
     const target = (role: 'head' | 'chest') => ({ pos: this.bodyPos('vh', role), reachM: halfAxis('vh', role) + fist });
     this.vhTargets = { head: target('head'), chest: target('chest') };
-    this.standingWaistZ = this.bodyPos('vh', 'waist')[2];
+    this.fallWatch = new FallWatch(this.bodyPos('vh', 'waist')[2]);
   }
 
   get sim() {
@@ -144,10 +106,9 @@ export class SimAlpha implements MindWorld {
   reset(): void {
     this.world.reset();
     this.punches = [];
-    this.punchTouches.clear();
-    this.touching.clear();
+    this.referee.humansReset();
     this.touchedSinceReset.clear();
-    this.fallenSinceS = undefined;
+    this.fallWatch.reset();
     this.mind?.reset();
   }
 
@@ -155,8 +116,8 @@ export class SimAlpha implements MindWorld {
    * What each avatar hand does now: a running scripted punch, else the input source's target, else its
    * guard. The same plans, sent to Sim β, make it apply exactly Sim α's controls.
    */
-  handPlans(t: number): Record<Side, HandPlan> {
-    const plans = {} as Record<Side, HandPlan>;
+  handPlans(t: number): Record<Side, AvatarHandPlan> {
+    const plans = {} as Record<Side, AvatarHandPlan>;
     for (const side of SIDES) {
       const punch = this.punches.find((p) => p.hand === side && t <= punchEndS(p));
       const source = punch ? undefined : this.input.handTarget(side, t);
@@ -171,55 +132,20 @@ export class SimAlpha implements MindWorld {
   tick(): readonly HumanContact[] {
     const t0 = performance.now();
     const t = this.world.time;
-    for (const p of this.punches) if (t > punchEndS(p)) this.endPunch(p);
+    for (const p of this.punches) if (t > punchEndS(p)) this.referee.ended(p);
     this.punches = this.punches.filter((p) => t <= punchEndS(p));
     const contacts = this.world.step((now) =>
       stepCommands(this.mind ? this.mind.update(this) : [], this.handPlans(now), now),
     );
     this.touchedSinceReset.record(t, contacts);
-    this.scoreContacts(contacts);
-    this.watchFall();
+    for (const p of this.referee.contacts(contacts, this.punches)) this.stop(p);
+    if (this.fallWatch.update(this.world.time, this.bodyPos('vh', 'waist')[2])) {
+      this.reset();
+      this.onFallen(this.world.time);
+    }
     this.stepMicros.push((performance.now() - t0) * 1000);
     this.onStep();
     return contacts;
-  }
-
-  /**
-   * A VH on its own feet can fall (a balance its motors cannot keep): lying FALLEN_RESET_S, both humans are reset to
-   * guard, as a person would get up, and the page says so.
-   */
-  private watchFall(): void {
-    const t = this.world.time;
-    if (this.bodyPos('vh', 'waist')[2] >= FALL_SHARE * this.standingWaistZ) {
-      this.fallenSinceS = undefined;
-      return;
-    }
-    this.fallenSinceS ??= t;
-    if (t - this.fallenSinceS < FALLEN_RESET_S) return;
-    this.reset();
-    this.onFallen(t);
-  }
-
-  /** Touches that begin this step, the VH bodies each running punch's fist met, and the fists stopped (punchStopped). */
-  private scoreContacts(contacts: readonly HumanContact[]): void {
-    const now = new Set<string>();
-    const stopped = new Set<Punch>();
-    for (const c of contacts) {
-      const key = `${c.vhRole}|${c.avatarRole}`;
-      now.add(key);
-      const side = userFistOf(c);
-      const punch = side && this.punches.find((p) => p.hand === side);
-      if (punch) {
-        this.punchTouches.get(punch)?.add(c.vhRole);
-        if (c.normalForceN >= PUNCH_STOP_CONTACT_N) stopped.add(punch);
-      }
-      const touch = this.touching.has(key) ? undefined : touchOf(c);
-      if (!touch) continue;
-      if (touch.kind === 'on you') this.score.landedOnYou++;
-      this.onTouch(touch);
-    }
-    this.touching = now;
-    for (const p of stopped) this.stop(p);
   }
 
   /** A punch whose fist the VH stopped goes home from where the fist is (input/punch.ts: punchStopped). */
@@ -227,26 +153,20 @@ export class SimAlpha implements MindWorld {
     const stopped = punchStopped(p, this.world.time, this.bodyPos('avatar', hand(p.hand)));
     if (stopped === p) return;
     this.punches = this.punches.map((q) => (q === p ? stopped : q));
-    this.punchTouches.set(stopped, this.punchTouches.get(p) ?? new Set());
-    this.punchTouches.delete(p);
+    this.referee.replaced(p, stopped);
   }
 
-  /** A punch that ends (or is replaced) counts as landed, blocked or dodged. */
-  private endPunch(p: Punch): void {
-    const touched = this.punchTouches.get(p);
-    if (!touched) return;
-    this.punchTouches.delete(p);
-    const outcome = punchOutcome(touched);
-    this.score[outcome]++;
+  get score() {
+    return this.referee.score;
   }
 
   resetScore(): void {
-    this.score = { ...EMPTY_SCORE };
+    this.referee.resetScore();
   }
 
   /** The user's hand: the target the avatar's hand follows (MindWorld.userHand). */
   userHand(side: Side): { pos: Vec3; vel: Vec3 } {
-    return handPlanTarget(this.handPlans(this.world.time)[side], this.world.time);
+    return avatarHandTarget(this.handPlans(this.world.time)[side], this.world.time);
   }
 
   /** Advance n steps; the body pairs of the two humans that touched meanwhile. */
@@ -276,33 +196,16 @@ export class SimAlpha implements MindWorld {
    * when the avatar's hand still lags a mouse move.
    */
   punch(req: PunchRequest): Punch {
-    const from = this.userHand(req.hand).pos;
-    if (req.duration === undefined && req.peakSpeedMps === undefined) {
-      throw new Error('a punch needs a duration or a peak speed');
-    }
-    if (!req.target.every(Number.isFinite)) throw new Error('a punch needs a finite target');
-    const home = this.guardHands.avatar[req.hand];
-    const startS = this.world.time;
-    const shaped = req.shape !== undefined || req.feintShare !== undefined || req.retarget !== undefined;
-    let p: Punch;
-    if (shaped) {
-      const spec = { ...req, from, target: [...req.target] as Vec3, home, startS, peakSpeedMps: req.peakSpeedMps ?? 1 };
-      p = shapedPunch(spec);
-      if (req.duration !== undefined) p = { ...p, durationS: req.duration };
-    } else {
-      const durationS = req.duration ?? durationForPeakSpeed(dist(from, req.target), req.peakSpeedMps ?? NaN);
-      p = { hand: req.hand, from, target: [...req.target], home, startS, durationS, returnS: PUNCH_RETURN_S };
-    }
-    if (!(p.durationS > 0)) throw new Error('a punch needs a positive duration');
+    const p = requestedPunch(req, this.userHand(req.hand).pos, this.guardHands.avatar[req.hand], this.world.time);
     this.throwPunch(p);
     return p;
   }
 
   /** Run a punch already built (e.g. from the bench's punch library), replacing one of the same hand. */
   throwPunch(p: Punch): void {
-    for (const q of this.punches) if (q.hand === p.hand) this.endPunch(q);
+    for (const q of this.punches) if (q.hand === p.hand) this.referee.ended(q);
     this.punches = [...this.punches.filter((q) => q.hand !== p.hand), p];
-    this.punchTouches.set(p, new Set());
+    this.referee.started(p);
   }
 
   /** Every body's pose and velocity, the contacts of the last step and the mind's state (rvh.state()). */
