@@ -9,6 +9,7 @@ import { benchLive, benchSimBeta, type BetaFigure, type LiveFigure } from './min
 import { runAll, type StepFigures } from './step-bench';
 import { defaultLibrary, runLibraryEpisodeLive, type LibraryOutcome } from './landing-bench';
 import { eventLoopYielder } from './yield';
+import { spawnSimBeta } from '../src/workers/spawn';
 import type { Mujoco } from '../src/physics/load-mujoco';
 
 export interface BrowserBench {
@@ -54,6 +55,7 @@ window.benchResult = (async () => {
     { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS },
     DEFAULT_CONTROL_GAINS,
     wasmUrl,
+    spawnSimBeta,
     (m) => console.error(m),
     poolSize(navigator.hardwareConcurrency),
   );

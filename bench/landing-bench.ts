@@ -3,7 +3,8 @@
 // and speed: the share landing on head or chest, the mean decision latency, the peak contact forces of blocked
 // and of landed punches; for feints, the share of reactions revised within 50 ms of the stop. Figures are
 // printed, never asserted. Shared by Node (bench/landing-shard.ts) and Chromium (bench/browser-bench.ts).
-import { Loop } from '../src/app/loop';
+import { realTimeClock } from '../src/game/clock';
+import { Stepper } from '../src/game/stepper';
 import { SimAlpha } from '../src/game/sim-alpha';
 import { DEFAULT_SETTINGS } from '../src/settings/settings';
 import { DEFAULT_SCENE, type SceneOptions } from '../src/body/mjcf';
@@ -149,25 +150,18 @@ export async function runLibraryEpisodeLive(
 }
 
 /**
- * Run Sim α `steps` steps in real time with the page's own loop (src/app/loop.ts: the wall clock, the lag cap, the
+ * Run Sim α `steps` steps in real time with the page's own stepper (src/game/stepper.ts: the wall clock, the lag cap, the
  * hold for a late prediction), a frame whenever the event loop is free so the worker's messages land.
  */
 export async function runLive(w: SimAlpha, steps: number, yieldNow: () => Promise<void>): Promise<{ heldS: number }> {
-  const loop = new Loop({
-    alpha: () => w,
-    spidar: { engaged: false, afterStep: () => {} },
-    emulator: undefined,
-    manualClock: false,
-    maxLagPerFrameMs: () => DEFAULT_SETTINGS.maxLagPerFrameMs,
-    timeScale: () => 1,
-    maxPredictionHoldMs: () => DEFAULT_SETTINGS.maxPredictionHoldMs,
-    nextFrame: yieldNow,
-    notify: (m) => console.error(m),
+  const loop = new Stepper({
+    world: () => w,
+    clock: realTimeClock(() => DEFAULT_SETTINGS),
+    failed: (e) => console.error(e.message),
     diverged: (e) => {
       console.error(e.message);
       w.reset();
     },
-    ranWell: () => {},
   });
   const endS = w.time + steps * w.timestep - 1e-9;
   let last = performance.now();

@@ -27,6 +27,7 @@ import { withChromium } from './chromium';
 import { benchSoak, SOAK_METRICS } from './soak-bench';
 import { benchHaptic, TARGET_FORCE_HZ, TARGET_MAX_FPS, type PerSecond, type Spread } from './haptic-bench';
 import { benchChaos } from './chaos-bench';
+import { benchHarness } from './harness-bench';
 import {
   benchLiveness,
   PUNCH_STEPS,
@@ -440,6 +441,24 @@ async function livenessBench(): Promise<void> {
   writeResult('liveness.json', l);
 }
 
+async function harnessBench(): Promise<void> {
+  console.log('\n== The test harness (issue 22): rvh.step under the manual clock, headless Chromium ==');
+  const h = await benchHarness();
+  const call = (c: { median: number; mean: number }) => `${fixed(c.median, 2)} median, ${fixed(c.mean, 2)} mean`;
+  console.log(
+    table(
+      ['figure', 'wall ms'],
+      [
+        ['rvh.step(1), one call', call(h.stepCall)],
+        ['rvh.step(1), one call, device=emulated (not connected)', call(h.stepCallEmulated)],
+        ['per simulated ms, emulated SPIDAR-H armed (rvh.step(100))', fixed(h.connectedMsPerSimMs, 2)],
+      ],
+    ),
+  );
+  console.log('Targets: ≤ 2 ms a call with or without the emulator; ≤ 2 ms of wall time per simulated ms connected');
+  writeResult('harness.json', h);
+}
+
 /** Every bench by the name `npm run bench -- <name>` runs; `npm run bench` alone runs them all in this order. */
 const BENCHES: Record<string, () => Promise<void>> = {
   step: stepBench,
@@ -451,6 +470,7 @@ const BENCHES: Record<string, () => Promise<void>> = {
   chaos: chaosBench,
   torque: torqueBench,
   liveness: livenessBench,
+  harness: harnessBench,
 };
 
 /** The benches the arguments name (all of them for none); throws naming the known ones for an unknown name. */

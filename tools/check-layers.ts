@@ -103,7 +103,7 @@ export function checkLayers(): LayerReport {
     graph.set(file, [...imports, ...urls]);
     for (const [targets, how] of [
       [imports, ''],
-      [urls, ' (new URL)'],
+      [urls, ' (new URL(…, import.meta.url))'],
     ] as const) {
       for (const t of targets) {
         edges++;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { advanceAccumulator } from './clock';
+import { advanceAccumulator } from '../game/clock';
 import { parseUrlOptions } from './url-options';
 import { RollingStats } from '../math/rolling-stats';
 

@@ -3,7 +3,7 @@
 // settings that ran (or the defaults), so a bad stored gain cannot freeze the app on every reload.
 import { defineCatalog, fill } from '../i18n/catalog';
 import type { Label } from '../i18n/lang';
-import { DEFAULT_SETTINGS, SETTINGS_SCHEMA, type Settings } from '../settings/settings';
+import { DEFAULT_SETTINGS, patchSettings, SETTINGS_SCHEMA, type Settings } from '../settings/settings';
 
 /** A divergence this soon after a world was built (Sim α time) is blamed on its settings, s. */
 export const EARLY_DIVERGENCE_S = 0.1;
@@ -65,6 +65,16 @@ export function loadLastGood(storage: Pick<Storage, 'getItem'>): Record<string, 
     return typeof parsed === 'object' && parsed !== null && !Array.isArray(parsed)
       ? (parsed as Record<string, unknown>)
       : undefined;
+  } catch {
+    return undefined;
+  }
+}
+
+/** The last settings that ran, whole (the defaults patched with them); undefined if none are stored or they no longer pass. */
+export function lastGoodSettings(storage: Pick<Storage, 'getItem'>): Settings | undefined {
+  const stored = loadLastGood(storage);
+  try {
+    return stored && patchSettings(DEFAULT_SETTINGS, stored);
   } catch {
     return undefined;
   }

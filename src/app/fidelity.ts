@@ -19,6 +19,8 @@ export async function compareSimBeta(
   predictor: Predictor,
   betaTimestepS: number,
   steps: number,
+  /** Sim α's steps, through the page's stepper. */
+  step: (n: number) => Promise<unknown>,
 ): Promise<FidelityFigure> {
   if (alpha.mind?.params.predictionEnabled) {
     throw refusal(APP_TEXT.fidelityMindOn);
@@ -44,7 +46,7 @@ export async function compareSimBeta(
   const beta = result.trajectory ?? [];
   let worst = 0;
   for (const row of beta) {
-    await alpha.runAwaitingMind(stride);
+    await step(stride);
     alpha.world.positionsOf(record).forEach((x, k) => (worst = Math.max(worst, Math.abs(x - row[k]))));
   }
   return { steps: beta.length, maxDifferenceM: worst, betaTimestepS };

@@ -7,8 +7,8 @@ import type { MouseSource } from '../input/mouse-source';
 import { add, scale } from '../math/vec';
 import type { View } from '../render/view';
 import type { Settings } from '../settings/settings';
-import type { Loop } from './loop';
 import type { SimAlpha } from '../game/sim-alpha';
+import type { Stepper } from '../game/stepper';
 
 /** A click-punch aims this far beyond the surface point, so the fist lands rather than stops at the skin, m. */
 const PUNCH_FOLLOW_THROUGH_M = 0.05;
@@ -30,7 +30,7 @@ export interface PageInputParts {
   alpha: () => SimAlpha;
   settings: () => Settings;
   applySettings: (patch: Partial<Settings>) => void;
-  loop: Loop;
+  stepper: Stepper;
   /** Play the last exchange (L, the button); Esc ends it. */
   replay: () => void;
   stopReplay: () => void;
@@ -94,13 +94,13 @@ export function wirePageInput(p: PageInputParts): void {
     'wheel',
     (ev) => {
       ev.preventDefault();
-      p.applySettings({ mouseDepthM: mouse.changeDepth(ev.deltaY > 0 ? -WHEEL_DEPTH_STEP_M : WHEEL_DEPTH_STEP_M) });
+      p.applySettings({ mouseDepthM: mouse.depthAfter(ev.deltaY > 0 ? -WHEEL_DEPTH_STEP_M : WHEEL_DEPTH_STEP_M) });
     },
     { passive: false },
   );
-  const switchHand = () => p.applySettings({ activeHand: mouse.switchHand() });
+  const switchHand = () => p.applySettings({ activeHand: mouse.otherHand() });
   const reset = () => p.alpha().reset();
-  const pause = () => (p.loop.paused = !p.loop.paused);
+  const pause = () => (p.stepper.paused = !p.stepper.paused);
   const on = (id: string, run: () => void) => document.getElementById(id)?.addEventListener('click', run);
   on('switch-hand', switchHand);
   on('reset', reset);
@@ -128,7 +128,7 @@ export function wirePageInput(p: PageInputParts): void {
     else if (key === ' ') {
       ev.preventDefault();
       pause();
-    } else if (key === '.') p.loop.singleStep(performance.now());
+    } else if (key === '.') p.stepper.singleStep(performance.now());
     else if (key === 'f') requestFullscreen();
     else if (key === 'p') setPresenting(!document.body.classList.contains('presenting'));
     else if (key === '?') toggleHelp();

@@ -11,7 +11,7 @@ import {
   ReplayRecorder,
   type ReplayFrame,
 } from './replay';
-import { FRAME_S } from './loop';
+import { FRAME_S } from '../game/stepper';
 
 const frame = (t: number): ReplayFrame => ({
   t,

@@ -5,7 +5,7 @@ import { HUMANS, type HumanId } from '../body/roles';
 import { defineCatalog } from '../i18n/catalog';
 import type { Vec3 } from '../math/vec';
 import type { SimAlpha } from '../game/sim-alpha';
-import { FRAME_S } from './loop';
+import { FRAME_S } from '../game/stepper';
 import { vhGaze } from '../render/vh-gaze';
 
 /** How much of Sim α's past is kept, s. */

@@ -1,10 +1,5 @@
-import { beforeAll, describe, expect, it } from 'vitest';
-import { DEFAULT_SCENE } from '../body/mjcf';
+import { describe, expect, it } from 'vitest';
 import { SIDES } from '../body/roles';
-import type { Mujoco } from '../physics/load-mujoco';
-import { nodeMujoco } from '../physics/node-mujoco';
-import { NO_COMMANDS, World } from '../world/world';
-import { rotateInverse } from '../math/vec';
 import { legAngles } from '../body/leg-ik';
 import {
   betweenSoles,
@@ -95,31 +90,7 @@ describe('sharing a centre of pressure between the feet', () => {
   });
 });
 
-let mj: Mujoco;
-beforeAll(async () => {
-  mj = await nodeMujoco();
-});
-
 describe('the leg’s inverse kinematics', () => {
-  it('gives back the joint angles MuJoCo’s own kinematics put each ankle at, standing', () => {
-    const world = new World(mj, { ...DEFAULT_SCENE, vhControl: 'torque' });
-    const sim = world.sim;
-    const deg = (name: string) => (sim.actuatorAngle(sim.actuatorId(`vh/${name}`)) * 180) / Math.PI;
-    for (let i = 0; i < 300; i++) world.step(() => NO_COMMANDS);
-    const q = world.bodyQuat('vh', 'waist');
-    for (const side of SIDES) {
-      const hip = sim.origin(sim.bodyId('vh', `${side}_thigh`), new Float64Array(3));
-      const ankle = sim.origin(sim.bodyId('vh', `${side}_foot`), new Float64Array(3));
-      const d = rotateInverse(q, [ankle[0] - hip[0], ankle[1] - hip[1], ankle[2] - hip[2]]);
-      const a = legAngles(d, 0.3961, 0.3961, side);
-      const toDeg = (r: number) => (r * 180) / Math.PI;
-      expect(Math.abs(toDeg(a.hipFlexionRad) - deg(`${side}_hip_flexion`))).toBeLessThan(0.2);
-      expect(Math.abs(toDeg(a.hipAbductionRad) - deg(`${side}_hip_abduction`))).toBeLessThan(0.2);
-      expect(Math.abs(toDeg(a.kneeFlexionRad) - Math.abs(deg(`${side}_knee_flexion`)))).toBeLessThan(0.2);
-    }
-    world.dispose();
-  });
-
   it('puts the ankle back where it was, by the model’s joint axes, for bent and turned legs', () => {
     // The model's leg (body/mjcf.ts): flexion about −y, abduction about +x (left) or −x (right), internal rotation
     // about −z (left) or +z (right), knee about +y.

@@ -132,6 +132,7 @@ export class SimAlpha implements MindWorld {
   tick(): readonly HumanContact[] {
     const t0 = performance.now();
     const t = this.world.time;
+    this.input.update?.(t);
     for (const p of this.punches) if (t > punchEndS(p)) this.referee.ended(p);
     this.punches = this.punches.filter((p) => t <= punchEndS(p));
     const contacts = this.world.step((now) =>
@@ -173,19 +174,6 @@ export class SimAlpha implements MindWorld {
   run(n: number): TouchedPair[] {
     const log = new ContactLog();
     for (let i = 0; i < n; i++) log.record(this.world.time, this.tick());
-    return log.touched();
-  }
-
-  /**
-   * Advance n steps; under the manual clock, waits for a prediction whose result is due before going on. The
-   * touched pairs are added to `log` (a caller's, over several calls) and returned.
-   */
-  async runAwaitingMind(n: number, log = new ContactLog()): Promise<TouchedPair[]> {
-    for (let i = 0; i < n; i++) {
-      const due = this.mind?.waitFor(this.world.time);
-      if (due) await due;
-      log.record(this.world.time, this.tick());
-    }
     return log.touched();
   }
 

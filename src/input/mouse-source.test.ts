@@ -17,14 +17,25 @@ const geometry = {
 let now = 0;
 /** The hand's target once its move to the pointer's point (starting now) has ended. */
 function settled(m: MouseSource, hand: 'left' | 'right') {
-  m.handTarget(hand, now);
+  m.update(now);
   now += 5;
+  m.update(now);
   return m.handTarget(hand, now);
+}
+/** A mouse source whose settings are held here, as the page's settings hold them. */
+function mouse(activeHand: 'left' | 'right', mouseDepthM: number) {
+  const prefs = { activeHand, mouseDepthM };
+  return { m: new MouseSource(geometry, () => prefs), prefs };
+}
+/** The hand's target at t, after the step at t began. */
+function at(m: MouseSource, t: number) {
+  m.update(t);
+  return m.handTarget('right', t)!;
 }
 
 describe('mouse source', () => {
   it('puts the active hand where the pointer ray meets the plane in front of the avatar', () => {
-    const m = new MouseSource(geometry, 'right', 0.3);
+    const { m } = mouse('right', 0.3);
     m.pointerMoved([1.2, 0.1, 1.5], [-1, 0, 0]);
     const [x, y, z] = settled(m, 'right')!.pos;
     expect(x).toBeCloseTo(0.45, 12);
@@ -32,32 +43,35 @@ describe('mouse source', () => {
     expect(settled(m, 'left')).toBeUndefined();
   });
   it('keeps the target within the arm’s reach and moves the plane with the wheel', () => {
-    const m = new MouseSource(geometry, 'right', 0.3);
+    const { m, prefs } = mouse('right', 0.3);
     m.pointerMoved([1.2, 3, 1.5], [-1, 0, 0]);
     const p = settled(m, 'right')!.pos;
     expect(Math.hypot(p[0] - 0.75, p[1] - 0.2, p[2] - 1.33)).toBeCloseTo(0.6, 9);
     m.pointerMoved([1.2, 0.2, 1.33], [-1, 0, 0]);
-    expect(m.changeDepth(0.1)).toBeCloseTo(0.4, 12);
+    expect(m.depthAfter(0.1)).toBeCloseTo(0.4, 12);
+    prefs.mouseDepthM = m.depthAfter(0.1);
+    m.depthChanged();
     expect(settled(m, 'right')!.pos[0]).toBeCloseTo(0.35, 12);
-    expect(m.changeDepth(5)).toBe(0.8);
+    expect(m.depthAfter(5)).toBe(0.8);
   });
   it('moves the hand to a new point as an arm would: from its guard, then from where it is, without a jump', () => {
-    const m = new MouseSource(geometry, 'right', 0.3);
+    const { m } = mouse('right', 0.3);
     m.pointerMoved([1.2, 0.15, 1.6], [-1, 0, 0]);
-    const start = m.handTarget('right', 1)!;
+    const start = at(m, 1);
     expect(start.pos).toEqual(geometry.guardHands.right);
     const moveS = Math.max(MOUSE_HAND_MIN_MOVE_S, (1.875 * Math.hypot(0.05, 0.3)) / MOUSE_HAND_PEAK_SPEED_MPS);
-    const mid = m.handTarget('right', 1 + moveS / 2)!;
+    const mid = at(m, 1 + moveS / 2);
     expect(Math.hypot(...mid.vel)).toBeCloseTo(MOUSE_HAND_PEAK_SPEED_MPS, 6);
     m.pointerMoved([1.2, 0.15, 1.4], [-1, 0, 0]);
     // The new move starts where the hand was.
-    expect(m.handTarget('right', 1 + moveS / 2)!.pos).toEqual(mid.pos);
-    const end = m.handTarget('right', 2)!.pos;
+    expect(at(m, 1 + moveS / 2).pos).toEqual(mid.pos);
+    const end = at(m, 2).pos;
     expect(end.map((x) => +x.toFixed(12))).toEqual([0.45, 0.15, 1.4]);
   });
   it('switches hands and ignores rays that never reach the plane', () => {
-    const m = new MouseSource(geometry, 'right', 0.3);
-    expect(m.switchHand()).toBe('left');
+    const { m, prefs } = mouse('right', 0.3);
+    expect(m.otherHand()).toBe('left');
+    prefs.activeHand = m.otherHand();
     m.pointerMoved([1.2, 0, 1.5], [1, 0, 0]);
     expect(settled(m, 'left')).toBeUndefined();
   });

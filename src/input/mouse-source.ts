@@ -1,7 +1,7 @@
 // The mouse input source (the built-in default): the active hand follows the pointer in a plane in front
 // of the avatar, the wheel moves that plane nearer or farther, a key or button switches hands, and a click
 // throws a fast punch at the point under the cursor (the punch itself is run by Sim α).
-import type { Side } from '../body/roles';
+import { SIDES, type Side } from '../body/roles';
 import { durationForPeakSpeed, minimumJerk } from '../math/min-jerk';
 import { add, dist, scale, sub, type Vec3 } from '../math/vec';
 import type { HandTarget, InputSource } from './source';
@@ -32,6 +32,16 @@ export interface MouseGeometry {
   guardHands: Record<Side, Vec3>;
 }
 
+/** The settings the mouse reads (held by the settings, not here). */
+export interface MousePrefs {
+  activeHand: Side;
+  /** The hand plane's distance in front of the avatar, m. */
+  mouseDepthM: number;
+}
+
+/** The hand plane's nearest and farthest, m. */
+export const MOUSE_DEPTH_RANGE_M = { min: 0.1, max: 0.8 } as const;
+
 export class MouseSource implements InputSource {
   readonly name = 'mouse';
   private targets: Partial<Record<Side, Vec3>> = {};
@@ -39,9 +49,15 @@ export class MouseSource implements InputSource {
 
   constructor(
     private geom: MouseGeometry,
-    public activeHand: Side,
-    public depthM: number,
+    private readonly prefs: () => MousePrefs,
   ) {}
+
+  get activeHand(): Side {
+    return this.prefs().activeHand;
+  }
+  get depthM(): number {
+    return this.prefs().mouseDepthM;
+  }
 
   setGeometry(g: MouseGeometry): void {
     this.geom = g;
@@ -70,18 +86,21 @@ export class MouseSource implements InputSource {
     if (p) this.targets[this.activeHand] = p;
   }
 
-  switchHand(): Side {
-    this.activeHand = this.activeHand === 'left' ? 'right' : 'left';
-    return this.activeHand;
+  /** The hand the H key switches to. */
+  otherHand(): Side {
+    return this.activeHand === 'left' ? 'right' : 'left';
   }
 
-  /** The wheel: positive = farther from the avatar, clamped to [0.1, 0.8] m. */
-  changeDepth(deltaM: number): number {
-    this.depthM = Math.min(0.8, Math.max(0.1, this.depthM + deltaM));
+  /** The wheel: the depth a move of deltaM asks for (positive = farther from the avatar), within the range. */
+  depthAfter(deltaM: number): number {
+    return Math.min(MOUSE_DEPTH_RANGE_M.max, Math.max(MOUSE_DEPTH_RANGE_M.min, this.depthM + deltaM));
+  }
+
+  /** The depth setting changed: the active hand's target moves onto the new plane. */
+  depthChanged(): void {
     const t = this.targets[this.activeHand];
     if (t)
       this.targets[this.activeHand] = this.withinReach([this.geom.avatarX - this.depthM, t[1], t[2]], this.activeHand);
-    return this.depthM;
   }
 
   /** Both hands back to guard (e.g. the pointer left the view). */
@@ -89,22 +108,27 @@ export class MouseSource implements InputSource {
     this.targets = {};
   }
 
-  /** The hand on its way to the pointer's point (a new move from where it is whenever the point changes). */
-  handTarget(hand: Side, t: number): HandTarget | undefined {
-    const goal = this.targets[hand];
-    if (!goal) {
-      this.moves[hand] = undefined;
-      return undefined;
-    }
-    let m = this.moves[hand];
-    // Time went back (a reset): the hand starts again from its guard.
-    const from = !m || t < m.t0 ? this.geom.guardHands[hand] : m.to === goal ? undefined : this.at(m, t).pos;
-    if (from) {
+  /** Sim α's step at time t begins: a hand whose point changed starts a new move from where it is. */
+  update(t: number): void {
+    for (const hand of SIDES) {
+      const goal = this.targets[hand];
+      const m = this.moves[hand];
+      if (!goal) {
+        this.moves[hand] = undefined;
+        continue;
+      }
+      // Time went back (a reset): the hand starts again from its guard.
+      const from = !m || t < m.t0 ? this.geom.guardHands[hand] : m.to === goal ? undefined : this.at(m, t).pos;
+      if (!from) continue;
       const moveS = Math.max(MOUSE_HAND_MIN_MOVE_S, durationForPeakSpeed(dist(from, goal), MOUSE_HAND_PEAK_SPEED_MPS));
-      m = { from, to: goal, t0: t, tf: t + moveS };
-      this.moves[hand] = m;
+      this.moves[hand] = { from, to: goal, t0: t, tf: t + moveS };
     }
-    return this.at(m!, t);
+  }
+
+  /** The hand on its way to the pointer's point, as of the last update. */
+  handTarget(hand: Side, t: number): HandTarget | undefined {
+    const m = this.moves[hand];
+    return m && this.at(m, t);
   }
 
   private at(m: HandMove, t: number): HandTarget {

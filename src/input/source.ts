@@ -11,6 +11,8 @@ export interface InputSource {
   readonly name: string;
   /** The user's hand target at simulation time t, world frame; undefined = hold the guard position. */
   handTarget(hand: Side, t: number): HandTarget | undefined;
+  /** Sim α's step at time t begins (once a step, before any handTarget for it): a source with moves starts them. */
+  update?(t: number): void;
 }
 
 /** No user input: both hands stay in guard. */

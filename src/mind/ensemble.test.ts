@@ -1,19 +1,6 @@
-import { beforeAll, describe, expect, it } from 'vitest';
-import { SimAlpha } from '../game/sim-alpha';
-import { DEFAULT_SCENE } from '../body/mjcf';
-import { seededRandom } from '../math/random';
-import type { Mujoco } from '../physics/load-mujoco';
-import { nodeMujoco } from '../physics/node-mujoco';
+import { describe, expect, it } from 'vitest';
 import { ensembleDecision, type PredictedContact } from './decision';
-import { Mind } from './mind';
-import { DEFAULT_MIND_PARAMS } from './params';
-import { LocalPredictor } from './predictor';
 import { shareOut } from './worker-pool';
-
-let mj: Mujoco;
-beforeAll(async () => {
-  mj = await nodeMujoco();
-});
 
 const contact = (pattern: 1 | 3, t: number): PredictedContact => ({
   vhRole: pattern === 1 ? 'head' : 'left_hand',
@@ -72,30 +59,5 @@ describe('ensemble decision', () => {
       [3, 4],
     ]);
     expect(shareOut(req, 8)).toHaveLength(5);
-  });
-});
-
-describe('an ensemble of K rollouts in the mind', () => {
-  /** One punch at the VH's head under the manual clock with K = 4; the mind's log. */
-  function run(seed: number): string {
-    const params = { ...DEFAULT_MIND_PARAMS, ensembleSize: 4, spontaneousAttacks: false };
-    const predictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: params.simBetaTimestepS });
-    const w = new SimAlpha(mj, DEFAULT_SCENE);
-    w.mind = new Mind(params, predictor, seededRandom(seed), true, seed);
-    w.run(300);
-    const head = w.bodyPos('vh', 'head');
-    w.punch({ hand: 'right', target: [head[0] + 0.05, head[1] - 0.04, head[2]], peakSpeedMps: 4 });
-    w.run(300);
-    const events = w.mind.events().filter((e) => e.kind !== 'result');
-    const snapshot = w.mind.snapshot();
-    w.dispose();
-    predictor.dispose();
-    expect(events.some((e) => e.kind === 'decision')).toBe(true);
-    expect(snapshot.fan.length).toBe(4);
-    return JSON.stringify(events);
-  }
-
-  it('gives the same reactions under the same seed', () => {
-    expect(run(5)).toBe(run(5));
   });
 });

@@ -15,13 +15,14 @@ export class SimBetaWorker {
   private handlers: { message(m: FromWorker): void; crash(message: string): void } | undefined;
   private readonly heartbeat: Heartbeat | undefined;
 
-  constructor(init: WorkerInit) {
+  /** spawn: starts the worker (workers/spawn.ts in the page). */
+  constructor(init: WorkerInit, spawn: () => Worker) {
     const g = globalThis as { crossOriginIsolated?: boolean };
     this.heartbeat =
       typeof SharedArrayBuffer !== 'undefined' && g.crossOriginIsolated === true
         ? { lastBeatMs: new Int32Array(new SharedArrayBuffer(4)), pageOriginMs: performance.timeOrigin }
         : undefined;
-    this.worker = new Worker(new URL('../workers/sim-beta.worker.ts', import.meta.url), { type: 'module' });
+    this.worker = spawn();
     this.worker.onmessage = (ev: MessageEvent<FromWorker>) => {
       if (this.handlers) this.handlers.message(ev.data);
       else this.inbox.push(ev.data);
@@ -72,18 +73,21 @@ export class SpareWorker {
   private refill: ReturnType<typeof setTimeout> | undefined;
   private disposed = false;
 
-  constructor(private readonly init: WorkerInit) {}
+  constructor(
+    private readonly init: WorkerInit,
+    private readonly spawn: () => Worker,
+  ) {}
 
   /** Start the spare, if none is there. */
   fill(): void {
-    if (!this.disposed) this.spare ??= new SimBetaWorker(this.init);
+    if (!this.disposed) this.spare ??= new SimBetaWorker(this.init, this.spawn);
   }
 
   /** A worker for a predictor: the spare, loaded or loading (a new spare follows), else a new one. */
   take(): SimBetaWorker {
     const w = this.spare;
     this.spare = undefined;
-    if (!w) return new SimBetaWorker(this.init);
+    if (!w) return new SimBetaWorker(this.init, this.spawn);
     clearTimeout(this.refill);
     this.refill = setTimeout(() => this.fill(), SPARE_REFILL_DELAY_MS);
     return w;

@@ -51,11 +51,13 @@ export class WorkerPool implements Predictor {
     scene: SceneOptions,
     gains: ControlGains,
     wasmUrl: string,
+    /** Starts a Sim β worker (workers/spawn.ts). */
+    spawn: () => Worker,
     onCrash: (message: string) => void,
     size: number,
     silenceMs?: number,
   ) {
-    const spare = new SpareWorker({ type: 'init', scene, gains, wasmUrl });
+    const spare = new SpareWorker({ type: 'init', scene, gains, wasmUrl }, spawn);
     this.spare = spare;
     this.workers = Array.from(
       { length: Math.max(1, size) },

@@ -56,7 +56,6 @@ beforeEach(() => {
   nowMs = 1000;
   vi.useFakeTimers({ toFake: ['setTimeout', 'clearTimeout', 'setInterval', 'clearInterval'] });
   vi.spyOn(performance, 'now').mockImplementation(() => nowMs);
-  vi.stubGlobal('Worker', StandInWorker);
   vi.stubGlobal('crossOriginIsolated', true);
 });
 
@@ -68,7 +67,7 @@ afterEach(() => {
 
 /** A predictor whose first worker is ready, with the spare started (as the pool does once its workers are up). */
 function predictorWithSpare() {
-  const spare = new SpareWorker(INIT);
+  const spare = new SpareWorker(INIT, () => new StandInWorker() as unknown as Worker);
   const errors: string[] = [];
   const predictor = new WorkerPredictor(
     () => spare.take(),

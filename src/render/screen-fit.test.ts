@@ -1,9 +1,9 @@
 import { beforeAll, describe, expect, it } from 'vitest';
-import { buildSimAlpha, viewOptionsOf } from '../app/builder';
 import { halfAxesM } from '../body/layout';
+import { SimAlpha } from '../game/sim-alpha';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
-import { DEFAULT_SETTINGS } from '../settings/settings';
+import { controlGainsOf, DEFAULT_SETTINGS } from '../settings/settings';
 import { avatarEye } from './eye';
 import { offAxisFrustum } from './projection';
 import {
@@ -100,7 +100,14 @@ describe('the default screen', () => {
   beforeAll(async () => {
     mj = await nodeMujoco();
   });
-  const screen = viewOptionsOf(DEFAULT_SETTINGS).screen;
+  // The default settings' screen and scene as app/builder.ts reads them (render may not import app/).
+  const s = DEFAULT_SETTINGS;
+  const screen = {
+    widthM: s.screenWidthM,
+    heightM: s.screenHeightM,
+    bottomM: s.screenBottomM,
+    distanceM: s.screenDistanceM,
+  };
 
   it('is 16:9', () => {
     expect(aspectMatches(screen, hd)).toBe(true);
@@ -108,7 +115,15 @@ describe('the default screen', () => {
   });
 
   it('shows the VH’s upper body from the avatar’s eyes: head top, pelvis and both gloves, 3 cm inside', () => {
-    const alpha = buildSimAlpha(mj, DEFAULT_SETTINGS);
+    const scene = {
+      heightM: s.heightM,
+      weightKg: s.weightKg,
+      distanceM: s.distanceM ?? undefined,
+      upperBody: s.upperBody,
+      vhControl: s.vhControl,
+      timestepS: s.timestepMs / 1000,
+    };
+    const alpha = new SimAlpha(mj, scene, controlGainsOf(s));
     const headHalfHeightM = halfAxesM('head', DEFAULT_SETTINGS.heightM)[2];
     // Standing as built, and settled into the guard.
     for (const steps of [0, 3000]) {

@@ -9,6 +9,8 @@ import { LocalPredictor } from '../mind/predictor';
 import { ContactLog } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
 import { FALL_SHARE } from '../world/push-trial';
+import { manualClock } from '../game/clock';
+import { Stepper } from '../game/stepper';
 import { studyMind, throwAttack } from './record';
 import { ATTACKS, attackKey } from './regions';
 
@@ -36,7 +38,8 @@ export async function attackTrials(mj: Mujoco, scene: SceneOptions, seed: number
       const w = new SimAlpha(mj, scene);
       try {
         w.mind = studyMind(predictor, seed + i, true);
-        await w.runAwaitingMind(Math.round(SETTLE_S / w.timestep));
+        const stepper = new Stepper({ world: () => w, clock: manualClock() });
+        await stepper.step(Math.round(SETTLE_S / w.timestep));
         const z0 = w.bodyPos('vh', 'waist')[2];
         throwAttack(w, attack, seededRandom(seed + i));
         const log = new ContactLog();
@@ -47,7 +50,9 @@ export async function attackTrials(mj: Mujoco, scene: SceneOptions, seed: number
         const heading0 = rollPitchYaw(w.sim.quat(waist, q))[2];
         let turnedRad = 0;
         for (let s = 0; s < Math.round(WATCH_S / w.timestep); s++) {
-          await w.runAwaitingMind(1, log);
+          const t = w.time;
+          await stepper.step(1);
+          log.record(t, w.contacts);
           lowest = Math.min(lowest, w.bodyPos('vh', 'waist')[2]);
           for (const c of w.contacts) for (let k = 0; k < 3; k++) impulseNs[k] -= c.forceOnAvatarN[k] * w.timestep;
           const turn = rollPitchYaw(w.sim.quat(waist, q))[2] - heading0;

@@ -111,7 +111,7 @@ export interface Score {
   dodged: number;
 }
 
-type Clock = 'real time' | 'paused' | 'manual';
+export type Clock = 'real time' | 'paused' | 'manual';
 const CLOCK_TEXT: Record<Clock, Label> = {
   'real time': HUD_TEXT.clockReal,
   paused: HUD_TEXT.clockPaused,

@@ -2,7 +2,7 @@
 // getPorts at start and on every `connect` event), runs one connection attempt at a time (a `connect` during one
 // queues one more), retries a port that would not open with backoff while it stays plugged in, runs one driver at
 // a time, tells the page when the avatar's hands can follow the grips, and passes Sim α's steps and the page's
-// visibility to the driver.
+// visibility to the driver. The attempts and the backoff are reconnect.ts; what it says, host-messages.ts.
 import type { Side } from '../../body/roles';
 import type { Vec3 } from '../../math/vec';
 import type { InputSource } from '../../input/source';
@@ -20,18 +20,32 @@ import { SpidarCore } from './core';
 import { SpidarDriver, type DriverSettings, type DriverStatus } from './driver';
 import type { ContactForce } from './haptic-force';
 import { labelOf } from './labels';
+import {
+  CALIBRATED,
+  calibrationFailedMessage,
+  CONNECT_BEFORE_IMPORT,
+  CONNECT_FIRST,
+  coreFailedMessage,
+  filtersMessage,
+  liveMessage,
+  NO_WEB_SERIAL,
+  NONE_CHOSEN,
+  otherDeviceMessage,
+  requestFailedMessage,
+  retryingMessage,
+} from './host-messages';
 import { HAND_INDEX } from './protocol';
+import { AttemptQueue, OpenRetry } from './reconnect';
 import { OpenError } from './serial-link';
 import { SpidarSource } from './source';
 import { parseUsbFilters, portMatches, type SerialLike, type SerialPortLike } from './web-serial';
+
+export { OPEN_RETRY_MS } from './reconnect';
 
 export interface SpidarHostSettings extends DriverSettings {
   /** USB filters as text ("0483:5740, 2e8a"); empty = any port. */
   usbFilters: string;
 }
-
-/** A port that would not open is tried again after these waits while it stays plugged in, ms; the last repeats. */
-export const OPEN_RETRY_MS = [250, 500, 1000, 2000, 4000] as const;
 
 export interface SpidarHostOptions {
   /** navigator.serial (the browser's or the emulator's); undefined without Web Serial. */
@@ -89,18 +103,13 @@ export class SpidarHost implements SpidarHostApi {
   private userDisconnected = false;
   /** The page is visible (forces may be on); a driver made while it is hidden starts disarmed. */
   private visible = true;
-  /** The connection attempt running (and any queued after it); undefined when none is. */
-  private attempts: Promise<void> | undefined;
-  /** An attempt queued behind the running one (a `connect` event came during it). */
-  private queued: Promise<void> | undefined;
-  /** The port that would not open, the next try (host time) and why it failed. */
-  private retry: { port: SerialPortLike; atMs: number; why: Label; timer: ReturnType<typeof setTimeout> } | undefined;
-  /** Failed opens in a row (the backoff's index). */
-  private openFailures = 0;
+  private readonly attempts = new AttemptQueue();
+  private readonly retry: OpenRetry;
 
   constructor(private readonly o: SpidarHostOptions) {
     this.store = new CalibrationStore(o.storage);
     this.source = new SpidarSource(() => this.driver, o.guardHands);
+    this.retry = new OpenRetry(o.clock, { due: (port) => this.retryPort(port), changed: () => o.changed() });
   }
 
   get available(): boolean {
@@ -120,7 +129,12 @@ export class SpidarHost implements SpidarHostApi {
 
   /** Engaged, or waiting to try a port again: the button then stops it (Disconnect). */
   get active(): boolean {
-    return this.engaged || this.retry !== undefined;
+    return this.engaged || this.retry.waiting !== undefined;
+  }
+
+  /** Active, or a connection attempt is on its way: work in flight that a manual-clock lockstep must let settle. */
+  get busy(): boolean {
+    return this.active || this.attempts.running;
   }
 
   /** Reconnect to a port granted before, now and whenever one is plugged in. */
@@ -136,48 +150,21 @@ export class SpidarHost implements SpidarHostApi {
   /** A port went away: the driver on it is lost at once, and a port being retried is given up. */
   private portsChanged(): void {
     if (this.driver && this.driver.port.connected === false) this.driver.portDisconnected();
-    if (this.retry?.port.connected === false) this.stopRetrying();
+    if (this.retry.waiting?.port.connected === false) this.retry.stop();
   }
 
   private filters() {
     try {
       return parseUsbFilters(this.o.settings().usbFilters);
     } catch (e) {
-      const why = labelOf(e);
-      this.o.notify(
-        {
-          en: `SPIDAR-H USB filters: ${why.en}; connecting to any port.`,
-          ja: `SPIDAR-H の USB フィルタ：${why.ja}。どのポートにも接続します。`,
-        },
-        'error',
-      );
+      this.o.notify(filtersMessage(labelOf(e)), 'error');
       return [];
     }
   }
 
-  /**
-   * Run one connection attempt after the one running (if any). Attempts never overlap: two at once would open
-   * the same port twice, or close the port the other had just opened.
-   */
-  private serialised(run: () => Promise<void>): Promise<void> {
-    const next = (this.attempts ?? Promise.resolve()).then(run);
-    const tail: Promise<void> = next
-      .catch(() => undefined)
-      .then(() => {
-        if (this.attempts === tail) this.attempts = undefined;
-      });
-    this.attempts = tail;
-    return next;
-  }
-
   /** At start and on every `connect` event; during an attempt it queues one more (several events, one attempt). */
   private autoConnect(): Promise<void> {
-    if (!this.attempts) return this.serialised(() => this.findAndConnect());
-    this.queued ??= this.serialised(() => {
-      this.queued = undefined;
-      return this.findAndConnect();
-    });
-    return this.queued;
+    return this.attempts.runOrQueue(() => this.findAndConnect());
   }
 
   /** A granted port that is plugged in and passes the filters, if none is connected. */
@@ -192,39 +179,17 @@ export class SpidarHost implements SpidarHostApi {
   /** The Connect button (a user gesture: Web Serial shows its chooser). */
   async requestConnect(): Promise<void> {
     const serial = this.o.serial;
-    if (!serial)
-      return this.o.notify(
-        {
-          en: 'This browser has no Web Serial (use Chrome or Edge, over https or localhost); the mouse stays in charge.',
-          ja: 'このブラウザには Web Serial がありません（Chrome か Edge で、https か localhost から開いてください）。マウスで操作を続けます。',
-        },
-        'error',
-      );
+    if (!serial) return this.o.notify(NO_WEB_SERIAL, 'error');
     this.userDisconnected = false;
     let port: SerialPortLike;
     try {
       port = await serial.requestPort({ filters: this.filters() });
     } catch (e) {
-      const name = (e as DOMException).name;
-      if (name === 'NotFoundError')
-        return this.o.notify(
-          {
-            en: 'No SPIDAR-H was chosen (check the USB filters in Settings).',
-            ja: 'SPIDAR-H が選ばれませんでした（設定の USB フィルタを確かめてください）。',
-          },
-          'info',
-        );
-      const why = labelOf(e);
-      return this.o.notify(
-        {
-          en: `The serial port could not be requested: ${why.en}`,
-          ja: `シリアルポートを要求できませんでした：${why.ja}`,
-        },
-        'error',
-      );
+      if ((e as DOMException).name === 'NotFoundError') return this.o.notify(NONE_CHOSEN, 'info');
+      return this.o.notify(requestFailedMessage(labelOf(e)), 'error');
     }
-    this.openFailures = 0;
-    await this.serialised(() => this.connect(port));
+    this.retry.reset();
+    await this.attempts.run(() => this.connect(port));
   }
 
   /** The driver's codec instance; fetched once (at start, so a click connects without waiting for it). */
@@ -233,22 +198,15 @@ export class SpidarHost implements SpidarHostApi {
     return this.core;
   }
 
-  /** One attempt (always inside serialised): release the previous driver's port, then open this one. */
+  /** One attempt (always run by this.attempts): release the previous driver's port, then open this one. */
   private async connect(port: SerialPortLike): Promise<void> {
-    this.stopRetrying();
+    this.retry.stop();
     let core: SpidarCore;
     try {
       core = await this.loadCore();
     } catch (e) {
       this.core = undefined;
-      const why = labelOf(e);
-      return this.o.notify(
-        {
-          en: `The SPIDAR-H driver could not load its WebAssembly core: ${why.en}`,
-          ja: `SPIDAR-H のドライバが WebAssembly コアを読み込めませんでした：${why.ja}`,
-        },
-        'error',
-      );
+      return this.o.notify(coreFailedMessage(labelOf(e)), 'error');
     }
     await this.driver?.close();
     const driver = new SpidarDriver(core, port, this.o.settings(), this.store, this.o.clock, {
@@ -262,7 +220,7 @@ export class SpidarHost implements SpidarHostApi {
     driver.setVisible(this.visible);
     try {
       await driver.connect();
-      this.openFailures = 0;
+      this.retry.reset();
     } catch (e) {
       if (this.driver === driver) this.driver = undefined;
       this.openFailed(port, e);
@@ -277,61 +235,29 @@ export class SpidarHost implements SpidarHostApi {
     if (port.connected === false || this.userDisconnected) return;
     const why = labelOf(e);
     if (e instanceof OpenError && !e.retryable) return this.o.notify(why, 'error');
-    const waitMs = OPEN_RETRY_MS[Math.min(this.openFailures, OPEN_RETRY_MS.length - 1)];
-    if (this.openFailures === 0)
-      this.o.notify(
-        {
-          en: `${why.en} Trying again while the SPIDAR-H stays plugged in (Disconnect stops it).`,
-          ja: `${why.ja}SPIDAR-H が接続されている間、再試行します（「切断」で止まります）。`,
-        },
-        'error',
-      );
-    this.openFailures++;
-    this.retry = { port, atMs: this.o.clock() + waitMs, why, timer: setTimeout(() => this.retryIfDue(), waitMs) };
+    if (this.retry.failures === 0) this.o.notify(retryingMessage(why), 'error');
+    this.retry.schedule(port, why);
   }
 
-  /**
-   * Try the port again once its time (host time) has come. A timer wakes this in real time; under the manual
-   * clock host time moves only with the steps, which call it too (afterStep), so a timer that finds the clock
-   * where it left it does not wait again.
-   */
-  private retryIfDue(): void {
-    const r = this.retry;
-    if (!r) return;
-    const now = this.o.clock();
-    if (now < r.atMs) {
-      const armedAt = now;
-      clearTimeout(r.timer);
-      r.timer = setTimeout(() => {
-        if (this.o.clock() !== armedAt) this.retryIfDue();
-      }, r.atMs - now);
-      return;
-    }
-    this.stopRetrying();
-    void this.serialised(async () => {
+  /** A retry is due: the port again, if it is still granted and plugged in and nothing else is connected. */
+  private retryPort(port: SerialPortLike): void {
+    void this.attempts.run(async () => {
       if (this.engaged || this.userDisconnected || !this.o.serial) return;
-      const present = r.port.connected !== false && (await this.o.serial.getPorts()).includes(r.port);
-      if (present && !this.engaged && !this.userDisconnected) await this.connect(r.port);
+      const present = port.connected !== false && (await this.o.serial.getPorts()).includes(port);
+      if (present && !this.engaged && !this.userDisconnected) await this.connect(port);
       else this.o.changed();
     });
-  }
-
-  private stopRetrying(): void {
-    if (!this.retry) return;
-    clearTimeout(this.retry.timer);
-    this.retry = undefined;
-    this.o.changed();
   }
 
   /** The Disconnect button: DISARM and close; no automatic reconnection (nor retries) until Connect. */
   async disconnect(): Promise<void> {
     this.userDisconnected = true;
-    this.stopRetrying();
+    this.retry.stop();
     await this.driver?.close();
   }
 
   afterStep(dtMs: number, contacts: readonly ContactForce[], forceScale = 1): void {
-    if (this.retry) this.retryIfDue();
+    this.retry.check();
     this.driver?.afterStep(dtMs, contacts, forceScale);
   }
 
@@ -349,20 +275,10 @@ export class SpidarHost implements SpidarHostApi {
     try {
       if (!this.driver) throw new CalibrationError(CONNECT_FIRST);
       const cal = await this.driver.calibrate();
-      this.o.notify(
-        {
-          en: 'SPIDAR-H calibrated: the grips’ home is now the avatar’s guard. Saved in this browser.',
-          ja: 'SPIDAR-H をキャリブレーションしました。グリップのホームがアバターのガードの位置になりました。このブラウザに保存しました。',
-        },
-        'info',
-      );
+      this.o.notify(CALIBRATED, 'info');
       return cal;
     } catch (e) {
-      const why = labelOf(e);
-      this.o.notify(
-        { en: `Calibration failed: ${why.en}.`, ja: `キャリブレーションに失敗しました：${why.ja}。` },
-        'error',
-      );
+      this.o.notify(calibrationFailedMessage(labelOf(e)), 'error');
       throw e;
     }
   }
@@ -384,16 +300,9 @@ export class SpidarHost implements SpidarHostApi {
   importCalibration(json: unknown): Calibration | Promise<Calibration> {
     const cal = parseCalibration(json);
     const current = this.driver?.calibration;
-    if (!current || !this.driver)
-      throw new CalibrationError({
-        en: 'connect the SPIDAR-H before importing its calibration',
-        ja: 'キャリブレーションを読み込む前に SPIDAR-H を接続してください',
-      });
+    if (!current || !this.driver) throw new CalibrationError(CONNECT_BEFORE_IMPORT);
     if (cal.deviceId !== current.deviceId)
-      throw new CalibrationError({
-        en: `this calibration is for device ${cal.deviceId}, the connected SPIDAR-H is ${current.deviceId}`,
-        ja: `このキャリブレーションはデバイス ${cal.deviceId} のものです。接続中の SPIDAR-H は ${current.deviceId} です`,
-      });
+      throw new CalibrationError(otherDeviceMessage(cal.deviceId, current.deviceId));
     const saved = this.driver.setCalibration(cal);
     return saved ? saved.then(() => cal) : cal;
   }
@@ -406,22 +315,11 @@ export class SpidarHost implements SpidarHostApi {
 
   status(): HostStatus {
     const d = this.driver;
-    if (this.retry && !this.engaged) return { available: this.available, link: 'retrying', failure: this.retry.why.en };
+    const waiting = this.retry.waiting;
+    if (waiting && !this.engaged) return { available: this.available, link: 'retrying', failure: waiting.why.en };
     if (!d) return { available: this.available, link: 'disconnected' };
     const guard = this.o.guardHands();
     const targets = { right: d.target('right', guard.right)?.pos, left: d.target('left', guard.left)?.pos };
     return { available: this.available, ...d.status(), targets };
   }
-}
-
-const CONNECT_FIRST: Label = { en: 'connect the SPIDAR-H first', ja: '先に SPIDAR-H を接続してください' };
-
-/** What the page says when the avatar's hands start or stop following the grips. */
-function liveMessage(live: boolean, why: Label): Label {
-  return live
-    ? { en: 'SPIDAR-H: the avatar’s hands follow the grips.', ja: 'SPIDAR-H：アバターの手がグリップに従います。' }
-    : {
-        en: `SPIDAR-H: ${why.en}; the mouse drives the avatar’s hands.`,
-        ja: `SPIDAR-H：${why.ja}。アバターの手はマウスで動きます。`,
-      };
 }

@@ -20,6 +20,8 @@ export interface RemoteHostOptions {
   serial: SerialLike | undefined;
   /** device=emulated: the emulated device's worker. */
   emulator: RemoteEmulator | undefined;
+  /** Starts the haptic worker (workers/spawn.ts). */
+  spawn: () => Worker;
   module: () => Promise<WebAssembly.Module>;
   settings: () => SpidarHostSettings;
   storage: Storage | undefined;
@@ -42,7 +44,7 @@ export class RemoteSpidarHost implements SpidarHostApi {
   private contacts: ContactForce[] | undefined;
 
   constructor(private readonly o: RemoteHostOptions) {
-    this.worker = new Worker(new URL('../../workers/spidar-host.worker.ts', import.meta.url), { type: 'module' });
+    this.worker = o.spawn();
     this.worker.onmessage = (e: MessageEvent<HostToPage>) => this.onMessage(e.data);
     this.worker.onerror = (e) =>
       o.notify(

@@ -100,12 +100,22 @@ export class SpidarEmulator {
    */
   async advance(ms: number): Promise<void> {
     await settle();
+    this.tickFor(ms);
+    await settle();
+  }
+
+  /** A host has the port open: bytes can flow, so the lockstep must let them settle. */
+  get portOpen(): boolean {
+    return this.port.isOpen;
+  }
+
+  /** Advance the device clock by ms at once: for when no host uses the port, so no byte can pass to settle. */
+  tickFor(ms: number): void {
     this.pendingMs += ms;
     while (this.pendingMs >= DEVICE_TICK_US / 1000) {
       this.pendingMs -= DEVICE_TICK_US / 1000;
       this.device.tick();
     }
-    await settle();
   }
 
   get deviceTimeMs(): number {

@@ -40,6 +40,11 @@ export class EmulatedSerialPort extends EventTarget implements SerialPortLike {
     super();
   }
 
+  /** A host has the port open: bytes can flow. */
+  get isOpen(): boolean {
+    return this.opened;
+  }
+
   get connected(): boolean {
     return this.plugged;
   }

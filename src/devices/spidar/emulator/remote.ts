@@ -45,8 +45,9 @@ export class RemoteEmulator implements SpidarEmulatorApi {
     worker.onmessage = (e: MessageEvent<DeviceToPage>) => this.onMessage(e.data);
   }
 
-  static async create(module: WebAssembly.Module, seed: number): Promise<RemoteEmulator> {
-    const worker = new Worker(new URL('../../../workers/spidar-device.worker.ts', import.meta.url), { type: 'module' });
+  /** spawn: starts the device's worker (workers/spawn.ts). */
+  static async create(module: WebAssembly.Module, seed: number, spawn: () => Worker): Promise<RemoteEmulator> {
+    const worker = spawn();
     const channel = new MessageChannel();
     const init: PageToDevice = {
       type: 'init',

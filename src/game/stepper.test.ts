@@ -1,7 +1,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { DivergenceError } from '../physics/sim';
-import { Loop, type LoopParts } from './loop';
-import type { SimAlpha } from '../game/sim-alpha';
+import { manualClock, realTimeClock } from './clock';
+import { Stepper, type SteppedWorld, type StepperParts } from './stepper';
 
 /** A Sim α stand-in: 1 ms steps, and a mind whose prediction is late from `lateAtS` until `arrive()`. */
 function fakeWorld(lateAtS: number) {
@@ -11,8 +11,8 @@ function fakeWorld(lateAtS: number) {
   const alpha = {
     time: 0,
     timestep: 0.001,
-    run(n: number) {
-      this.time += n * 0.001;
+    tick() {
+      this.time += 0.001;
       return [];
     },
     mind: {
@@ -26,21 +26,13 @@ function fakeWorld(lateAtS: number) {
   return { alpha, arrive };
 }
 
-function loopFor(alpha: unknown, maxHoldMs: number, parts: Partial<LoopParts> = {}): Loop {
-  return new Loop({
-    alpha: () => alpha as SimAlpha,
-    spidar: { engaged: false, afterStep: () => {} },
-    emulator: undefined,
-    manualClock: false,
-    maxLagPerFrameMs: () => 50,
-    timeScale: () => 1,
-    maxPredictionHoldMs: () => maxHoldMs,
-    nextFrame: () => Promise.resolve(),
-    notify: () => {},
-    diverged: () => {},
-    ranWell: () => {},
-    ...parts,
-  });
+function loopFor<W extends SteppedWorld>(
+  world: W,
+  maxHoldMs: number,
+  parts: Partial<StepperParts<W>> = {},
+): Stepper<W> {
+  const settings = { maxPredictionHoldMs: maxHoldMs, timeScale: 1, maxLagPerFrameMs: 50 };
+  return new Stepper<W>({ world: () => world, clock: realTimeClock(() => settings), ...parts });
 }
 
 describe('the real-time loop and a late prediction', () => {
@@ -88,12 +80,10 @@ describe('a divergence', () => {
       time: 0,
       timestep: 0.001,
       resets: 0,
-      run(n: number) {
-        for (let i = 0; i < n; i++) {
-          const t = this.time;
-          this.time += 0.001;
-          if (atS.some((a) => Math.abs(a - t) < 1e-9)) throw new DivergenceError(t);
-        }
+      tick() {
+        const t = this.time;
+        this.time += 0.001;
+        if (atS.some((a) => Math.abs(a - t) < 1e-9)) throw new DivergenceError(t);
         return [];
       },
       reset() {
@@ -106,8 +96,8 @@ describe('a divergence', () => {
     const seen: { early: boolean; t: number }[] = [];
     let good = 0;
     const loop = loopFor(divergingWorld([0.05, 1.5]), 0, {
-      diverged: (e, early) => seen.push({ early, t: e.timeS }),
-      ranWell: () => good++,
+      diverged: (e, worldS) => seen.push({ early: worldS < 0.1, t: e.timeS }),
+      ranFor: { atS: 1, then: () => good++ },
     });
     for (let i = 0; i < 100; i++) loop.advance(i * 20, 0.02);
     expect(seen.map((s) => s.early)).toEqual([true, false]);
@@ -115,5 +105,48 @@ describe('a divergence', () => {
     expect(good).toBe(1);
     loop.restart();
     expect(good).toBe(1);
+  });
+});
+
+describe('the manual clock, on the same stack', () => {
+  it('waits for a due prediction however long it takes, and runs exactly the steps asked for', async () => {
+    vi.useFakeTimers();
+    const { alpha, arrive } = fakeWorld(0.005);
+    const stepper = new Stepper({ world: () => alpha, clock: manualClock() });
+    let done = false;
+    const run = stepper.step(20).then(() => (done = true));
+    stepper.advance(0, 1);
+    await vi.advanceTimersByTimeAsync(10_000);
+    expect(alpha.time).toBeCloseTo(0.005, 12);
+    expect(done).toBe(false);
+    arrive();
+    await run;
+    expect(alpha.time).toBeCloseTo(0.02, 12);
+    expect(stepper.holds).toBe(1);
+    vi.useRealTimers();
+  });
+
+  it('ends a run only once its last step’s observer has settled, and hands a divergence to its caller', async () => {
+    const { alpha } = fakeWorld(Infinity);
+    const settled: number[] = [];
+    const stepper = new Stepper({
+      world: () => alpha,
+      clock: manualClock(),
+      afterStep: (w) => Promise.resolve().then(() => void settled.push(w.time)),
+    });
+    await stepper.step(3);
+    expect(settled.map((t) => +t.toFixed(6))).toEqual([0.001, 0.002, 0.003]);
+    const diverging = {
+      time: 0,
+      timestep: 0.001,
+      tick: () => {
+        throw new DivergenceError(0);
+      },
+    };
+    const seen: number[] = [];
+    const failing = new Stepper({ world: () => diverging, clock: manualClock(), diverged: (e) => seen.push(e.timeS) });
+    await expect(failing.step(5)).rejects.toBeInstanceOf(DivergenceError);
+    expect(seen).toEqual([0]);
+    expect(failing.busy).toBe(false);
   });
 });

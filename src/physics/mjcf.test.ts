@@ -1,12 +1,12 @@
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { nodeMujoco } from '../physics/node-mujoco';
-import type { Mujoco } from '../physics/load-mujoco';
-import { COMMITTED_SCENES } from './committed-scenes';
-import { layout, defaultDistanceM } from './layout';
-import { DEFAULT_SCENE, generateSceneMjcf, hinges, mirrorAxis, type SceneOptions } from './mjcf';
-import { BODY_PARAMS, type LinkName } from './params';
-import { HUMANS, humanRoles, linkOfRole } from './roles';
+import { nodeMujoco } from './node-mujoco';
+import type { Mujoco } from './load-mujoco';
+import { COMMITTED_SCENES } from '../body/committed-scenes';
+import { layout, defaultDistanceM } from '../body/layout';
+import { DEFAULT_SCENE, generateSceneMjcf, hinges, mirrorAxis, type SceneOptions } from '../body/mjcf';
+import { BODY_PARAMS, type LinkName } from '../body/params';
+import { HUMANS, humanRoles, linkOfRole } from '../body/roles';
 
 let mj: Mujoco;
 beforeAll(async () => {

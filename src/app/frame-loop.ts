@@ -1,0 +1,117 @@
+// The page's frames: real time pays Sim α out from a ticker and before each frame (whichever comes first: Chromium
+// may run the ticker's timers late while it draws, or draw late while the GPU process lags); each frame poses the
+// renders the HUD, and poses the view (live, or the replay's frame) and draws it with adaptive quality. Under the
+// manual clock nothing moves unless stepped, so the view is drawn only when something changed, and while a run of
+// steps goes on at most every MANUAL_DRAW_EVERY_MS (drawing on a CPU would otherwise cost more than the steps).
+import { RateMeter } from '../math/rate-meter';
+import { RollingStats } from '../math/rolling-stats';
+import { AdaptiveQuality } from '../render/adaptive-quality';
+import type { View } from '../render/view';
+import { vhGaze } from '../render/vh-gaze';
+import type { SimAlpha } from '../game/sim-alpha';
+import type { Stepper } from '../game/stepper';
+import type { Settings } from '../settings/settings';
+import { renderHud } from '../ui/hud';
+import { presentHud, type HudState } from '../ui/hud-presenter';
+import { currentLang } from '../i18n/lang';
+import type { ReplayController } from './replay-controller';
+import { startTicker } from './ticker';
+
+/** Under the manual clock, a run of steps is drawn at most this often, ms of wall time. */
+export const MANUAL_DRAW_EVERY_MS = 100;
+
+export interface FrameParts {
+  view: View;
+  stepper: Stepper;
+  replay: ReplayController;
+  alpha: () => SimAlpha;
+  settings: () => Settings;
+  manualClock: boolean;
+  /** What the HUD shows now, given this frame loop's own figures. */
+  hudState: (own: FrameFigures) => HudState;
+}
+
+/** The frame loop's own figures for the HUD. */
+export interface FrameFigures {
+  fps: number;
+  drawMeanMs: number;
+}
+
+export class FrameLoop {
+  private readonly fps = new RateMeter();
+  /** Draw time per frame, µs, apart from Sim α's step time; and the quality it sets. */
+  private readonly drawMicros = new RollingStats(240);
+  private readonly quality = new AdaptiveQuality(Math.min(window.devicePixelRatio, 2), true);
+  private lastFrameMs = performance.now();
+  private lastAdvanceMs = performance.now();
+  /** Manual clock: what was drawn last (a frame is due when any of it changed), and when. */
+  private drawn: readonly unknown[] = [];
+  private drawnAtMs = 0;
+  private resized = false;
+
+  constructor(private readonly p: FrameParts) {}
+
+  start(): void {
+    window.addEventListener('resize', () => (this.resized = true));
+    startTicker(() => this.advance());
+    requestAnimationFrame((t) => this.frame(t));
+  }
+
+  /** Real time: Sim α catches up with the wall clock. */
+  private advance(): void {
+    const now = performance.now();
+    this.p.stepper.advance(now, (now - this.lastAdvanceMs) / 1000);
+    this.lastAdvanceMs = now;
+  }
+
+  private frame(nowMs: number): void {
+    requestAnimationFrame((t) => this.frame(t));
+    const elapsedMs = nowMs - this.lastFrameMs;
+    this.lastFrameMs = nowMs;
+    this.fps.add(nowMs, 1);
+    this.advance();
+    // The HUD is text, cheap to redo each frame; it also shows what changes without a step (the SPIDAR-H link).
+    this.drawHud();
+    if (this.p.manualClock && !this.manualFrameDue(nowMs)) return;
+    const s = this.p.settings();
+    if (!this.p.replay.frame(nowMs, s.timeScale)) this.poseLive(s);
+    const drawMs = this.p.view.render();
+    this.drawMicros.push(drawMs * 1000);
+    const maxRatio = Math.min(window.devicePixelRatio, 2);
+    this.p.view.setQuality(
+      s.adaptiveQuality ? this.quality.frame(elapsedMs, s.frameBudgetMs) : { pixelRatio: maxRatio, shadows: true },
+    );
+  }
+
+  /** Manual clock: Sim α, its time, the settings or the replay changed (a run of steps: every MANUAL_DRAW_EVERY_MS). */
+  private manualFrameDue(nowMs: number): boolean {
+    const alpha = this.p.alpha();
+    const now = [alpha, alpha.time, this.p.settings(), this.p.replay.playing, currentLang()];
+    const changed = this.resized || this.p.replay.playing || now.some((x, i) => x !== this.drawn[i]);
+    if (!changed || (this.p.stepper.busy && nowMs - this.drawnAtMs < MANUAL_DRAW_EVERY_MS)) return false;
+    this.drawn = now;
+    this.drawnAtMs = nowMs;
+    this.resized = false;
+    return true;
+  }
+
+  private poseLive(s: Settings): void {
+    const alpha = this.p.alpha();
+    const view = this.p.view;
+    view.setGaze(vhGaze(alpha));
+    view.update(alpha.sim);
+    const mind = alpha.mind?.snapshot();
+    view.setOverlay(
+      s.overlay && mind ? (mind.fan.length ? mind.fan : [mind.handPath]) : [],
+      s.overlay ? mind?.decision?.pos : undefined,
+    );
+  }
+
+  private drawHud(): void {
+    const hud = document.getElementById('hud');
+    if (!hud) return;
+    const own = { fps: this.fps.rate(), drawMeanMs: this.drawMicros.summary().mean / 1000 };
+    const { mode, lines } = presentHud(this.p.hudState(own), currentLang());
+    renderHud(hud, mode, lines);
+  }
+}
