@@ -1,5 +1,5 @@
 import { afterEach, describe, expect, it } from 'vitest';
-import { catalogProblems, catalogs, defineCatalog, fill, paramsOf } from './catalog';
+import { catalogProblems, catalogs, defineCatalog, fill, paramsOf, type Catalog } from './catalog';
 import { browserLang, currentLang, onLangChange, resolveLang, setLang } from './lang';
 
 describe('message catalogs', () => {
@@ -18,12 +18,14 @@ describe('message catalogs', () => {
     expect(paramsOf('{a} and {b}, { c }')).toEqual(['a', 'b']);
   });
 
-  it('report an empty text or parameters that differ between the languages', () => {
+  it('report a missing or empty text, or parameters that differ between the languages', () => {
     expect(catalogProblems('c', { a: { en: 'x {n}', ja: 'x {n}' } })).toEqual([]);
     expect(catalogProblems('c', { a: { en: 'x {n}', ja: 'x' }, b: { en: 'y', ja: ' ' } })).toEqual([
       'c/a: parameters differ (n / )',
       'c/b: no Japanese',
     ]);
+    const oneLanguage = { c: { ja: 'z' }, d: { en: 'w' } } as unknown as Catalog;
+    expect(catalogProblems('c', oneLanguage)).toEqual(['c/c: no English', 'c/d: no Japanese']);
   });
 });
 

@@ -1,7 +1,7 @@
 // Message catalogs: key → { en, ja }, a template's parameters written {name} in both. A catalog is declared with
 // defineCatalog next to its concern and registered by name, so a test can check every catalog of the page (both
 // languages present and non-empty, the same parameters) and that no key is ever shown.
-import type { Label, Lang } from './lang';
+import { tr, type Label, type Lang } from './lang';
 
 export type Catalog = Readonly<Record<string, Label>>;
 
@@ -44,13 +44,23 @@ export function fill<const L extends Label>(label: L, params: ParamsOf<L>): Labe
   return { en: fillOne(label.en, p, 'en'), ja: fillOne(label.ja, p, 'ja') };
 }
 
-/** What is wrong with a catalog: an empty text, or templates whose parameters differ between the languages. */
+/** The arguments after a key: its template's parameters, or none for a plain text. */
+export type ParamArgs<L extends Label> = [keyof ParamsOf<L>] extends [never] ? [] : [ParamsOf<L>];
+
+/** A catalog's texts by key in the page's current language, each template's parameters filled (and type-checked). */
+export const translator =
+  <C extends Catalog>(catalog: C) =>
+  <K extends keyof C & string>(key: K, ...params: ParamArgs<C[K]>): string =>
+    tr(fill<Label>(catalog[key], params[0] ?? {}));
+
+/** What is wrong with a catalog: a missing or empty text, or templates whose parameters differ between the languages. */
 export function catalogProblems(name: string, c: Catalog): string[] {
   return Object.entries(c).flatMap(([key, l]) => {
     const problems: string[] = [];
     if (typeof l.en !== 'string' || !l.en.trim()) problems.push(`${name}/${key}: no English`);
     if (typeof l.ja !== 'string' || !l.ja.trim()) problems.push(`${name}/${key}: no Japanese`);
-    else if (paramsOf(l.en).sort().join() !== paramsOf(l.ja).sort().join())
+    if (problems.length) return problems;
+    if (paramsOf(l.en).sort().join() !== paramsOf(l.ja).sort().join())
       problems.push(`${name}/${key}: parameters differ (${paramsOf(l.en).join(', ')} / ${paramsOf(l.ja).join(', ')})`);
     return problems;
   });

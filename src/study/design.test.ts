@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { PAPER_DESIGN, trialList, validateDesign, type StudyDesign, type Trial } from './design';
 import { ATTACKS, attackKey } from './regions';
-import { t } from './strings';
 
 const design = (d: Partial<StudyDesign> = {}): StudyDesign => ({ ...PAPER_DESIGN, participant: 'P01', ...d });
 const count = (trials: Trial[], f: (t: Trial) => boolean) => trials.filter(f).length;
@@ -23,8 +22,8 @@ describe('study design', () => {
       'error.occlusion',
       'error.training',
     ]);
-    expect(t('en', issues[1].key, issues[1].params)).toMatch(/positive multiple of 8/);
-    expect(t('ja', issues[4].key, issues[4].params)).toMatch(/1\.2/);
+    expect(issues[1].message.en).toMatch(/positive multiple of 8/);
+    expect(issues[4].message.ja).toMatch(/1\.2/);
     expect(() => trialList(design({ clipsPerCondition: 0 }))).toThrow(/multiple of 8/);
   });
 });

@@ -1,8 +1,10 @@
 // The study's design (paper 4.3: 16 clips with reaction and 16 without, the 8 attacks, in random order) and the
 // options beyond it (temporal occlusion, confidence ratings, a practice block), and the seeded list of trials.
+import { fill, type ParamArgs } from '../i18n/catalog';
+import { LANGS, type Label, type Lang } from '../i18n/lang';
 import { seededRandom } from '../math/random';
 import { ATTACKS, type Attack } from './regions';
-import { LANGS, t, type Lang, type StringKey, type StringParams } from './strings';
+import { STUDY_TEXT, type StudyKey } from './strings';
 
 /** With the VH's predictive reactions, or with prediction off (the VH only keeps its guard). */
 export type Condition = 'reaction' | 'none';
@@ -28,6 +30,7 @@ export interface StudyDesign {
   training: number;
 }
 
+/** The paper's study, run in Japanese; the set-up screen starts in the browser's language unless one was chosen. */
 export const PAPER_DESIGN: Readonly<StudyDesign> = {
   participant: '',
   lang: 'ja',
@@ -39,29 +42,32 @@ export const PAPER_DESIGN: Readonly<StudyDesign> = {
   training: 0,
 };
 
-/** What is wrong with a design, as a key into strings.ts so the set-up screen can say it in either language. */
+/** What is wrong with a design: its catalog key, and the message in both languages for the set-up screen. */
 export interface DesignIssue {
-  key: StringKey;
-  params?: StringParams;
+  key: StudyKey;
+  message: Label;
 }
+
+const issue = <K extends StudyKey>(key: K, ...params: ParamArgs<(typeof STUDY_TEXT)[K]>): DesignIssue => ({
+  key,
+  message: fill<Label>(STUDY_TEXT[key], params[0] ?? {}),
+});
 
 const distinct = (xs: readonly unknown[]): boolean => new Set(xs).size === xs.length;
 
 export function validateDesign(d: StudyDesign): DesignIssue[] {
   const issues: DesignIssue[] = [];
-  if (!d.participant.trim()) issues.push({ key: 'error.participant' });
-  if (!LANGS.includes(d.lang)) issues.push({ key: 'error.language', params: { lang: d.lang } });
-  if (!Number.isInteger(d.seed) || d.seed < 0 || d.seed > MAX_SEED)
-    issues.push({ key: 'error.seed', params: { max: MAX_SEED } });
+  if (!d.participant.trim()) issues.push(issue('error.participant'));
+  if (!LANGS.includes(d.lang)) issues.push(issue('error.language', { lang: d.lang }));
+  if (!Number.isInteger(d.seed) || d.seed < 0 || d.seed > MAX_SEED) issues.push(issue('error.seed', { max: MAX_SEED }));
   const n = d.clipsPerCondition;
   if (!Number.isInteger(n) || n <= 0 || n % ATTACKS.length !== 0)
-    issues.push({ key: 'error.clipsPerCondition', params: { attacks: ATTACKS.length } });
+    issues.push(issue('error.clipsPerCondition', { attacks: ATTACKS.length }));
   if (!d.conditions.length || !distinct(d.conditions) || d.conditions.some((c) => !CONDITIONS.includes(c)))
-    issues.push({ key: 'error.conditions' });
-  if (!d.occlusions.length || !distinct(d.occlusions)) issues.push({ key: 'error.occlusions' });
-  for (const o of d.occlusions)
-    if (!(o > 0 && o <= 1)) issues.push({ key: 'error.occlusion', params: { value: String(o) } });
-  if (!Number.isInteger(d.training) || d.training < 0) issues.push({ key: 'error.training' });
+    issues.push(issue('error.conditions'));
+  if (!d.occlusions.length || !distinct(d.occlusions)) issues.push(issue('error.occlusions'));
+  for (const o of d.occlusions) if (!(o > 0 && o <= 1)) issues.push(issue('error.occlusion', { value: String(o) }));
+  if (!Number.isInteger(d.training) || d.training < 0) issues.push(issue('error.training'));
   return issues;
 }
 
@@ -97,7 +103,7 @@ function shuffle<T>(xs: T[], random: () => number): T[] {
 export function trialList(d: StudyDesign): Trial[] {
   // The list does not depend on who takes it, so it can be shown (and its clips recorded) before the id is typed.
   const issues = validateDesign(d).filter((i) => i.key !== 'error.participant');
-  if (issues.length) throw new Error(issues.map((i) => t('en', i.key, i.params)).join(' '));
+  if (issues.length) throw new Error(issues.map((i) => i.message.en).join(' '));
   const combos = d.conditions.flatMap((condition) => d.occlusions.map((occlusion) => ({ condition, occlusion })));
   const main: Cell[] = combos.flatMap((c) =>
     Array.from({ length: d.clipsPerCondition }, (_, i) => ({ ...c, attack: ATTACKS[i % ATTACKS.length] })),

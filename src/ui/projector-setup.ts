@@ -13,12 +13,13 @@ import {
   TICK_M,
   type WindowPx,
 } from '../render/screen-fit';
-import type { Label, Lang } from '../schema/param';
+import { defineCatalog, translator } from '../i18n/catalog';
+import { asLabel, onLangChange, tr, type Label } from '../i18n/lang';
 import { SettingsError, type Settings } from '../settings/settings';
 import './projector-setup.css';
 
-/** Every text of the set-up, both languages; `{name}` is filled in (the page's message catalogs use the same form). */
-export const PROJECTOR_SETUP_TEXT = {
+/** Every text of the set-up, both languages. */
+export const PROJECTOR_SETUP_TEXT = defineCatalog('projector set-up', {
   title: { en: 'Projector set-up', ja: 'プロジェクターの設定' },
   stepOf: { en: 'Step {n} of {total}: {title}', ja: 'ステップ {n}/{total}：{title}' },
   sizeTitle: { en: 'screen size', ja: 'スクリーンの大きさ' },
@@ -79,9 +80,9 @@ export const PROJECTOR_SETUP_TEXT = {
   person: { en: '{h} m: the VH’s height', ja: '{h} m：VH の身長' },
   personAbove: { en: '↑ {h} m (the VH’s height) is above the image', ja: '↑ {h} m（VH の身長）は映像より上です' },
   personBelow: { en: '↓ {h} m (the VH’s height) is below the image', ja: '↓ {h} m（VH の身長）は映像より下です' },
-} as const satisfies Record<string, Label>;
+} as const);
 
-type TextKey = keyof typeof PROJECTOR_SETUP_TEXT;
+const say = translator(PROJECTOR_SETUP_TEXT);
 type ScreenKey = 'screenWidthM' | 'screenHeightM' | 'screenBottomM' | 'screenDistanceM';
 const SCREEN_KEYS: readonly ScreenKey[] = ['screenWidthM', 'screenHeightM', 'screenBottomM', 'screenDistanceM'];
 
@@ -103,14 +104,6 @@ export interface ProjectorSetupOptions {
   storage: Pick<Storage, 'getItem' | 'setItem'> | undefined;
 }
 
-const lang = (doc: Document): Lang => (doc.documentElement.lang === 'ja' ? 'ja' : 'en');
-
-function say(doc: Document, key: TextKey, params: Readonly<Record<string, string | number>> = {}): string {
-  return PROJECTOR_SETUP_TEXT[key][lang(doc)].replace(/\{(\w+)\}/g, (whole, name: string) =>
-    name in params ? String(params[name]) : whole,
-  );
-}
-
 const windowOf = (doc: Document): WindowPx => ({
   widthPx: doc.defaultView?.innerWidth ?? 1,
   heightPx: doc.defaultView?.innerHeight ?? 1,
@@ -122,8 +115,6 @@ const screenOf = (s: Settings) => ({
   distanceM: s.screenDistanceM,
 });
 const metres = (m: number): string => String(roundToMm(m));
-/** A refusal's message (plain text, or both languages) in the page's language. */
-const messageText = (m: string | Label, l: Lang): string => (typeof m === 'string' ? m : m[l]);
 const aspectText = (a: number): string => `${a.toFixed(2)}:1`;
 
 /** A typed number, or undefined for text that is not one (the message then quotes what was typed). */
@@ -151,14 +142,14 @@ function svg(doc: Document, tag: string, attrs: Record<string, string | number>,
 }
 
 /** The aspect warning's text, or '' when the screen has the window's shape. */
-function stretchText(doc: Document, s: Settings, win: WindowPx): string {
+function stretchText(s: Settings, win: WindowPx): string {
   const screen = screenOf(s);
   if (aspectMatches(screen, win)) return '';
   // Pixels per metre across over pixels per metre up: how much wider than tall things are drawn.
   const ppm = pixelsPerMetre(win, screen);
   const wide = ppm.x > ppm.y;
   const pct = Math.round(((wide ? ppm.x / ppm.y : ppm.y / ppm.x) - 1) * 100);
-  return say(doc, wide ? 'stretchedWide' : 'stretchedTall', {
+  return say(wide ? 'stretchedWide' : 'stretchedTall', {
     screen: `${metres(s.screenWidthM)} × ${metres(s.screenHeightM)} m, ${aspectText(s.screenWidthM / s.screenHeightM)}`,
     window: `${win.widthPx} × ${win.heightPx} px, ${aspectText(win.widthPx / win.heightPx)}`,
     pct,
@@ -202,8 +193,8 @@ function drawPattern(doc: Document, root: SVGSVGElement, s: Settings): void {
   const cx = x0 + barPx / 2;
   const barCm = Math.round(barM * CM_PER_M);
   barBlock.push(
-    svg(doc, 'text', { class: 'caption', x: cx, y: y + 44 }, say(doc, 'barCaption', { bar: barCm })),
-    svg(doc, 'text', { class: 'caption', x: cx, y: y + 66 }, say(doc, 'barMeasure')),
+    svg(doc, 'text', { class: 'caption', x: cx, y: y + 44 }, say('barCaption', { bar: barCm })),
+    svg(doc, 'text', { class: 'caption', x: cx, y: y + 66 }, say('barMeasure')),
   );
 
   // The ruler: heights above the floor, the bottom edge being screenBottomM.
@@ -222,27 +213,22 @@ function drawPattern(doc: Document, root: SVGSVGElement, s: Settings): void {
   }
   parts.push(
     ...rulerLabels,
-    svg(
-      doc,
-      'text',
-      { class: 'label end', x: rx - 8, y: h - 8 },
-      say(doc, 'rulerBottom', { b: metres(s.screenBottomM) }),
-    ),
+    svg(doc, 'text', { class: 'label end', x: rx - 8, y: h - 8 }, say('rulerBottom', { b: metres(s.screenBottomM) })),
   );
 
   const py = yOf(s.heightM);
   const person = metres(s.heightM);
   if (py < 0)
-    parts.push(svg(doc, 'text', { class: 'person end', x: rx - 8, y: 22 }, say(doc, 'personAbove', { h: person })));
+    parts.push(svg(doc, 'text', { class: 'person end', x: rx - 8, y: 22 }, say('personAbove', { h: person })));
   else if (py > h)
-    parts.push(svg(doc, 'text', { class: 'person end', x: rx - 8, y: h - 30 }, say(doc, 'personBelow', { h: person })));
+    parts.push(svg(doc, 'text', { class: 'person end', x: rx - 8, y: h - 30 }, say('personBelow', { h: person })));
   else {
     // Broken where the ruler's own label for that height is.
     parts.push(
       svg(doc, 'line', { id: 'projector-person', class: 'person-line', x1: rx - 220, x2: rx - 84, y1: py, y2: py }),
       svg(doc, 'line', { class: 'person-line', x1: rx - 24, x2: rx, y1: py, y2: py }),
     );
-    parts.push(svg(doc, 'text', { class: 'person end', x: rx - 90, y: py - 8 }, say(doc, 'person', { h: person })));
+    parts.push(svg(doc, 'text', { class: 'person end', x: rx - 90, y: py - 8 }, say('person', { h: person })));
   }
   root.replaceChildren(...parts, ...barBlock);
   // On a narrow window a ruler label under the bar or its captions gives way to them (sizes known once drawn).
@@ -323,7 +309,7 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
     for (const issue of issues) {
       const named = own ? undefined : issue.keys.map((k) => fields.get(k as ScreenKey)?.error).find(Boolean);
       const at = named ?? fallback ?? status;
-      if (at) shown.set(at, [...(shown.get(at) ?? []), messageText(issue.message, lang(doc))]);
+      if (at) shown.set(at, [...(shown.get(at) ?? []), tr(asLabel(issue.message))]);
     }
     for (const [at, messages] of shown) show(at, messages.join('; '));
   };
@@ -340,12 +326,12 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
     }
   };
 
-  const button = (label: TextKey, run: () => void, params: Record<string, string | number> = {}) => {
-    const b = el(doc, 'button', { type: 'button' }, say(doc, label, params));
+  const button = (text: string, run: () => void) => {
+    const b = el(doc, 'button', { type: 'button' }, text);
     b.addEventListener('click', run);
     return b;
   };
-  const field = (key: ScreenKey, name: TextKey): HTMLElement => {
+  const field = (key: ScreenKey, name: Label): HTMLElement => {
     const input = el(doc, 'input', { type: 'text', name: key, inputMode: 'decimal', autocomplete: 'off' });
     const error = alert('field-error');
     fields.set(key, { input, error });
@@ -354,19 +340,19 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
       if (v !== undefined) tryApply({ [key]: v }, error);
       else {
         clearErrors();
-        show(error, say(doc, 'notNumber', { name: say(doc, name), got: input.value }));
+        show(error, say('notNumber', { name, got: input.value }));
       }
       // Accepted or not, the field shows the value in force (the message says what was typed).
       input.value = String(opts.get()[key]);
     });
-    const text = say(doc, 'withUnit', { name: say(doc, name), unit: 'm' });
+    const text = say('withUnit', { name, unit: 'm' });
     return el(doc, 'label', { className: 'field' }, el(doc, 'span', {}, text), input, error);
   };
 
   /** The aspect text and its fits (keep the width: the usual fix; or keep the height); hidden when they match. */
   const updateAspect = (box: AspectBox, s: Settings) => {
     const win = windowOf(doc);
-    const stretch = stretchText(doc, s, win);
+    const stretch = stretchText(s, win);
     box.root.hidden = stretch === '';
     if (!stretch) return;
     box.text.textContent = stretch;
@@ -376,9 +362,9 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
     };
     const byWidth = fitAspect(screenOf(s), win, 'width');
     const byHeight = fitAspect(screenOf(s), win, 'height');
-    const keepWidth = button('fitHeight', fit('width'), { h: metres(byWidth.heightM) });
+    const keepWidth = button(say('fitHeight', { h: metres(byWidth.heightM) }), fit('width'));
     keepWidth.className = 'fit-height';
-    const keepHeight = button('fitWidth', fit('height'), { w: metres(byHeight.widthM) });
+    const keepHeight = button(say('fitWidth', { w: metres(byHeight.widthM) }), fit('height'));
     keepHeight.className = 'fit-width';
     box.buttons.replaceChildren(keepWidth, keepHeight);
   };
@@ -390,7 +376,7 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
       const cm = parseNumber(measured.value);
       clearErrors();
       if (cm === undefined || cm <= 0) {
-        show(note, say(doc, 'badMeasure', { got: measured.value }));
+        show(note, say('badMeasure', { got: measured.value }));
         return;
       }
       // The bar as drawn now: the one the tape measured.
@@ -399,18 +385,18 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
       const patch = { screenWidthM: roundToMm(size.widthM), screenHeightM: roundToMm(size.heightM) };
       if (!tryApply(patch, note, true)) return;
       measured.value = '';
-      show(note, say(doc, 'corrected', { w: patch.screenWidthM, h: patch.screenHeightM }), false);
+      show(note, say('corrected', { w: patch.screenWidthM, h: patch.screenHeightM }), false);
     };
     measured.addEventListener('keydown', (ev) => {
       if (ev.key === 'Enter') correct();
     });
     stepAspect = aspectBox(el(doc, 'div', { className: 'aspect' }));
-    const measuredName = say(doc, 'withUnit', { name: say(doc, 'measured'), unit: 'cm' });
+    const measuredName = say('withUnit', { name: PROJECTOR_SETUP_TEXT.measured, unit: 'cm' });
     sizeHelp = el(doc, 'p');
     return [
       sizeHelp,
-      field('screenWidthM', 'width'),
-      field('screenHeightM', 'height'),
+      field('screenWidthM', PROJECTOR_SETUP_TEXT.width),
+      field('screenHeightM', PROJECTOR_SETUP_TEXT.height),
       stepAspect.root,
       el(
         doc,
@@ -418,38 +404,38 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
         { className: 'field measure' },
         el(doc, 'span', {}, measuredName),
         measured,
-        button('correct', correct),
+        button(say('correct'), correct),
         note,
       ),
     ];
   };
 
-  const steps: { title: TextKey; body: () => HTMLElement[]; pattern: boolean }[] = [
-    { title: 'sizeTitle', body: sizeStep, pattern: true },
+  const steps: { title: Label; body: () => HTMLElement[]; pattern: boolean }[] = [
+    { title: PROJECTOR_SETUP_TEXT.sizeTitle, body: sizeStep, pattern: true },
     {
-      title: 'bottomTitle',
+      title: PROJECTOR_SETUP_TEXT.bottomTitle,
       body: () => [
-        el(doc, 'p', {}, say(doc, 'bottomHelp', { person: metres(opts.get().heightM) })),
-        field('screenBottomM', 'bottom'),
+        el(doc, 'p', {}, say('bottomHelp', { person: metres(opts.get().heightM) })),
+        field('screenBottomM', PROJECTOR_SETUP_TEXT.bottom),
       ],
       pattern: true,
     },
     {
-      title: 'distanceTitle',
-      body: () => [el(doc, 'p', {}, say(doc, 'distanceHelp')), field('screenDistanceM', 'distance')],
+      title: PROJECTOR_SETUP_TEXT.distanceTitle,
+      body: () => [el(doc, 'p', {}, say('distanceHelp')), field('screenDistanceM', PROJECTOR_SETUP_TEXT.distance)],
       pattern: false,
     },
     {
-      title: 'applyTitle',
+      title: PROJECTOR_SETUP_TEXT.applyTitle,
       body: () => {
         const s = opts.get();
-        const summary = say(doc, 'summary', {
+        const summary = say('summary', {
           w: metres(s.screenWidthM),
           h: metres(s.screenHeightM),
           b: metres(s.screenBottomM),
           d: metres(s.screenDistanceM),
         });
-        return [el(doc, 'p', { className: 'summary' }, summary), el(doc, 'p', {}, say(doc, 'applyHelp'))];
+        return [el(doc, 'p', { className: 'summary' }, summary), el(doc, 'p', {}, say('applyHelp'))];
       },
       pattern: false,
     },
@@ -482,23 +468,17 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
       doc,
       'div',
       { className: 'nav' },
-      ...(step > 0 ? [button('back', () => go(step - 1))] : []),
-      last ? button('apply', close) : button('next', () => go(step + 1)),
-      button('cancel', cancel),
+      ...(step > 0 ? [button(say('back'), () => go(step - 1))] : []),
+      last ? button(say('apply'), close) : button(say('next'), () => go(step + 1)),
+      button(say('cancel'), cancel),
     );
     nav.lastElementChild?.classList.add('cancel');
-    const closeButton = el(doc, 'button', { type: 'button', className: 'close', title: say(doc, 'close') }, '×');
-    closeButton.setAttribute('aria-label', say(doc, 'close'));
+    const closeButton = el(doc, 'button', { type: 'button', className: 'close', title: say('close') }, '×');
+    closeButton.setAttribute('aria-label', say('close'));
     closeButton.addEventListener('click', cancel);
-    const stepTitle = say(doc, 'stepOf', { n: step + 1, total: steps.length, title: say(doc, title) });
+    const stepTitle = say('stepOf', { n: step + 1, total: steps.length, title });
     dialog.replaceChildren(
-      el(
-        doc,
-        'div',
-        { className: 'head' },
-        el(doc, 'b', { id: 'projector-setup-title' }, say(doc, 'title')),
-        closeButton,
-      ),
+      el(doc, 'div', { className: 'head' }, el(doc, 'b', { id: 'projector-setup-title' }, say('title')), closeButton),
       el(doc, 'div', { className: 'step' }, stepTitle),
       ...body(),
       status,
@@ -536,7 +516,7 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
     else if (step < 0 && s.camera === 'projector' && opts.storage?.getItem(SHOWN_STORAGE_KEY) == null) open();
     for (const [key, f] of fields) if (doc.activeElement !== f.input) f.input.value = String(s[key]);
     if (stepAspect) updateAspect(stepAspect, s);
-    if (sizeHelp) sizeHelp.textContent = say(doc, 'sizeHelp', { bar: Math.round(testBarM(s.screenWidthM) * CM_PER_M) });
+    if (sizeHelp) sizeHelp.textContent = say('sizeHelp', { bar: Math.round(testBarM(s.screenWidthM) * CM_PER_M) });
     const showPattern = step >= 0 && steps[step].pattern;
     pattern.style.display = showPattern ? '' : 'none';
     if (showPattern) drawPattern(doc, pattern, s);
@@ -547,6 +527,8 @@ export function buildProjectorSetup(doc: Document, opts: ProjectorSetupOptions):
   };
 
   openButton?.addEventListener('click', open);
+  // A step is drawn in one language: a change redraws it (its fields show the values in force, as on any redraw).
+  onLangChange(() => (step >= 0 ? render() : refresh()));
   dialog.addEventListener('keydown', (ev) => {
     if (ev.key === 'Escape') cancel();
   });
