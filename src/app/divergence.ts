@@ -24,6 +24,8 @@ export const DIVERGENCE_TEXT = defineCatalog('divergence', {
   },
   lastGood: { en: 'the last settings that ran', ja: '前回正常に動いた設定' },
   defaults: { en: 'the defaults', ja: '初期値' },
+  // One changed setting: its label, then its value and unit.
+  setting: { en: '{label} {value}', ja: '{label} {value}' },
   none: { en: 'none', ja: 'なし' },
   more: { en: '{n} more', ja: 'ほか {n} 件' },
 });
@@ -41,7 +43,7 @@ export function changedSettings(s: Settings): Label {
     .filter((spec) => s[spec.key] !== DEFAULT_SETTINGS[spec.key])
     .map((spec) => {
       const value = `${shown(s[spec.key])}${spec.unit ? ` ${spec.unit}` : ''}`;
-      return { en: `${spec.label.en} ${value}`, ja: `${spec.label.ja} ${value}` };
+      return fill(DIVERGENCE_TEXT.setting, { label: spec.label, value });
     });
   if (!changed.length) return DIVERGENCE_TEXT.none;
   const named = changed.slice(0, MAX_NAMED);

@@ -2,7 +2,13 @@
 // of each grip (or what came before the timeout), then the calibration they give (calibrateHome), kept by the driver.
 import type { Vec3 } from '../../math/vec';
 import type { Label } from '../../schema/param';
-import { CALIBRATION_SAMPLES, CalibrationError, calibrateHome, type Calibration } from './calibration';
+import {
+  CALIBRATION_SAMPLES,
+  CALIBRATION_TEXT,
+  CalibrationError,
+  calibrateHome,
+  type Calibration,
+} from './calibration';
 
 /** Calibrate gives up if it cannot collect its samples within this long, ms. */
 export const CALIBRATION_TIMEOUT_MS = 2000;
@@ -13,7 +19,7 @@ export class CalibrationCollector {
 
   /** Collect from host time nowMs on; a collection already running is given up. */
   start(nowMs: number): Promise<Calibration> {
-    this.stop({ en: 'calibration restarted', ja: 'キャリブレーションをやり直しました' });
+    this.stop(CALIBRATION_TEXT.restarted);
     return new Promise((resolve, reject) => {
       this.collecting = { samples: [[], []], untilMs: nowMs + CALIBRATION_TIMEOUT_MS, resolve, reject };
     });

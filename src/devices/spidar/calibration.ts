@@ -3,12 +3,14 @@
 // the screen), z up. World: the avatar stands at (D, 0) facing −x, so the user's right is world +y and
 // forward is world −x. A grip at its calibrated home maps onto the avatar's guard hand; moves from home
 // are rotated (and scaled) into the world.
+import { BODY_TEXT } from '../../body/role-labels';
+import { defineCatalog, fill } from '../../i18n/catalog';
 import { mulMat3, mulMat3T, type Mat3 } from '../../math/mat3';
 import { add, dot, scale, sub, type Vec3 } from '../../math/vec';
 import type { MessageFields } from './codec';
 import type { Label } from '../../schema/param';
 import { LabelledError, labelOf, shownValue } from './labels';
-import { HANDS, WIRES_PER_HAND } from './protocol';
+import { HAND_INDEX, HANDS, WIRES_PER_HAND } from './protocol';
 
 /** Rows of the rotation device → world for a user facing the VH through the avatar's eyes. */
 export const DEVICE_TO_WORLD: Mat3 = [
@@ -67,6 +69,77 @@ export const GRIP_RADIUS_RANGE_M = [0, 0.1] as const;
 
 export class CalibrationError extends LabelledError {}
 
+function fail(why: Label): never {
+  throw new CalibrationError(why);
+}
+
+export const CALIBRATION_TEXT = defineCatalog('spidar calibration', {
+  fewSamples: {
+    en: 'only {n} positions of the {side} grip were readable; hold both grips inside the frame',
+    ja: '{side}グリップの位置が {n} 回しか読めませんでした。両方のグリップをフレームの内側で持ってください',
+  },
+  moved: {
+    en: 'the {side} grip moved {mm} mm while calibrating; hold both grips still at home and press Calibrate again',
+    ja: 'キャリブレーション中に{side}グリップが {mm} mm 動きました。両方のグリップをホームで静止させて、もう一度「キャリブレーション」を押してください',
+  },
+  restarted: { en: 'calibration restarted', ja: 'キャリブレーションをやり直しました' },
+  outOfRange: {
+    en: '{field} must be {range}; got {got}',
+    ja: '{field} は{range}でなければなりません（値: {got}）',
+  },
+  // A field's path with which one it is: English in both languages, as the file's field names are.
+  anchorExtent: {
+    en: "geometry.anchors[{hand}] (the {side} hand's {axis} extent)",
+    ja: "geometry.anchors[{hand}] (the {side} hand's {axis} extent)",
+  },
+  grip: { en: '{field}[{hand}] (the {side} grip)', ja: '{field}[{hand}] (the {side} grip)' },
+  anchorRange: {
+    en: "within ±{half} m of the frame's centre on each axis (a SPIDAR-H frame is {min}–{max} m wide)",
+    ja: '各軸でフレーム中心から ±{half} m 以内（SPIDAR-H のフレームは幅 {min}〜{max} m）',
+  },
+  extentRange: { en: "{min}–{max} m (the frame's width)", ja: '{min}〜{max} m（フレームの幅）' },
+  insideFrame: { en: 'inside the frame ({box} m)', ja: 'フレームの内側（{box} m）' },
+  metresPerCountRange: {
+    en: 'from {min} to {max} m per count (a {pulleyMin}–{pulleyMax} mm pulley, {countsMin}–{countsMax} counts a turn)',
+    ja: '1 カウントあたり {min}〜{max} m（プーリー径 {pulleyMin}〜{pulleyMax} mm、1 回転 {countsMin}〜{countsMax} カウント）',
+  },
+  range: { en: 'from {min} to {max}', ja: '{min}〜{max}' },
+  rangeM: { en: 'from {min} to {max} m', ja: '{min}〜{max} m' },
+  rows: {
+    en: 'deviceToWorld must be 3 rows of 3 numbers',
+    ja: 'deviceToWorld は 3 つの数からなる行を 3 行並べたものです',
+  },
+  notRotation: {
+    en: 'deviceToWorld must be a rotation (orthonormal rows)',
+    ja: 'deviceToWorld は回転（正規直交な行）でなければなりません',
+  },
+  mirror: {
+    en: 'deviceToWorld must be a rotation, not a mirror (both frames are right-handed)',
+    ja: 'deviceToWorld は鏡映ではなく回転でなければなりません（どちらの座標系も右手系です）',
+  },
+  noGeometry: { en: 'geometry is missing', ja: 'geometry がありません' },
+  anchorsShape: {
+    en: 'geometry.anchors must be {hands} hands × {wires} wires × xyz',
+    ja: 'geometry.anchors は {hands} 手 × {wires} 本のワイヤ × xyz の数です',
+  },
+  points: { en: '{field} must be {n} points', ja: '{field} は {n} 点です' },
+  notJson: { en: 'the file is not JSON ({why})', ja: 'ファイルが JSON ではありません（{why}）' },
+  notCalibration: {
+    en: 'not a SPIDAR-H calibration (format must be "{format}")',
+    ja: 'SPIDAR-H のキャリブレーションではありません（format は "{format}" です）',
+  },
+  deviceId: { en: 'deviceId must be a whole number', ja: 'deviceId は 0 以上の整数です' },
+  calibratedAt: { en: 'calibratedAt must be a date or null', ja: 'calibratedAt は日時か null です' },
+  storedIgnored: {
+    en: 'The stored SPIDAR-H calibration was ignored: {why}.',
+    ja: '保存されていた SPIDAR-H のキャリブレーションは使いませんでした：{why}。',
+  },
+  notSaved: {
+    en: 'it could not be saved in this browser ({why}), so it was not applied',
+    ja: 'このブラウザに保存できなかったため、適用しませんでした（{why}）',
+  },
+});
+
 export function geometryFromInfo(info: MessageFields['INFO']): DeviceGeometry {
   return {
     anchors: info.anchors.map((hand) => hand.map((a) => [a[0], a[1], a[2]] as Vec3)),
@@ -115,31 +188,21 @@ export function forceToDevice(cal: Calibration, fWorld: Vec3): Vec3 {
   return mulMat3T(cal.deviceToWorld, fWorld);
 }
 
-const SIDE_EN = ['right', 'left'] as const;
-const SIDE_JA = ['右', '左'] as const;
+/** A device hand index's side in words. */
+const sideOf = (hand: number): Label => (hand === HAND_INDEX.right ? BODY_TEXT.right : BODY_TEXT.left);
 
 /** The guided step: the grips held still at home; samples[hand] are recent grip centres, device frame. */
 export function calibrateHome(cal: Calibration, samples: readonly (readonly Vec3[])[], now: Date): Calibration {
   const homeDevice = samples.map((list, hand) => {
     if (list.length < CALIBRATION_SAMPLES)
-      throw new CalibrationError({
-        en: `only ${list.length} positions of the ${SIDE_EN[hand]} grip were readable; hold both grips inside the frame`,
-        ja: `${SIDE_JA[hand]}グリップの位置が ${list.length} 回しか読めませんでした。両方のグリップをフレームの内側で持ってください`,
-      });
+      fail(fill(CALIBRATION_TEXT.fewSamples, { n: list.length, side: sideOf(hand) }));
     const mean = scale(
       list.reduce<Vec3>((s, p) => add(s, p), [0, 0, 0]),
       1 / list.length,
     );
     const spread = Math.max(...list.map((p) => Math.hypot(...sub(p, mean))));
     if (spread > CALIBRATION_MAX_SPREAD_M)
-      throw new CalibrationError({
-        en:
-          `the ${SIDE_EN[hand]} grip moved ${(spread * 1000).toFixed(0)} mm while calibrating; ` +
-          'hold both grips still at home and press Calibrate again',
-        ja:
-          `キャリブレーション中に${SIDE_JA[hand]}グリップが ${(spread * 1000).toFixed(0)} mm 動きました。` +
-          '両方のグリップをホームで静止させて、もう一度「キャリブレーション」を押してください',
-      });
+      fail(fill(CALIBRATION_TEXT.moved, { mm: (spread * 1000).toFixed(0), side: sideOf(hand) }));
     return mean;
   });
   const out = { ...cal, homeDevice, calibratedAt: now.toISOString() };
@@ -151,15 +214,11 @@ export function calibrateHome(cal: Calibration, samples: readonly (readonly Vec3
 
 const isNum = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
 const isVec3 = (v: unknown): v is Vec3 => Array.isArray(v) && v.length === 3 && v.every(isNum);
-function fail(en: string, ja: string): never {
-  throw new CalibrationError({ en, ja });
-}
 const AXES = ['x', 'y', 'z'] as const;
 
 /** A field outside its range: the one message names the field, the range and what it got. */
-function outOfRange(field: string, rangeEn: string, rangeJa: string, got: unknown): never {
-  const v = shownValue(got);
-  return fail(`${field} must be ${rangeEn}; got ${v}`, `${field} は${rangeJa}でなければなりません（値: ${v}）`);
+function outOfRange(field: string | Label, range: Label, got: unknown): never {
+  return fail(fill(CALIBRATION_TEXT.outOfRange, { field, range, got: shownValue(got) }));
 }
 
 /** Each hand's anchors within the frame: every coordinate within its half-width, spanning 1–3 m along each axis. */
@@ -171,8 +230,7 @@ function checkAnchors(anchors: readonly (readonly Vec3[])[]): void {
       if (a.some((c) => Math.abs(c) > half))
         outOfRange(
           `geometry.anchors[${h}][${w}]`,
-          `within ±${half} m of the frame's centre on each axis (a SPIDAR-H frame is ${minW}–${maxW} m wide)`,
-          `各軸でフレーム中心から ±${half} m 以内（SPIDAR-H のフレームは幅 ${minW}〜${maxW} m）`,
+          fill(CALIBRATION_TEXT.anchorRange, { half, min: minW, max: maxW }),
           a,
         );
     });
@@ -180,9 +238,8 @@ function checkAnchors(anchors: readonly (readonly Vec3[])[]): void {
       const span = Math.max(...hand.map((a) => a[i])) - Math.min(...hand.map((a) => a[i]));
       if (span < minW)
         outOfRange(
-          `geometry.anchors[${h}] (the ${SIDE_EN[h]} hand's ${axis} extent)`,
-          `${minW}–${maxW} m (the frame's width)`,
-          `${minW}〜${maxW} m（フレームの幅）`,
+          fill(CALIBRATION_TEXT.anchorExtent, { hand: h, side: sideOf(h).en, axis }),
+          fill(CALIBRATION_TEXT.extentRange, { min: minW, max: maxW }),
           Number(span.toPrecision(3)),
         );
     });
@@ -197,9 +254,8 @@ function checkHomes(homes: readonly Vec3[], field: string, g: DeviceGeometry): v
     if (p.some((c, i) => c < lo[i] || c > hi[i])) {
       const box = AXES.map((a, i) => `${a} ${lo[i].toFixed(2)}…${hi[i].toFixed(2)}`).join(', ');
       outOfRange(
-        `${field}[${h}] (the ${SIDE_EN[h]} grip)`,
-        `inside the frame (${box} m)`,
-        `フレームの内側（${box} m）`,
+        fill(CALIBRATION_TEXT.grip, { field, hand: h, side: sideOf(h).en }),
+        fill(CALIBRATION_TEXT.insideFrame, { box }),
         p,
       );
     }
@@ -207,55 +263,49 @@ function checkHomes(homes: readonly Vec3[], field: string, g: DeviceGeometry): v
 }
 
 function checkRotation(m: unknown): Mat3 {
-  if (!Array.isArray(m) || m.length !== 3 || !m.every(isVec3))
-    fail('deviceToWorld must be 3 rows of 3 numbers', 'deviceToWorld は 3 つの数からなる行を 3 行並べたものです');
+  if (!Array.isArray(m) || m.length !== 3 || !m.every(isVec3)) fail(CALIBRATION_TEXT.rows);
   const r = m as Mat3;
   for (let i = 0; i < 3; i++)
     for (let j = 0; j < 3; j++)
-      if (Math.abs(dot(r[i], r[j]) - (i === j ? 1 : 0)) > ROTATION_TOLERANCE)
-        fail(
-          'deviceToWorld must be a rotation (orthonormal rows)',
-          'deviceToWorld は回転（正規直交な行）でなければなりません',
-        );
+      if (Math.abs(dot(r[i], r[j]) - (i === j ? 1 : 0)) > ROTATION_TOLERANCE) fail(CALIBRATION_TEXT.notRotation);
   const det = dot(r[0], [
     r[1][1] * r[2][2] - r[1][2] * r[2][1],
     r[1][2] * r[2][0] - r[1][0] * r[2][2],
     r[1][0] * r[2][1] - r[1][1] * r[2][0],
   ]);
-  if (det < 0)
-    fail(
-      'deviceToWorld must be a rotation, not a mirror (both frames are right-handed)',
-      'deviceToWorld は鏡映ではなく回転でなければなりません（どちらの座標系も右手系です）',
-    );
+  if (det < 0) fail(CALIBRATION_TEXT.mirror);
   return r.map((row) => [...row] as Vec3) as Mat3;
 }
 
 /** A device geometry (a calibration file's, or INFO's) checked field by field, with physical ranges. */
 export function checkGeometry(g: unknown): DeviceGeometry {
   const o = g as Partial<DeviceGeometry> | null;
-  if (!o || typeof o !== 'object') fail('geometry is missing', 'geometry がありません');
+  if (!o || typeof o !== 'object') fail(CALIBRATION_TEXT.noGeometry);
   if (
     !Array.isArray(o.anchors) ||
     o.anchors.length !== HANDS ||
     !o.anchors.every((h) => Array.isArray(h) && h.length === WIRES_PER_HAND && h.every(isVec3))
   )
-    fail(
-      `geometry.anchors must be ${HANDS} hands × ${WIRES_PER_HAND} wires × xyz`,
-      `geometry.anchors は ${HANDS} 手 × ${WIRES_PER_HAND} 本のワイヤ × xyz の数です`,
-    );
+    fail(fill(CALIBRATION_TEXT.anchorsShape, { hands: HANDS, wires: WIRES_PER_HAND }));
   if (!Array.isArray(o.home) || o.home.length !== HANDS || !o.home.every(isVec3))
-    fail(`geometry.home must be ${HANDS} points`, `geometry.home は ${HANDS} 点です`);
+    fail(fill(CALIBRATION_TEXT.points, { field: 'geometry.home', n: HANDS }));
   const [minC, maxC] = METRES_PER_COUNT_RANGE;
   if (!isNum(o.metresPerCount) || o.metresPerCount < minC || o.metresPerCount > maxC)
     outOfRange(
       'geometry.metresPerCount',
-      `from ${minC.toExponential(1)} to ${maxC.toExponential(1)} m per count (a ${PULLEY_DIAMETER_RANGE_M[0] * 1000}–${PULLEY_DIAMETER_RANGE_M[1] * 1000} mm pulley, ${COUNTS_PER_TURN_RANGE[0]}–${COUNTS_PER_TURN_RANGE[1]} counts a turn)`,
-      `1 カウントあたり ${minC.toExponential(1)}〜${maxC.toExponential(1)} m（プーリー径 ${PULLEY_DIAMETER_RANGE_M[0] * 1000}〜${PULLEY_DIAMETER_RANGE_M[1] * 1000} mm、1 回転 ${COUNTS_PER_TURN_RANGE[0]}〜${COUNTS_PER_TURN_RANGE[1]} カウント）`,
+      fill(CALIBRATION_TEXT.metresPerCountRange, {
+        min: minC.toExponential(1),
+        max: maxC.toExponential(1),
+        pulleyMin: PULLEY_DIAMETER_RANGE_M[0] * 1000,
+        pulleyMax: PULLEY_DIAMETER_RANGE_M[1] * 1000,
+        countsMin: COUNTS_PER_TURN_RANGE[0],
+        countsMax: COUNTS_PER_TURN_RANGE[1],
+      }),
       o.metresPerCount,
     );
   const [minR, maxR] = GRIP_RADIUS_RANGE_M;
   if (!isNum(o.gripRadiusM) || o.gripRadiusM < minR || o.gripRadiusM > maxR)
-    outOfRange('geometry.gripRadiusM', `from ${minR} to ${maxR} m`, `${minR}〜${maxR} m`, o.gripRadiusM);
+    outOfRange('geometry.gripRadiusM', fill(CALIBRATION_TEXT.rangeM, { min: minR, max: maxR }), o.gripRadiusM);
   const out: DeviceGeometry = {
     anchors: o.anchors.map((h) => h.map((a) => [...a] as Vec3)),
     home: o.home.map((h) => [...h] as Vec3),
@@ -273,22 +323,16 @@ export function parseCalibration(json: unknown): Calibration {
   try {
     o = (typeof json === 'string' ? JSON.parse(json) : json) as Partial<Calibration> | null;
   } catch (e) {
-    const why = labelOf(e);
-    return fail(`the file is not JSON (${why.en})`, `ファイルが JSON ではありません（${why.ja}）`);
+    return fail(fill(CALIBRATION_TEXT.notJson, { why: labelOf(e) }));
   }
   if (!o || typeof o !== 'object' || o.format !== CALIBRATION_FORMAT)
-    fail(
-      `not a SPIDAR-H calibration (format must be "${CALIBRATION_FORMAT}")`,
-      `SPIDAR-H のキャリブレーションではありません（format は "${CALIBRATION_FORMAT}" です）`,
-    );
-  if (!Number.isInteger(o.deviceId) || (o.deviceId as number) < 0)
-    fail('deviceId must be a whole number', 'deviceId は 0 以上の整数です');
+    fail(fill(CALIBRATION_TEXT.notCalibration, { format: CALIBRATION_FORMAT }));
+  if (!Number.isInteger(o.deviceId) || (o.deviceId as number) < 0) fail(CALIBRATION_TEXT.deviceId);
   if (!isNum(o.scale) || o.scale < SCALE_RANGE[0] || o.scale > SCALE_RANGE[1])
-    outOfRange('scale', `from ${SCALE_RANGE[0]} to ${SCALE_RANGE[1]}`, `${SCALE_RANGE[0]}〜${SCALE_RANGE[1]}`, o.scale);
+    outOfRange('scale', fill(CALIBRATION_TEXT.range, { min: SCALE_RANGE[0], max: SCALE_RANGE[1] }), o.scale);
   if (!Array.isArray(o.homeDevice) || o.homeDevice.length !== HANDS || !o.homeDevice.every(isVec3))
-    fail(`homeDevice must be ${HANDS} points`, `homeDevice は ${HANDS} 点です`);
-  if (o.calibratedAt !== null && typeof o.calibratedAt !== 'string')
-    fail('calibratedAt must be a date or null', 'calibratedAt は日時か null です');
+    fail(fill(CALIBRATION_TEXT.points, { field: 'homeDevice', n: HANDS }));
+  if (o.calibratedAt !== null && typeof o.calibratedAt !== 'string') fail(CALIBRATION_TEXT.calibratedAt);
   const geometry = checkGeometry(o.geometry);
   const homeDevice = o.homeDevice.map((h) => [...h] as Vec3);
   checkHomes(homeDevice, 'homeDevice', geometry);
@@ -336,13 +380,7 @@ export class CalibrationStore {
     try {
       return { calibration: parseCalibration(stored) };
     } catch (e) {
-      const why = labelOf(e);
-      return {
-        warning: {
-          en: `The stored SPIDAR-H calibration was ignored: ${why.en}.`,
-          ja: `保存されていた SPIDAR-H のキャリブレーションは使いませんでした：${why.ja}。`,
-        },
-      };
+      return { warning: fill(CALIBRATION_TEXT.storedIgnored, { why: labelOf(e) }) };
     }
   }
 
@@ -365,9 +403,5 @@ export class CalibrationStore {
 }
 
 function notSaved(e: unknown): never {
-  const why = labelOf(e);
-  return fail(
-    `it could not be saved in this browser (${why.en}), so it was not applied`,
-    `このブラウザに保存できなかったため、適用しませんでした（${why.ja}）`,
-  );
+  return fail(fill(CALIBRATION_TEXT.notSaved, { why: labelOf(e) }));
 }

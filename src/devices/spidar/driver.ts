@@ -5,7 +5,8 @@
 import type { Side } from '../../body/roles';
 import type { Vec3 } from '../../math/vec';
 import type { HandTarget } from '../../input/source';
-import type { Label } from '../../schema/param';
+import { defineCatalog, fill } from '../../i18n/catalog';
+import { asLabel, type Label } from '../../i18n/lang';
 import {
   CalibrationError,
   defaultCalibration,
@@ -20,6 +21,7 @@ import { driverStatus, type DriverStatus, type LinkState } from './driver-status
 import { ForceStream } from './force-stream';
 import { GripTracker } from './grips';
 import type { ContactForce } from './haptic-force';
+import { HOST_TEXT } from './host-messages';
 import { SerialLink } from './serial-link';
 import { SpidarSession, type SessionConfig, type SessionState } from './session';
 import type { SerialPortLike } from './web-serial';
@@ -45,12 +47,20 @@ export interface DriverEvents {
   changed(): void;
 }
 
-const WHY = {
+const DRIVER_TEXT = defineCatalog('spidar driver', {
+  // Why the avatar's hands start or stop following the grips.
   streaming: { en: 'STATE streaming', ja: 'STATE を受信中' },
   silent: { en: 'no STATE from the SPIDAR-H', ja: 'SPIDAR-H から STATE が届きません' },
   unplugged: { en: 'the SPIDAR-H was unplugged', ja: 'SPIDAR-H が抜かれました' },
   disconnected: { en: 'disconnected', ja: '切断しました' },
-} satisfies Record<string, Label>;
+  // Why a calibration being collected was given up.
+  calibrationStopped: { en: 'calibration stopped: {why}', ja: 'キャリブレーションを中止しました：{why}' },
+  deviceDisconnected: { en: 'the SPIDAR-H was disconnected', ja: 'SPIDAR-H の接続が切れました' },
+  connected: {
+    en: 'SPIDAR-H connected. Hold both grips at your guard position (home) and press Calibrate.',
+    ja: 'SPIDAR-H を接続しました。両方のグリップをガードの位置（ホーム）で持ち、「キャリブレーション」を押してください。',
+  },
+});
 
 export class SpidarDriver {
   link: LinkState = 'connecting';
@@ -131,18 +141,19 @@ export class SpidarDriver {
     this.link = s;
     if (s === 'failed') void this.close();
     this.events.changed();
-    this.updateLive(this.session?.failure ?? { en: s, ja: s });
+    // Without a failure, the state's name (an identifier), the same in both languages.
+    this.updateLive(this.session?.failure ?? asLabel(s));
   }
 
   /** navigator.serial says the port went away (its read loop may not have noticed yet). */
   portDisconnected(): void {
-    this.lost(WHY.unplugged);
+    this.lost(DRIVER_TEXT.unplugged);
   }
 
   private lost(why: Label): void {
     if (this.link === 'lost' || this.link === 'closed') return;
     this.link = 'lost';
-    this.collector.stop({ en: `calibration stopped: ${why.en}`, ja: `キャリブレーションを中止しました：${why.ja}` });
+    this.collector.stop(fill(DRIVER_TEXT.calibrationStopped, { why }));
     this.updateLive(why);
     this.events.changed();
     void this.release();
@@ -157,14 +168,7 @@ export class SpidarDriver {
     const stored = this.store.load(info.device_id);
     if (stored.warning) this.events.message(stored.warning, 'error');
     this.calibration = stored.calibration ?? defaultCalibration(info.device_id, geometryFromInfo(info));
-    if (!stored.calibration)
-      this.events.message(
-        {
-          en: 'SPIDAR-H connected. Hold both grips at your guard position (home) and press Calibrate.',
-          ja: 'SPIDAR-H を接続しました。両方のグリップをガードの位置（ホーム）で持ち、「キャリブレーション」を押してください。',
-        },
-        'info',
-      );
+    if (!stored.calibration) this.events.message(DRIVER_TEXT.connected, 'info');
   }
 
   private onState(s: MessageFields['STATE']): void {
@@ -173,7 +177,7 @@ export class SpidarDriver {
     const now = this.clock();
     this.collector.add(this.grips.update(s, cal, now));
     this.collector.finishIfDue(now, cal, (c) => this.setCalibration(c));
-    this.updateLive(WHY.streaming);
+    this.updateLive(DRIVER_TEXT.streaming);
   }
 
   /** The world hand target of a side from the latest readable grip position; undefined before the first. */
@@ -196,7 +200,7 @@ export class SpidarDriver {
     const session = this.session;
     if (!session || this.link === 'lost' || this.link === 'closed') return;
     session.poll();
-    this.updateLive(WHY.silent);
+    this.updateLive(DRIVER_TEXT.silent);
     if (!this.forces.advance(dtMs) || !this.calibration) return;
     const { maxForceN, forceRateHz } = this.settings;
     const force = this.forces.next(contacts, this.calibration, maxForceN, forceRateHz, forceScale);
@@ -223,10 +227,7 @@ export class SpidarDriver {
 
   /** The guided step: collect the next samples with the grips held at home; resolves with the saved calibration. */
   calibrate(): Promise<Calibration> {
-    if (!this.calibration || !this.live)
-      return Promise.reject(
-        new CalibrationError({ en: 'connect the SPIDAR-H first', ja: '先に SPIDAR-H を接続してください' }),
-      );
+    if (!this.calibration || !this.live) return Promise.reject(new CalibrationError(HOST_TEXT.connectFirst));
     return this.collector.start(this.clock());
   }
 
@@ -265,8 +266,8 @@ export class SpidarDriver {
   async close(): Promise<void> {
     if (this.link !== 'lost' && this.link !== 'failed') this.link = 'closed';
     this.session?.close();
-    this.collector.stop({ en: 'the SPIDAR-H was disconnected', ja: 'SPIDAR-H の接続が切れました' });
-    this.updateLive(WHY.disconnected);
+    this.collector.stop(DRIVER_TEXT.deviceDisconnected);
+    this.updateLive(DRIVER_TEXT.disconnected);
     this.events.changed();
     await this.release();
   }

@@ -4,6 +4,7 @@
 // a time, tells the page when the avatar's hands can follow the grips, and passes Sim α's steps and the page's
 // visibility to the driver. The attempts and the backoff are reconnect.ts; what it says, host-messages.ts.
 import type { Side } from '../../body/roles';
+import { fill } from '../../i18n/catalog';
 import type { Vec3 } from '../../math/vec';
 import type { InputSource } from '../../input/source';
 import type { Label } from '../../schema/param';
@@ -20,20 +21,7 @@ import { SpidarCore } from './core';
 import { SpidarDriver, type DriverSettings, type DriverStatus } from './driver';
 import type { ContactForce } from './haptic-force';
 import { labelOf } from './labels';
-import {
-  CALIBRATED,
-  calibrationFailedMessage,
-  CONNECT_BEFORE_IMPORT,
-  CONNECT_FIRST,
-  coreFailedMessage,
-  filtersMessage,
-  liveMessage,
-  NO_WEB_SERIAL,
-  NONE_CHOSEN,
-  otherDeviceMessage,
-  requestFailedMessage,
-  retryingMessage,
-} from './host-messages';
+import { HOST_TEXT, liveMessage } from './host-messages';
 import { HAND_INDEX } from './protocol';
 import { AttemptQueue, OpenRetry } from './reconnect';
 import { OpenError } from './serial-link';
@@ -157,7 +145,7 @@ export class SpidarHost implements SpidarHostApi {
     try {
       return parseUsbFilters(this.o.settings().usbFilters);
     } catch (e) {
-      this.o.notify(filtersMessage(labelOf(e)), 'error');
+      this.o.notify(fill(HOST_TEXT.filters, { why: labelOf(e) }), 'error');
       return [];
     }
   }
@@ -179,14 +167,14 @@ export class SpidarHost implements SpidarHostApi {
   /** The Connect button (a user gesture: Web Serial shows its chooser). */
   async requestConnect(): Promise<void> {
     const serial = this.o.serial;
-    if (!serial) return this.o.notify(NO_WEB_SERIAL, 'error');
+    if (!serial) return this.o.notify(HOST_TEXT.noWebSerial, 'error');
     this.userDisconnected = false;
     let port: SerialPortLike;
     try {
       port = await serial.requestPort({ filters: this.filters() });
     } catch (e) {
-      if ((e as DOMException).name === 'NotFoundError') return this.o.notify(NONE_CHOSEN, 'info');
-      return this.o.notify(requestFailedMessage(labelOf(e)), 'error');
+      if ((e as DOMException).name === 'NotFoundError') return this.o.notify(HOST_TEXT.noneChosen, 'info');
+      return this.o.notify(fill(HOST_TEXT.requestFailed, { why: labelOf(e) }), 'error');
     }
     this.retry.reset();
     await this.attempts.run(() => this.connect(port));
@@ -206,7 +194,7 @@ export class SpidarHost implements SpidarHostApi {
       core = await this.loadCore();
     } catch (e) {
       this.core = undefined;
-      return this.o.notify(coreFailedMessage(labelOf(e)), 'error');
+      return this.o.notify(fill(HOST_TEXT.coreFailed, { why: labelOf(e) }), 'error');
     }
     await this.driver?.close();
     const driver = new SpidarDriver(core, port, this.o.settings(), this.store, this.o.clock, {
@@ -235,7 +223,7 @@ export class SpidarHost implements SpidarHostApi {
     if (port.connected === false || this.userDisconnected) return;
     const why = labelOf(e);
     if (e instanceof OpenError && !e.retryable) return this.o.notify(why, 'error');
-    if (this.retry.failures === 0) this.o.notify(retryingMessage(why), 'error');
+    if (this.retry.failures === 0) this.o.notify(fill(HOST_TEXT.retrying, { why }), 'error');
     this.retry.schedule(port, why);
   }
 
@@ -273,12 +261,12 @@ export class SpidarHost implements SpidarHostApi {
   /** The guided calibration (validated, saved, then applied, or nothing changes); says on the page how it went. */
   async calibrate(): Promise<Calibration> {
     try {
-      if (!this.driver) throw new CalibrationError(CONNECT_FIRST);
+      if (!this.driver) throw new CalibrationError(HOST_TEXT.connectFirst);
       const cal = await this.driver.calibrate();
-      this.o.notify(CALIBRATED, 'info');
+      this.o.notify(HOST_TEXT.calibrated, 'info');
       return cal;
     } catch (e) {
-      this.o.notify(calibrationFailedMessage(labelOf(e)), 'error');
+      this.o.notify(fill(HOST_TEXT.calibrationFailed, { why: labelOf(e) }), 'error');
       throw e;
     }
   }
@@ -300,9 +288,11 @@ export class SpidarHost implements SpidarHostApi {
   importCalibration(json: unknown): Calibration | Promise<Calibration> {
     const cal = parseCalibration(json);
     const current = this.driver?.calibration;
-    if (!current || !this.driver) throw new CalibrationError(CONNECT_BEFORE_IMPORT);
+    if (!current || !this.driver) throw new CalibrationError(HOST_TEXT.connectBeforeImport);
     if (cal.deviceId !== current.deviceId)
-      throw new CalibrationError(otherDeviceMessage(cal.deviceId, current.deviceId));
+      throw new CalibrationError(
+        fill(HOST_TEXT.otherDevice, { calibrationId: cal.deviceId, connectedId: current.deviceId }),
+      );
     const saved = this.driver.setCalibration(cal);
     return saved ? saved.then(() => cal) : cal;
   }

@@ -1,15 +1,23 @@
 // The page's SPIDAR-H controls: the Connect/Disconnect button (its click is the user gesture Web Serial's
 // chooser needs), the guided Calibrate step, calibration export (a JSON download) and import (a file),
 // and DISARM whenever the page is hidden or left.
-import { defineCatalog } from '../../i18n/catalog';
+import { defineCatalog, fill } from '../../i18n/catalog';
 import { currentLang, onLangChange } from '../../i18n/lang';
 import type { Label } from '../../schema/param';
 import type { SpidarHostApi } from './host';
 import { labelOf } from './labels';
 
-const BUTTON = defineCatalog('spidar-button', {
+const PAGE_TEXT = defineCatalog('spidar page', {
   connect: { en: 'Connect SPIDAR-H', ja: 'SPIDAR-H を接続' },
   disconnect: { en: 'Disconnect SPIDAR-H', ja: 'SPIDAR-H を切断' },
+  imported: {
+    en: 'SPIDAR-H calibration imported from {file} and saved in this browser.',
+    ja: 'SPIDAR-H のキャリブレーションを {file} から読み込み、このブラウザに保存しました。',
+  },
+  notUsed: {
+    en: 'The calibration in {file} was not used: {why}.',
+    ja: '{file} のキャリブレーションは使いませんでした：{why}。',
+  },
 });
 
 export interface SpidarControls {
@@ -46,22 +54,9 @@ export function wireSpidarControls(
     if (!file) return;
     try {
       await host.importCalibration(await file.text());
-      notify(
-        {
-          en: `SPIDAR-H calibration imported from ${file.name} and saved in this browser.`,
-          ja: `SPIDAR-H のキャリブレーションを ${file.name} から読み込み、このブラウザに保存しました。`,
-        },
-        'info',
-      );
+      notify(fill(PAGE_TEXT.imported, { file: file.name }), 'info');
     } catch (e) {
-      const why = labelOf(e);
-      notify(
-        {
-          en: `The calibration in ${file.name} was not used: ${why.en}.`,
-          ja: `${file.name} のキャリブレーションは使いませんでした：${why.ja}。`,
-        },
-        'error',
-      );
+      notify(fill(PAGE_TEXT.notUsed, { file: file.name, why: labelOf(e) }), 'error');
     }
   };
   ui.importInput.addEventListener('change', () => void importFile());
@@ -72,7 +67,7 @@ export function wireSpidarControls(
   const refresh = () => {
     const s = host.status();
     // Left enabled without Web Serial: a click says why nothing can connect.
-    ui.connect.textContent = (host.active ? BUTTON.disconnect : BUTTON.connect)[currentLang()];
+    ui.connect.textContent = (host.active ? PAGE_TEXT.disconnect : PAGE_TEXT.connect)[currentLang()];
     ui.calibration.hidden = !s.live;
   };
   onLangChange(refresh);

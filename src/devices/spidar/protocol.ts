@@ -1,5 +1,7 @@
 // SPIDAR-H protocol v1 constants (docs/spidar-protocol.md; mirrors wasm/spidar/protocol.h, which the C
 // device core compiles against). The framing itself lives in the C core; these are the names the page uses.
+import { defineCatalog } from '../../i18n/catalog';
+import type { Label } from '../../i18n/lang';
 
 /** The protocol version this page speaks (HELLO byte 0, INFO byte 0). */
 export const PROTOCOL_VERSION = 1;
@@ -61,8 +63,8 @@ export const FLAG = {
   SESSION_OPEN: 1 << 6,
 } as const;
 
-/** NAK reasons (§2.9), with the words the page shows. */
-export const NAK_REASON: Record<number, { en: string; ja: string }> = {
+/** NAK reasons (§2.9), by code, with the words the page shows (a code this page does not know: undefined). */
+export const NAK_REASON: Readonly<Partial<Record<number, Label>>> = defineCatalog('spidar NAK reasons', {
   1: { en: 'no session (HELLO first)', ja: 'セッションがありません（先に HELLO）' },
   2: { en: 'wrong payload length', ja: 'ペイロードの長さが違います' },
   3: { en: 'a value is outside the device’s valid range', ja: '値がデバイスの有効範囲外です' },
@@ -70,7 +72,7 @@ export const NAK_REASON: Record<number, { en: string; ja: string }> = {
   5: { en: 'no CONFIG accepted yet', ja: 'まだ CONFIG が受け付けられていません' },
   6: { en: 'unknown message type', ja: '不明なメッセージ種別です' },
   7: { en: 'protocol version mismatch', ja: 'プロトコル バージョンが一致しません' },
-};
+});
 
 export const FAULT_CODE = { BAD_FORCE: 1, WATCHDOG: 2, POSITION: 3 } as const;
 

@@ -3,6 +3,7 @@
 // latest contacts posted to it once per batch of steps. The Connect click's requestPort runs here (the user
 // gesture); the worker finds the granted port by its USB ids.
 import type { Side } from '../../body/roles';
+import { fill } from '../../i18n/catalog';
 import type { HandTarget, InputSource } from '../../input/source';
 import type { Vec3 } from '../../math/vec';
 import type { Label } from '../../schema/param';
@@ -10,6 +11,7 @@ import { calibrationJson, CalibrationError, worldToGrip, type Calibration } from
 import type { RemoteEmulator } from './emulator/remote';
 import type { ContactForce } from './haptic-force';
 import type { HostStatus, SpidarHostApi, SpidarHostSettings } from './host';
+import { HOST_TEXT } from './host-messages';
 import { LabelledError } from './labels';
 import { HAND_INDEX } from './protocol';
 import { parseUsbFilters, type SerialLike, type SerialPortFilter } from './web-serial';
@@ -46,14 +48,7 @@ export class RemoteSpidarHost implements SpidarHostApi {
   constructor(private readonly o: RemoteHostOptions) {
     this.worker = o.spawn();
     this.worker.onmessage = (e: MessageEvent<HostToPage>) => this.onMessage(e.data);
-    this.worker.onerror = (e) =>
-      o.notify(
-        {
-          en: `The SPIDAR-H haptic worker failed (${e.message}); the mouse stays in charge.`,
-          ja: `SPIDAR-H のハプティクス用ワーカーが停止しました（${e.message}）。マウスで操作を続けます。`,
-        },
-        'error',
-      );
+    this.worker.onerror = (e) => o.notify(fill(HOST_TEXT.workerFailed, { why: e.message }), 'error');
     this.source = {
       name: 'SPIDAR-H',
       handTarget: (hand: Side): HandTarget | undefined => this.mirror?.targets[hand],
@@ -159,15 +154,7 @@ export class RemoteSpidarHost implements SpidarHostApi {
         emu ? [emu.cable] : [],
       );
     });
-    this.ready.catch((e: unknown) =>
-      this.o.notify(
-        {
-          en: `The SPIDAR-H driver could not load its WebAssembly core: ${String(e)}`,
-          ja: `SPIDAR-H のドライバが WebAssembly コアを読み込めませんでした：${String(e)}`,
-        },
-        'error',
-      ),
-    );
+    this.ready.catch((e: unknown) => this.o.notify(fill(HOST_TEXT.coreFailed, { why: String(e) }), 'error'));
   }
 
   /** The Connect button: the chooser runs here, in the click; the worker then opens the port it granted. */

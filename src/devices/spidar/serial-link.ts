@@ -1,6 +1,7 @@
 // One open Web Serial port: the read loop (Web Serial's pattern: a non-fatal error such as a framing or
 // parity error hands out a new readable, a NetworkError means the device is gone), writes with the FORCE
 // stream coalesced under back-pressure (only the newest FORCE is worth sending), and an orderly close.
+import { defineCatalog, fill } from '../../i18n/catalog';
 import type { Label } from '../../schema/param';
 import { LabelledError } from './labels';
 import { isNetworkError, type SerialOptions, type SerialPortLike } from './web-serial';
@@ -21,35 +22,37 @@ export class OpenError extends LabelledError {
   }
 }
 
-const UNPLUGGED: Label = { en: 'the SPIDAR-H was unplugged or lost', ja: 'SPIDAR-H が抜かれたか、見失われました' };
+// The browser's own error message ({why}) is English in both languages.
+const SERIAL_TEXT = defineCatalog('spidar serial link', {
+  unplugged: { en: 'the SPIDAR-H was unplugged or lost', ja: 'SPIDAR-H が抜かれたか、見失われました' },
+  settingsRefused: {
+    en: 'The serial port refused its settings ({why}).',
+    ja: 'シリアルポートが設定を受け付けませんでした（{why}）。',
+  },
+  stillOpen: {
+    en: 'The serial port is still open from the last connection ({why}).',
+    ja: 'シリアルポートが前回の接続で開いたままです（{why}）。',
+  },
+  notOpened: {
+    en: 'The serial port could not be opened ({why}); another program or tab may be using it.',
+    ja: 'シリアルポートを開けませんでした（{why}）。別のプログラムかタブが使っているかもしれません。',
+  },
+  noStreams: {
+    en: 'The serial port opened without streams.',
+    ja: 'シリアルポートは開きましたが、ストリームがありません。',
+  },
+  keepsFailing: { en: 'the serial port keeps failing', ja: 'シリアルポートがエラーを繰り返しています' },
+  closed: { en: 'the serial port closed', ja: 'シリアルポートが閉じられました' },
+  writeFailed: { en: 'writing failed: {why}', ja: '書き込みに失敗しました：{why}' },
+});
 
 /** Why an open failed, in words that do not guess wrong: "in use" only for what can mean that. */
 function openError(e: unknown): OpenError {
   const name = e instanceof DOMException || e instanceof Error ? e.name : '';
   const why = e instanceof Error ? e.message : String(e);
-  if (name === 'TypeError')
-    return new OpenError(
-      {
-        en: `The serial port refused its settings (${why}).`,
-        ja: `シリアルポートが設定を受け付けませんでした（${why}）。`,
-      },
-      false,
-    );
-  if (name === 'InvalidStateError')
-    return new OpenError(
-      {
-        en: `The serial port is still open from the last connection (${why}).`,
-        ja: `シリアルポートが前回の接続で開いたままです（${why}）。`,
-      },
-      true,
-    );
-  return new OpenError(
-    {
-      en: `The serial port could not be opened (${why}); another program or tab may be using it.`,
-      ja: `シリアルポートを開けませんでした（${why}）。別のプログラムかタブが使っているかもしれません。`,
-    },
-    true,
-  );
+  if (name === 'TypeError') return new OpenError(fill(SERIAL_TEXT.settingsRefused, { why }), false);
+  if (name === 'InvalidStateError') return new OpenError(fill(SERIAL_TEXT.stillOpen, { why }), true);
+  return new OpenError(fill(SERIAL_TEXT.notOpened, { why }), true);
 }
 
 export class SerialLink {
@@ -79,11 +82,7 @@ export class SerialLink {
     } catch (e) {
       throw openError(e);
     }
-    if (!port.writable || !port.readable)
-      throw new OpenError(
-        { en: 'The serial port opened without streams.', ja: 'シリアルポートは開きましたが、ストリームがありません。' },
-        true,
-      );
+    if (!port.writable || !port.readable) throw new OpenError(SERIAL_TEXT.noStreams, true);
     return new SerialLink(port, port.writable.getWriter(), handlers);
   }
 
@@ -97,8 +96,7 @@ export class SerialLink {
     let failed: ReadableStream<Uint8Array> | undefined;
     while (!this.closing && !this.gone && this.port.readable) {
       // After a non-fatal error Web Serial hands out a fresh readable; the same one again would spin.
-      if (this.port.readable === failed)
-        return this.reportLost({ en: 'the serial port keeps failing', ja: 'シリアルポートがエラーを繰り返しています' });
+      if (this.port.readable === failed) return this.reportLost(SERIAL_TEXT.keepsFailing);
       const stream = this.port.readable;
       const reader = stream.getReader();
       this.reader = reader;
@@ -109,7 +107,7 @@ export class SerialLink {
           if (value?.length) this.handlers.data(value);
         }
       } catch (e) {
-        if (isNetworkError(e)) this.reportLost(UNPLUGGED);
+        if (isNetworkError(e)) this.reportLost(SERIAL_TEXT.unplugged);
         else {
           this.readErrors++;
           failed = stream;
@@ -119,7 +117,7 @@ export class SerialLink {
         this.reader = undefined;
       }
     }
-    this.reportLost({ en: 'the serial port closed', ja: 'シリアルポートが閉じられました' });
+    this.reportLost(SERIAL_TEXT.closed);
   }
 
   /** Send a frame. A droppable one (FORCE, PING) waits while the port is busy and is replaced by a newer one. */
@@ -149,9 +147,7 @@ export class SerialLink {
   private put(bytes: Uint8Array): void {
     this.writer.write(bytes).catch((e: unknown) => {
       const why = e instanceof Error ? e.message : String(e);
-      this.reportLost(
-        isNetworkError(e) ? UNPLUGGED : { en: `writing failed: ${why}`, ja: `書き込みに失敗しました：${why}` },
-      );
+      this.reportLost(isNetworkError(e) ? SERIAL_TEXT.unplugged : fill(SERIAL_TEXT.writeFailed, { why }));
     });
   }
 

@@ -1,5 +1,6 @@
 // The part of the Web Serial API (WICG) the driver uses; TypeScript's DOM library does not declare it. The
 // browser's navigator.serial and the emulator's fake both satisfy these shapes.
+import { defineCatalog, fill } from '../../i18n/catalog';
 import { LabelledError } from './labels';
 
 export interface SerialPortInfo {
@@ -51,6 +52,13 @@ export function portMatches(info: SerialPortInfo, filters: readonly SerialPortFi
   );
 }
 
+const WEB_SERIAL_TEXT = defineCatalog('spidar web serial', {
+  notAFilter: {
+    en: '"{entry}" is not a USB filter (hex vendor id, optionally :product id, e.g. 0483:5740)',
+    ja: '"{entry}" は USB フィルタではありません（16 進のベンダー ID、必要ならコロンと製品 ID。例 0483:5740）',
+  },
+});
+
 /** USB filters from text such as "0483:5740, 2e8a" (hex vendor[:product], comma separated); throws on a bad entry. */
 export function parseUsbFilters(text: string): SerialPortFilter[] {
   const entries = text
@@ -59,11 +67,7 @@ export function parseUsbFilters(text: string): SerialPortFilter[] {
     .filter(Boolean);
   return entries.map((e) => {
     const m = /^(?:0x)?([0-9a-f]{1,4})(?::(?:0x)?([0-9a-f]{1,4}))?$/i.exec(e);
-    if (!m)
-      throw new LabelledError({
-        en: `"${e}" is not a USB filter (hex vendor id, optionally :product id, e.g. 0483:5740)`,
-        ja: `"${e}" は USB フィルタではありません（16 進のベンダー ID、必要ならコロンと製品 ID。例 0483:5740）`,
-      });
+    if (!m) throw new LabelledError(fill(WEB_SERIAL_TEXT.notAFilter, { entry: e }));
     return m[2] === undefined
       ? { usbVendorId: parseInt(m[1], 16) }
       : { usbVendorId: parseInt(m[1], 16), usbProductId: parseInt(m[2], 16) };
