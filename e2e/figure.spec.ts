@@ -5,8 +5,9 @@ import { openApp } from './helpers';
 type Rgb = [number, number, number];
 type Point = { x: number; y: number };
 
-/** The screenshot's colour at each point (CSS px), decoded in the page from the PNG Playwright took. */
+/** The screenshot's colour at each point (CSS px), decoded in the page from the PNG Playwright took of a frame drawn now. */
 async function colours(page: Page, points: Point[]): Promise<Rgb[]> {
+  await page.evaluate(() => window.rvh.draw());
   const png = (await page.screenshot()).toString('base64');
   // A string, not a function: the test runner's transform would name inner functions.
   return page.evaluate(`(async () => {
@@ -30,7 +31,10 @@ async function open(page: Page, settings: Record<string, unknown> = {}): Promise
   }, settings);
   await page.evaluate(() => window.rvh.step(30));
   // Two frames drawn since the settings changed (new materials compile), so the first screenshot shows them.
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.evaluate(async () => {
+    await window.rvh.draw();
+    await window.rvh.draw();
+  });
 }
 
 /** Screen points of named bodies (`vh.head`), and of the VH's neck (between its chest and head). */

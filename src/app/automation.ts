@@ -31,6 +31,8 @@ export interface RvhApi {
   /** The mind's log: predictions, their results, decisions (pattern, importance, times, bodies, states), attacks. */
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
+  /** Draw the view at the next frame; resolves once drawn (under the manual clock steps alone are drawn at most every 100 ms). */
+  draw(): Promise<void>;
   reset(): void;
   punch(p: RvhPunch): { arriveS: number };
   /** Read any key; write a key (validated; the model regenerates for scene keys). Assign an object to patch several. */
@@ -59,6 +61,7 @@ export interface AutomationHost {
   score(): Score;
   events(): MindEvent[];
   state(): SimAlphaSnapshot;
+  draw(): Promise<void>;
   reset(): void;
   punch(p: RvhPunch): { arriveS: number };
   getSettings(): Settings;
@@ -97,6 +100,7 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
     score: () => host.score(),
     events: () => host.events(),
     state: () => host.state(),
+    draw: () => host.draw(),
     reset: () => host.reset(),
     punch: (p) => {
       checkPunch(p);

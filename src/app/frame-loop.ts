@@ -1,8 +1,9 @@
 // The page's frames: real time pays Sim α out from a ticker and before each frame (whichever comes first: Chromium
 // may run the ticker's timers late while it draws, or draw late while the GPU process lags); each frame poses the
 // renders the HUD, and poses the view (live, or the replay's frame) and draws it with adaptive quality. Under the
-// manual clock nothing moves unless stepped, so the view is drawn only when something changed, and while a run of
-// steps goes on at most every MANUAL_DRAW_EVERY_MS (drawing on a CPU would otherwise cost more than the steps).
+// manual clock nothing moves unless stepped, so the view is drawn when the scene changed (the world, the settings,
+// the replay, the language, the window) or when asked (rvh.draw), and for steps alone at most every
+// MANUAL_DRAW_EVERY_MS: drawing on a CPU costs more than the steps a test takes between two looks.
 import { RateMeter } from '../math/rate-meter';
 import { RollingStats } from '../math/rolling-stats';
 import { AdaptiveQuality } from '../render/adaptive-quality';
@@ -17,7 +18,7 @@ import { currentLang } from '../i18n/lang';
 import type { ReplayController } from './replay-controller';
 import { startTicker } from './ticker';
 
-/** Under the manual clock, a run of steps is drawn at most this often, ms of wall time. */
+/** Under the manual clock, steps alone are drawn at most this often, ms of wall time. */
 export const MANUAL_DRAW_EVERY_MS = 100;
 
 export interface FrameParts {
@@ -44,10 +45,13 @@ export class FrameLoop {
   private readonly quality = new AdaptiveQuality(Math.min(window.devicePixelRatio, 2), true);
   private lastFrameMs = performance.now();
   private lastAdvanceMs = performance.now();
-  /** Manual clock: what was drawn last (a frame is due when any of it changed), and when. */
+  /** Manual clock: the scene drawn last (a frame is due when any of it changed), its Sim α time, and when. */
   private drawn: readonly unknown[] = [];
-  private drawnAtMs = 0;
+  private drawnTimeS = NaN;
+  private drawnAtMs = -Infinity;
   private resized = false;
+  /** Callers waiting for the next frame drawn (rvh.draw). */
+  private asked: (() => void)[] = [];
 
   constructor(private readonly p: FrameParts) {}
 
@@ -55,6 +59,11 @@ export class FrameLoop {
     window.addEventListener('resize', () => (this.resized = true));
     startTicker(() => this.advance());
     requestAnimationFrame((t) => this.frame(t));
+  }
+
+  /** Draw the view at the next frame, whatever the clock; resolves once it is drawn. */
+  draw(): Promise<void> {
+    return new Promise((resolve) => this.asked.push(resolve));
   }
 
   /** Real time: Sim α catches up with the wall clock. */
@@ -81,15 +90,19 @@ export class FrameLoop {
     this.p.view.setQuality(
       s.adaptiveQuality ? this.quality.frame(elapsedMs, s.frameBudgetMs) : { pixelRatio: maxRatio, shadows: true },
     );
+    for (const resolve of this.asked.splice(0)) resolve();
   }
 
-  /** Manual clock: Sim α, its time, the settings or the replay changed (a run of steps: every MANUAL_DRAW_EVERY_MS). */
+  /** Manual clock: the scene changed or a draw was asked for; or Sim α stepped and none was drawn for a while. */
   private manualFrameDue(nowMs: number): boolean {
     const alpha = this.p.alpha();
-    const now = [alpha, alpha.time, this.p.settings(), this.p.replay.playing, currentLang()];
-    const changed = this.resized || this.p.replay.playing || now.some((x, i) => x !== this.drawn[i]);
-    if (!changed || (this.p.stepper.busy && nowMs - this.drawnAtMs < MANUAL_DRAW_EVERY_MS)) return false;
-    this.drawn = now;
+    const scene = [alpha, this.p.settings(), this.p.replay.playing, currentLang()];
+    const changed =
+      this.resized || this.asked.length > 0 || this.p.replay.playing || scene.some((x, i) => x !== this.drawn[i]);
+    const stepped = alpha.time !== this.drawnTimeS && nowMs - this.drawnAtMs >= MANUAL_DRAW_EVERY_MS;
+    if (!changed && !stepped) return false;
+    this.drawn = scene;
+    this.drawnTimeS = alpha.time;
     this.drawnAtMs = nowMs;
     this.resized = false;
     return true;

@@ -53,6 +53,7 @@ class App {
   readonly spidar: SpidarWiring;
   readonly stepper: Stepper;
   readonly replay: ReplayController;
+  readonly frames: FrameLoop;
   private readonly predictors: PredictorCache;
 
   constructor(
@@ -93,6 +94,15 @@ class App {
       stepper: this.stepper,
       alpha: () => this.alpha,
       overlay: () => this.store.value.overlay,
+    });
+    this.frames = new FrameLoop({
+      view: this.view,
+      stepper: this.stepper,
+      replay: this.replay,
+      alpha: () => this.alpha,
+      settings: () => this.store.value,
+      manualClock: url.manualClock,
+      hudState: (own) => hudStateOf(this.hudSources(), own),
     });
     this.installWorld(this.alpha);
     this.store.subscribe((c) => {
@@ -143,15 +153,7 @@ class App {
     legend();
     onLangChange(legend);
     this.spidar.host.start();
-    new FrameLoop({
-      view: this.view,
-      stepper: this.stepper,
-      replay: this.replay,
-      alpha: () => this.alpha,
-      settings: () => this.store.value,
-      manualClock: this.url.manualClock,
-      hudState: (own) => hudStateOf(this.hudSources(), own),
-    }).start();
+    this.frames.start();
   }
 
   private hudSources() {
@@ -248,6 +250,7 @@ installAutomation(
     score: () => ({ ...need().alpha.score }),
     events: () => need().alpha.mind?.events() ?? [],
     state: () => need().alpha.snapshot(),
+    draw: () => need().frames.draw(),
     reset: () => need().alpha.reset(),
     punch: (p) => {
       const punch = need().alpha.punch({ ...p, peakSpeedMps: p.peakSpeedMps ?? need().store.value.punchPeakSpeedMps });
