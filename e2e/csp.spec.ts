@@ -1,33 +1,25 @@
 // The security headers (tools/headers.ts, docs/hosting.md): the built app (`vite build`, then `vite preview`) and the
 // dev server send them, and the app, its Sim β worker, the SPIDAR-H core and the study page run under that
 // Content-Security-Policy with no violation. And the tests run beside `npm start`.
-import { mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
 import { expect, test, type Page, type Response } from '@playwright/test';
 import { securityHeaders, type ServedBy } from '../tools/headers';
-import { E2E_PORT, testCacheDir, viteBuild, viteServer, type ViteServer } from './servers';
+import { E2E_PORT, testCacheDir, viteServer, type ViteServer } from './servers';
 
-/** `vite preview` of the build, and a dev server as `npm start` runs it: ports of their own beside the test server. */
-const PREVIEW_PORT = E2E_PORT + 1000;
+/** The test server is `vite preview` of the build (playwright.config.ts); a dev server of the tests' own (their
+ * cache dir) and one as `npm start` runs it (Vite's default cache dir) get ports of their own beside it. */
+const preview = { url: `http://127.0.0.1:${E2E_PORT}/` };
+const DEV_PORT = E2E_PORT + 1000;
 const APP_PORT = E2E_PORT + 2000;
 const testEnv = { ...process.env, RVH_VITE_CACHE_DIR: testCacheDir(E2E_PORT) };
 
-let outDir = '';
-let preview: ViteServer | undefined;
+let dev: ViteServer | undefined;
 
 test.beforeAll(async () => {
-  outDir = mkdtempSync(join(tmpdir(), 'rvh-csp-'));
-  await viteBuild(['--outDir', outDir, '--emptyOutDir', '--logLevel', 'warn'], testEnv);
-  preview = await viteServer(
-    ['preview', '--outDir', outDir, '--host', '127.0.0.1', '--port', String(PREVIEW_PORT), '--strictPort'],
-    testEnv,
-  );
+  dev = await viteServer(['--host', '127.0.0.1', '--port', String(DEV_PORT), '--strictPort'], testEnv);
 });
 
 test.afterAll(async () => {
-  await preview?.stop();
-  if (outDir) rmSync(outDir, { recursive: true, force: true });
+  await dev?.stop();
 });
 
 /** Every CSP violation and console error of the page and its workers (a violation in a worker is logged there). */
@@ -64,7 +56,7 @@ test('the built app runs under the CSP: it starts, Sim β predicts in its worker
   const seen = await watch(page);
   const responses: Response[] = [];
   page.on('response', (r) => responses.push(r));
-  const doc = await page.goto(`${preview!.url}?clock=manual&seed=7&device=emulated`);
+  const doc = await page.goto(`${preview.url}?clock=manual&seed=7&device=emulated`);
   expectSecurityHeaders(doc ?? undefined, 'build', 'the page');
   await page.evaluate(() => window.rvh.ready);
   await expect(page.locator('#loading')).toBeHidden();
@@ -106,7 +98,7 @@ test('the built app runs under the CSP: it starts, Sim β predicts in its worker
 
 test('the built study page runs under the CSP: a participant starts and sees the first clip', async ({ page }) => {
   const seen = await watch(page);
-  const doc = await page.goto(`${preview!.url}study.html`);
+  const doc = await page.goto(`${preview.url}study.html`);
   expectSecurityHeaders(doc ?? undefined, 'build', 'the study page');
   await page.evaluate('window.study.ready');
   await expect(page.locator('#setup')).toBeVisible();
@@ -125,7 +117,7 @@ test('the built study page runs under the CSP: a participant starts and sees the
 test('under the CSP, a page whose code cannot load says so (boot-error.js, not an inline script)', async ({ page }) => {
   const seen = await watch(page);
   await page.route(/\/assets\/main-[\w-]+\.js$/, (route) => route.fulfill({ status: 404, body: 'missing' }));
-  await page.goto(preview!.url);
+  await page.goto(preview.url);
   await expect(page.locator('#error')).toContainText('its code failed to load');
   await expect(page.locator('#error')).toContainText('/assets/main-');
   await expect(page.locator('#loading')).toBeHidden();
@@ -136,7 +128,7 @@ test('the dev server sends the headers (with inline <style> elements, for Vite�
   page,
 }) => {
   const seen = await watch(page);
-  const doc = await page.goto('/?clock=manual&seed=7');
+  const doc = await page.goto(`${dev!.url}?clock=manual&seed=7`);
   expectSecurityHeaders(doc ?? undefined, 'dev', 'the dev page');
   await page.evaluate(() => window.rvh.ready);
   await expect(page.locator('#loading')).toBeHidden();
@@ -145,7 +137,7 @@ test('the dev server sends the headers (with inline <style> elements, for Vite�
   expect(seen.errors).toEqual([]);
 });
 
-test('the tests run beside the app: a dev server with Vite’s default cache dir (as npm start runs it) serves while the test server does', async ({
+test('the tests run beside the app: a dev server with Vite’s default cache dir (as npm start runs it) serves while the tests’ own dev server does', async ({
   request,
 }) => {
   const appEnv = { ...process.env };
@@ -161,8 +153,8 @@ test('the tests run beside the app: a dev server with Vite’s default cache dir
     if (!running) throw e;
     appUrl = running[1];
   }
-  const testUrl = `http://127.0.0.1:${E2E_PORT}/`;
-  expect(appUrl, 'the test server must not hold the lock of Vite’s default cache dir').not.toBe(testUrl);
+  const testUrl = dev!.url;
+  expect(appUrl, 'the tests’ dev server must not hold the lock of Vite’s default cache dir').not.toBe(testUrl);
   try {
     for (const url of [appUrl, testUrl]) {
       const page = await request.get(url);

@@ -1,5 +1,5 @@
-// The e2e tests' Vite processes: the port of the test dev server, its cache dir, and Vite commands run from a test
-// (a build, `vite preview`, a second dev server).
+// The e2e tests' Vite processes: the test server's port, its cache dir and its build's dir, and Vite servers run
+// from a test (a dev server of the tests' own, one as `npm start` runs it).
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 
@@ -10,6 +10,8 @@ export const E2E_PORT = Number(process.env.RVH_E2E_PORT ?? 5174);
  * per project and cache dir) there, so the tests run while `npm start` (node_modules/.vite) does, and beside
  * test runs on other ports. vite.config.ts reads it from RVH_VITE_CACHE_DIR. */
 export const testCacheDir = (port: number): string => `node_modules/.vite-e2e-${port}`;
+/** Where the test server's build goes, one per port (outside the tree's own dist/). */
+export const testDistDir = (port: number): string => `node_modules/.e2e-dist-${port}`;
 
 export interface ViteServer {
   url: string;
@@ -28,13 +30,6 @@ function vite(args: string[], env: NodeJS.ProcessEnv) {
   child.stderr.on('data', (d: Buffer) => (output += d.toString()));
   const exited = new Promise<number | null>((resolve) => child.on('exit', (code) => resolve(code)));
   return { child, exited, output: () => output };
-}
-
-/** `vite build` with these arguments; rejects with Vite's output when it fails. */
-export async function viteBuild(args: string[], env: NodeJS.ProcessEnv): Promise<void> {
-  const run = vite(['build', ...args], env);
-  const code = await run.exited;
-  if (code !== 0) throw new Error(`vite build exited with ${code}:\n${run.output()}`);
 }
 
 /** A Vite server (`vite` or `vite preview` with these arguments), resolved once it listens; rejects with Vite's

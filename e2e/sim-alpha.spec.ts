@@ -161,9 +161,9 @@ test('under the real-time clock Sim α follows the wall clock and the HUD report
 });
 
 test('a physics engine that fails to load shows an error on the page', async ({ page }) => {
-  // The engine binary itself (not Vite's `?import&url` module that names it).
+  // The engine binary itself (mujoco-<hash>.wasm in the build; not Vite's `?import&url` module that names it).
   await page.route(
-    (url) => url.pathname.endsWith('mujoco.wasm') && !url.search.includes('import'),
+    (url) => /\/mujoco(-[\w-]+)?\.wasm$/.test(url.pathname) && !url.search.includes('import'),
     (route) => route.fulfill({ status: 404, body: 'missing' }),
   );
   await page.goto('/?clock=manual');
