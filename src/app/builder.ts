@@ -2,7 +2,6 @@
 // when its model would differ) and the VH's mind (predict=off in the URL turns reactions off whatever the
 // settings say).
 import { layout } from '../body/layout';
-import type { SceneOptions } from '../body/mjcf';
 import type { Side } from '../body/roles';
 import type { MouseGeometry } from '../input/mouse-source';
 import { toVec3, type Vec3 } from '../math/vec';
@@ -11,21 +10,10 @@ import { Mind } from '../mind/mind';
 import { poolSize, WorkerPool } from '../mind/worker-pool';
 import type { Mujoco } from '../physics/load-mujoco';
 import type { ViewOptions } from '../render/view';
-import { controlGainsOf, mindParamsOf, type Settings } from '../settings/settings';
+import { controlGainsOf, mindParamsOf, sceneOptionsOf, type Settings } from '../settings/settings';
 import { SimAlpha } from '../game/sim-alpha';
 import { spawnSimBeta } from '../workers/spawn';
 import type { UrlOptions } from './url-options';
-
-export function sceneOptionsOf(s: Settings): SceneOptions {
-  return {
-    heightM: s.heightM,
-    weightKg: s.weightKg,
-    distanceM: s.distanceM ?? undefined,
-    upperBody: s.upperBody,
-    vhControl: s.vhControl,
-    timestepS: s.timestepMs / 1000,
-  };
-}
 
 export function viewOptionsOf(s: Settings): ViewOptions {
   const screen = {

@@ -3,7 +3,7 @@ import { halfAxesM } from '../body/layout';
 import { SimAlpha } from '../game/sim-alpha';
 import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
-import { controlGainsOf, DEFAULT_SETTINGS } from '../settings/settings';
+import { controlGainsOf, DEFAULT_SETTINGS, sceneOptionsOf } from '../settings/settings';
 import { avatarEye } from './eye';
 import { offAxisFrustum } from './projection';
 import {
@@ -115,15 +115,7 @@ describe('the default screen', () => {
   });
 
   it('shows the VH’s upper body from the avatar’s eyes: head top, pelvis and both gloves, 3 cm inside', () => {
-    const scene = {
-      heightM: s.heightM,
-      weightKg: s.weightKg,
-      distanceM: s.distanceM ?? undefined,
-      upperBody: s.upperBody,
-      vhControl: s.vhControl,
-      timestepS: s.timestepMs / 1000,
-    };
-    const alpha = new SimAlpha(mj, scene, controlGainsOf(s));
+    const alpha = new SimAlpha(mj, sceneOptionsOf(s), controlGainsOf(s));
     const headHalfHeightM = halfAxesM('head', DEFAULT_SETTINGS.heightM)[2];
     // Standing as built, and settled into the guard.
     for (const steps of [0, 3000]) {

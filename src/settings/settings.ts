@@ -32,7 +32,7 @@ import {
   type ValuesOf,
 } from '../schema/param';
 import { linkLabel } from '../body/role-labels';
-import { VH_CONTROLS } from '../body/mjcf';
+import { VH_CONTROLS, type SceneOptions } from '../body/mjcf';
 import { defineCatalog, fill } from '../i18n/catalog';
 import { currentLang } from '../i18n/lang';
 
@@ -475,6 +475,18 @@ export const MIND_KEYS: ReadonlySet<string> = keysWhere((s) => s.rebuilds === 'm
 
 /** Settings of the SPIDAR-H link (a change reaches the connected device). */
 export const SPIDAR_KEYS: ReadonlySet<string> = keysWhere((s) => s.rebuilds === 'device');
+
+/** The scene the settings describe (the model is generated from it). */
+export function sceneOptionsOf(s: Settings): SceneOptions {
+  return {
+    heightM: s.heightM,
+    weightKg: s.weightKg,
+    distanceM: s.distanceM ?? undefined,
+    upperBody: s.upperBody,
+    vhControl: s.vhControl,
+    timestepS: s.timestepMs / 1000,
+  };
+}
 
 /** The controllers' gains from the settings (Sim α and the Sim β worker get the same). */
 export function controlGainsOf(s: Settings): ControlGains {
