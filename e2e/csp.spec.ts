@@ -3,19 +3,17 @@
 // Content-Security-Policy with no violation. And the tests run beside `npm start`.
 import { expect, test, type Page, type Response } from '@playwright/test';
 import { securityHeaders, type ServedBy } from '../tools/headers';
-import { E2E_PORT, testCacheDir, viteServer, type ViteServer } from './servers';
+import { E2E_PORT, testDevServer, viteServer, type ViteServer } from './servers';
 
 /** The test server is `vite preview` of the build (playwright.config.ts); a dev server of the tests' own (their
  * cache dir) and one as `npm start` runs it (Vite's default cache dir) get ports of their own beside it. */
 const preview = { url: `http://127.0.0.1:${E2E_PORT}/` };
-const DEV_PORT = E2E_PORT + 1000;
 const APP_PORT = E2E_PORT + 2000;
-const testEnv = { ...process.env, RVH_VITE_CACHE_DIR: testCacheDir(E2E_PORT) };
 
 let dev: ViteServer | undefined;
 
 test.beforeAll(async () => {
-  dev = await viteServer(['--host', '127.0.0.1', '--port', String(DEV_PORT), '--strictPort'], testEnv);
+  dev = await testDevServer();
 });
 
 test.afterAll(async () => {

@@ -3,6 +3,18 @@
 // what was typed.
 import { expect, test, type Page } from '@playwright/test';
 import { openApp } from './helpers';
+import { DEV_PORT, testDevServer, type ViteServer } from './servers';
+
+// The catalogs are read from the page's own modules, which only a dev server serves: these tests run on the tests'
+// dev server, not on the build the others use.
+let dev: ViteServer | undefined;
+test.beforeAll(async () => {
+  dev = await testDevServer();
+});
+test.afterAll(async () => {
+  await dev?.stop();
+});
+test.use({ baseURL: `http://127.0.0.1:${DEV_PORT}` });
 
 type Lang = 'ja' | 'en';
 

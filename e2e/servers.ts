@@ -58,3 +58,14 @@ export async function viteServer(args: string[], env: NodeJS.ProcessEnv): Promis
     },
   };
 }
+
+/** The tests' own dev server (their cache dir), for specs that need what only a dev server serves (src/ modules). */
+export const DEV_PORT = E2E_PORT + 1000;
+
+/** Start the tests' dev server (one at a time: Vite allows one per cache dir); stop it after the spec. */
+export function testDevServer(): Promise<ViteServer> {
+  return viteServer(['--host', '127.0.0.1', '--port', String(DEV_PORT), '--strictPort'], {
+    ...process.env,
+    RVH_VITE_CACHE_DIR: testCacheDir(E2E_PORT),
+  });
+}
