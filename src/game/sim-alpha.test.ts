@@ -78,6 +78,8 @@ describe('a VH that falls', () => {
     }
     expect(lowest).toBeLessThan(0.7 * standing);
     expect(falls).toHaveLength(1);
+    // The time it lay fallen until, not the reset world's 0.
+    expect(falls[0]).toBeGreaterThan(0.3 + 1);
     expect(Math.abs(w.bodyPos('vh', 'waist')[2] - standing)).toBeLessThan(0.01);
     w.run(2000);
     expect(falls).toHaveLength(1);

@@ -140,9 +140,11 @@ export class SimAlpha implements MindWorld {
     );
     this.touchedSinceReset.record(t, contacts);
     for (const p of this.referee.contacts(contacts, this.punches)) this.stop(p);
-    if (this.fallWatch.update(this.world.time, this.bodyPos('vh', 'waist')[2])) {
+    const afterS = this.world.time;
+    if (this.fallWatch.update(afterS, this.bodyPos('vh', 'waist')[2])) {
+      // The time it was stood up at, read before the reset sets the world's clock back to 0.
       this.reset();
-      this.onFallen(this.world.time);
+      this.onFallen(afterS);
     }
     this.stepMicros.push((performance.now() - t0) * 1000);
     this.onStep();
