@@ -28,6 +28,7 @@ import { benchSoak, SOAK_METRICS } from './soak-bench';
 import { benchHaptic, TARGET_FORCE_HZ, TARGET_MAX_FPS, type PerSecond, type Spread } from './haptic-bench';
 import { benchChaos } from './chaos-bench';
 import { benchHarness } from './harness-bench';
+import { benchVisitor, formatVisitor } from './visitor-bench';
 import {
   benchLiveness,
   PUNCH_STEPS,
@@ -459,6 +460,24 @@ async function harnessBench(): Promise<void> {
   writeResult('harness.json', h);
 }
 
+/** Issue 23's live bench: a visitor's clicks at real time, idle and with a CPU hog (RVH_LIVE_S each, default 600). */
+async function visitorBench(): Promise<void> {
+  const seconds = Number(process.env.RVH_LIVE_S ?? 600);
+  console.log(
+    `Live bench: real time, default settings, a mouse click every 3 s at head or chest, ${seconds} s a run\n`,
+  );
+  const runs = [];
+  for (const hog of [false, true]) {
+    const f = await benchVisitor(seconds, hog);
+    console.log(formatVisitor(f));
+    runs.push(f);
+  }
+  console.log(
+    'Targets: 0 falls; latency p95 ≤ 30 ms, held ≤ 20 ms per attack; ≤ 10 % of clicks land; VH landings ≤ attacks; 0 errors and restarts; real-time factor ≥ 0.9 idle',
+  );
+  writeResult('visitor.json', { seconds, runs });
+}
+
 /** Every bench by the name `npm run bench -- <name>` runs; `npm run bench` alone runs them all in this order. */
 const BENCHES: Record<string, () => Promise<void>> = {
   step: stepBench,
@@ -471,6 +490,7 @@ const BENCHES: Record<string, () => Promise<void>> = {
   torque: torqueBench,
   liveness: livenessBench,
   harness: harnessBench,
+  visitor: visitorBench,
 };
 
 /** The benches the arguments name (all of them for none); throws naming the known ones for an unknown name. */

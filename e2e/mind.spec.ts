@@ -142,19 +142,31 @@ test('the HUD shows the mind and rvh.state() carries it', async ({ page }) => {
   await expect(page.locator('#hud')).toContainText('decision ①');
 });
 
-test('the VH attacks on its own, with one arm at a time', async ({ page }) => {
+test('the VH attacks on its own, with one arm at a time, and the score counts each attack once', async ({ page }) => {
   await openApp(page, 'clock=manual&seed=3');
   const out = await page.evaluate(async () => {
     let bothAttacking = false;
-    for (let i = 0; i < 60; i++) {
-      await window.rvh.step(100);
+    let fistOnYouSteps = 0;
+    for (let i = 0; i < 600; i++) {
+      const pairs = await window.rvh.step(10);
+      if (pairs.some((p) => p.vh.endsWith('_hand') && (p.avatar === 'head' || p.avatar === 'chest'))) fistOnYouSteps++;
       const m = window.rvh.state().mind!;
       if (m.state.left === 'attack' && m.state.right === 'attack') bothAttacking = true;
     }
-    return { attacks: window.rvh.events().filter((e) => e.kind === 'attack'), bothAttacking };
+    return {
+      attacks: window.rvh.events().filter((e) => e.kind === 'attack').length,
+      bothAttacking,
+      fistOnYouSteps,
+      score: window.rvh.score(),
+    };
   });
-  expect(out.attacks.length).toBeGreaterThan(0);
+  expect(out.attacks).toBeGreaterThan(0);
   expect(out.bothAttacking).toBe(false);
+  expect(out.score.vhAttacks).toBe(out.attacks);
+  // The passive avatar is hit; a fist resting on it for many steps is one landing per attack.
+  expect(out.fistOnYouSteps).toBeGreaterThan(out.score.landedOnYou);
+  expect(out.score.landedOnYou).toBeGreaterThan(0);
+  expect(out.score.landedOnYou).toBeLessThanOrEqual(out.score.vhAttacks);
 });
 
 /** Reset, then a left straight at the head under the manual clock: the mind's event kinds. */

@@ -11,19 +11,29 @@ test('a replay of the last exchange reproduces the recorded body positions exact
     window.rvh.settings.spontaneousAttacks = false;
     window.rvh.reset();
   });
-  const head = await page.evaluate(() => window.rvh.state().vh.head.pos);
-  await page.evaluate((target) => window.rvh.punch({ hand: 'right', target, duration: 0.3 }), head);
-  // Live: the bodies after every 17 steps (one 1/60 s frame of Sim α at Δt0 = 1 ms, as the replay keeps them).
+  // Live: the bodies after every 17 steps (one 1/60 s frame of Sim α at Δt0 = 1 ms, as the replay keeps them), for
+  // 0.6 s before the punch and 1 s from its start.
   const live = new Map<string, Bodies>();
-  for (let i = 0; i < 60; i++) {
-    const s = await page.evaluate(async () => {
-      await window.rvh.step(17);
-      const st = window.rvh.state();
-      const pick = (h: 'vh' | 'avatar') => Object.fromEntries(Object.entries(st[h]).map(([r, b]) => [r, b.pos]));
-      return { t: st.time, bodies: { vh: pick('vh'), avatar: pick('avatar') } };
-    });
-    live.set(s.t.toFixed(6), s.bodies);
-  }
+  const record = async (frames: number) => {
+    const got = await page.evaluate(async (n) => {
+      const out: { t: number; bodies: Bodies }[] = [];
+      for (let i = 0; i < n; i++) {
+        await window.rvh.step(17);
+        const st = window.rvh.state();
+        const pick = (h: 'vh' | 'avatar') => Object.fromEntries(Object.entries(st[h]).map(([r, b]) => [r, b.pos]));
+        out.push({ t: st.time, bodies: { vh: pick('vh'), avatar: pick('avatar') } });
+      }
+      return out;
+    }, frames);
+    for (const s of got) live.set(s.t.toFixed(6), s.bodies);
+  };
+  await record(36);
+  const head = await page.evaluate(() => window.rvh.state().vh.head.pos);
+  const punch = await page.evaluate((target) => {
+    const startS = window.rvh.state().time;
+    return { startS, ...window.rvh.punch({ hand: 'right', target, duration: 0.3 }) };
+  }, head);
+  await record(60);
   expect((await page.evaluate(() => window.rvh.events())).some((e) => e.kind === 'prediction')).toBe(true);
 
   await page.keyboard.press('l');
@@ -31,6 +41,11 @@ test('a replay of the last exchange reproduces the recorded body positions exact
   await expect(page.locator('#replay-banner')).toBeVisible();
   const frames = await page.evaluate(() => window.rvh.replay.start());
   expect(frames).toBeGreaterThan(40);
+  // It spans the punch, from before it started to after it arrived, and lasts at least 1.5 s.
+  const span = await page.evaluate((n) => [window.rvh.replay.show(0).t, window.rvh.replay.show(n - 1).t], frames);
+  expect(span[0]).toBeLessThan(punch.startS);
+  expect(span[1]).toBeGreaterThan(punch.arriveS + 0.3);
+  expect(span[1] - span[0]).toBeGreaterThanOrEqual(1.5 - 0.02);
   let matched = 0;
   for (const camera of ['user', 'side'] as const) {
     await page.evaluate((c) => (window.rvh.settings.camera = c), camera);

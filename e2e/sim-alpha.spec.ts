@@ -119,6 +119,34 @@ test('a click-punch from the mouse lands on the VH', async ({ page }) => {
   expect(onVh[0].peakNormalForceN).toBeGreaterThan(1);
 });
 
+test('a click off the VH punches towards the point under the cursor at its distance, with no page error', async ({
+  page,
+}) => {
+  const errors = await openApp(page, STILL);
+  const at = await page.evaluate(() => {
+    const s = window.rvh.state();
+    const head = window.rvh.screenPoint(s.vh.head.pos);
+    return { head, handX: s.avatar.right_hand.pos[0], vhX: s.vh.chest.pos[0] };
+  });
+  // Well to the side of the VH's head: the pick finds no VH there.
+  await page.mouse.move(at.head.x + 260, at.head.y - 40);
+  await page.mouse.down();
+  await page.mouse.up();
+  const reached = await page.evaluate(async () => {
+    let nearestX = Infinity;
+    for (let i = 0; i < 30; i++) {
+      await window.rvh.step(10);
+      nearestX = Math.min(nearestX, window.rvh.state().avatar.right_hand.pos[0]);
+    }
+    return nearestX;
+  });
+  const refused = await page.locator('#messages').textContent();
+  // It punched (the fist went at least 15 cm towards the VH), or it said why not.
+  expect(reached < at.handX - 0.15 || /click on the VH|VH（またはその近く）/.test(refused ?? '')).toBe(true);
+  expect(reached).toBeGreaterThan(at.vhX - 0.05);
+  expect(errors).toEqual([]);
+});
+
 test('settings are validated, regenerate the model and persist across a reload', async ({ page }) => {
   await openApp(page);
   const refused = await page.evaluate(() => {

@@ -19,6 +19,10 @@ export const APP_TEXT = defineCatalog('app', {
     en: 'The VH fell at t = {t} s; both humans were reset to guard.',
     ja: 'VH が t = {t} s で倒れたため、二人とも構えに戻しました。',
   },
+  clickOff: {
+    en: 'Nothing to punch there: click on the VH (or nearer it) to punch.',
+    ja: 'そこには打てるものがありません。VH（またはその近く）をクリックするとパンチします。',
+  },
   notApplied: { en: 'Settings not applied: {error}', ja: '設定を適用できませんでした: {error}' },
   urlChoice: {
     en: '{param}={value} is not {choices}; using {fallback}',

@@ -45,6 +45,23 @@ export interface RvhApi {
   readonly spidar: SpidarApi;
   /** Replay the last exchange (the L key): start it (the frames it has), hold and draw frame i, stop. */
   readonly replay: RvhReplay;
+  /** The clock's figures since the page loaded (the live bench reads them). */
+  clock(): RvhClock;
+}
+
+export interface RvhClock {
+  /** Sim α time stepped, s (across resets), and its recent rate against the wall clock. */
+  ranS: number;
+  realTimeFactor: number;
+  /** Wall time Sim α held for late predictions, s, over this many holds; wall time dropped, s. */
+  heldS: number;
+  holds: number;
+  droppedS: number;
+  /** Sim β workers found dead and replaced; times the fallen VH was stood up. */
+  workerRestarts: number;
+  falls: number;
+  /** Each first reaction's latency from the attack's onset, wall time, ms (the last 1000). */
+  decisionLatenciesMs: number[];
 }
 
 export interface RvhReplay {
@@ -70,6 +87,7 @@ export interface AutomationHost {
   compareSimBeta(steps: number): Promise<{ steps: number; maxDifferenceM: number; betaTimestepS: number }>;
   spidar(): SpidarApi;
   replay: RvhReplay;
+  clock(): RvhClock;
 }
 
 export function installAutomation(host: AutomationHost, ready: Promise<void>): RvhApi {
@@ -118,6 +136,7 @@ export function installAutomation(host: AutomationHost, ready: Promise<void>): R
       return host.spidar();
     },
     replay: host.replay,
+    clock: () => host.clock(),
   };
   (window as unknown as { rvh: RvhApi }).rvh = api;
   return api;

@@ -37,6 +37,7 @@ export function mouseGeometry(alpha: SimAlpha, heightM: number): MouseGeometry {
   const lay = layout(heightM);
   return {
     avatarX: alpha.bodyPos('avatar', 'waist')[0],
+    vhX: alpha.bodyPos('vh', 'chest')[0],
     shoulders: { left: shoulder('left'), right: shoulder('right') },
     reachM: 0.95 * (lay.armLengthM - lay.place.hand.geomPos[2] * -1),
     guardHands: alpha.guardHands.avatar,

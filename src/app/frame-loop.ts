@@ -20,6 +20,10 @@ import { startTicker } from './ticker';
 
 /** Under the manual clock, steps alone are drawn at most this often, ms of wall time. */
 export const MANUAL_DRAW_EVERY_MS = 100;
+/** In real time, while Sim β predicts, the view is drawn at most this often, ms: on a machine of few cores the
+ * drawing (SwiftShader's, on a CPU) takes the time the prediction needs. While Sim α holds for one, nothing moves,
+ * and nothing is drawn. */
+export const PREDICTING_DRAW_EVERY_MS = 50;
 
 export interface FrameParts {
   view: View;
@@ -81,7 +85,7 @@ export class FrameLoop {
     this.advance();
     // The HUD is text, cheap to redo each frame; it also shows what changes without a step (the SPIDAR-H link).
     this.drawHud();
-    if (this.p.manualClock && !this.manualFrameDue(nowMs)) return;
+    if (this.p.manualClock ? !this.manualFrameDue(nowMs) : !this.liveFrameDue(nowMs)) return;
     const s = this.p.settings();
     if (!this.p.replay.frame(nowMs, s.timeScale)) this.poseLive(s);
     const drawMs = this.p.view.render();
@@ -91,6 +95,15 @@ export class FrameLoop {
       s.adaptiveQuality ? this.quality.frame(elapsedMs, s.frameBudgetMs) : { pixelRatio: maxRatio, shadows: true },
     );
     for (const resolve of this.asked.splice(0)) resolve();
+  }
+
+  /** Real time: not while Sim α holds for a prediction; while one runs, at most every PREDICTING_DRAW_EVERY_MS. */
+  private liveFrameDue(nowMs: number): boolean {
+    const asked = this.asked.length > 0 || this.p.replay.playing;
+    if (!asked && this.p.stepper.holding) return false;
+    if (!asked && this.p.alpha().mind?.predicting && nowMs - this.drawnAtMs < PREDICTING_DRAW_EVERY_MS) return false;
+    this.drawnAtMs = nowMs;
+    return true;
   }
 
   /** Manual clock: the scene changed or a draw was asked for; or Sim α stepped and none was drawn for a while. */

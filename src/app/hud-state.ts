@@ -18,6 +18,7 @@ export interface HudSources {
   mouse: MouseSource;
   spidar: SpidarHostApi;
   manualClock: boolean;
+  workerRestarts: number;
 }
 
 export function hudStateOf(p: HudSources, own: FrameFigures): HudState {
@@ -41,6 +42,7 @@ export function hudStateOf(p: HudSources, own: FrameFigures): HudState {
       droppedS: stepper.droppedS,
       heldS: stepper.heldS,
       holds: stepper.holds,
+      workerRestarts: p.workerRestarts,
       score: alpha.score,
       clock: hudClock(p.manualClock, stepper.paused),
       simTimeS: alpha.time,

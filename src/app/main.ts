@@ -16,7 +16,7 @@ import { View } from '../render/view';
 import { MIND_KEYS, SCENE_KEYS, SPIDAR_KEYS, SettingsError, loadSettings, type Settings } from '../settings/settings';
 import { SettingsStore } from '../settings/store';
 import { loadEngineWithProgress } from '../ui/load-engine';
-import { loadingDone, loadingProgress, notify, showFatal } from '../ui/messages';
+import { loadingDone, loadingProgress, logForDevelopers, notify, showFatal } from '../ui/messages';
 import { useLanguage, wireLanguageSwitch } from '../ui/page-text';
 import { buildProjectorSetup } from '../ui/projector-setup';
 import { buildSettingsForm } from '../ui/settings-form';
@@ -55,6 +55,9 @@ class App {
   readonly replay: ReplayController;
   readonly frames: FrameLoop;
   private readonly predictors: PredictorCache;
+  /** Sim β workers found dead and replaced (the developer HUD), and falls of the VH (rvh.clock). */
+  workerRestarts = 0;
+  falls = 0;
 
   constructor(
     private readonly mj: Mujoco,
@@ -64,7 +67,13 @@ class App {
   ) {
     this.store = new SettingsStore(settings, localStorage);
     const silenceMs = url.manualClock ? WORKER_SILENCE_MS.manualClock : WORKER_SILENCE_MS.realTime;
-    const workerFailed = (m: string) => notify(fill(APP_TEXT.workerFailed, { error: asLabel(m) }), 'error');
+    // A worker restart is the developer's news (the console, and the page with the developer HUD), not a visitor's.
+    const workerFailed = (m: string) => {
+      this.workerRestarts++;
+      const text = fill(APP_TEXT.workerFailed, { error: asLabel(m) });
+      if (this.store.value.hud === 'developer') notify(text, 'error');
+      else logForDevelopers(text);
+    };
     this.predictors = new PredictorCache(wasmUrl, workerFailed, silenceMs);
     this.view = new View(document.getElementById('view') as HTMLCanvasElement, viewOptionsOf(settings));
     this.alpha = buildSimAlpha(mj, settings);
@@ -166,6 +175,7 @@ class App {
       settings: this.store.value,
       spidar: this.spidar.host,
       manualClock: this.url.manualClock,
+      workerRestarts: this.workerRestarts,
     };
   }
 
@@ -177,7 +187,10 @@ class App {
       this.alpha = next;
     }
     next.referee.onTouch = (t) => showTouch(this.view, t);
-    next.onFallen = (t) => notify(fill(APP_TEXT.vhFell, { t: t.toFixed(3) }), 'info');
+    next.onFallen = (t) => {
+      this.falls++;
+      notify(fill(APP_TEXT.vhFell, { t: t.toFixed(3) }), 'info');
+    };
     this.replay.recorder.clear();
     next.onStep = () => this.replay.recorder.sample(next);
     this.mouse.setGeometry(mouseGeometry(next, this.store.value.heightM));
@@ -269,6 +282,21 @@ installAutomation(
       start: () => need().replay.start(),
       stop: () => need().replay.stop(),
       show: (i) => need().replay.show(i),
+    },
+    clock: () => {
+      const { stepper, alpha, workerRestarts, falls } = need();
+      const { ranS, heldS, holds, droppedS } = stepper;
+      const decisionLatenciesMs = [...(alpha.mind?.decisionLatenciesMs ?? [])];
+      return {
+        ranS,
+        realTimeFactor: stepper.simRate.rate(),
+        heldS,
+        holds,
+        droppedS,
+        workerRestarts,
+        falls,
+        decisionLatenciesMs,
+      };
     },
   },
   ready,

@@ -2,9 +2,11 @@
 // cursor (on a touch screen: drag moves the hand, a tap punches), the wheel moves the hand plane, keys and buttons
 // switch hands, cycle the cameras, reset, pause and single-step, replay the last exchange, go fullscreen, present
 // (HUD and panels hidden) and show the help.
+import { notify } from '../ui/messages';
 import { activeHandText } from '../ui/page-text';
+import { APP_TEXT } from './app-text';
 import type { MouseSource } from '../input/mouse-source';
-import { add, scale } from '../math/vec';
+import { add, dist, scale } from '../math/vec';
 import type { View } from '../render/view';
 import type { Settings } from '../settings/settings';
 import type { SimAlpha } from '../game/sim-alpha';
@@ -12,6 +14,8 @@ import type { Stepper } from '../game/stepper';
 
 /** A click-punch aims this far beyond the surface point, so the fist lands rather than stops at the skin, m. */
 const PUNCH_FOLLOW_THROUGH_M = 0.05;
+/** A click-punch shorter than this is no punch: the click is refused in words, m. */
+const MIN_PUNCH_M = 0.05;
 /** One wheel notch moves the hand plane this far, m. */
 const WHEEL_DEPTH_STEP_M = 0.02;
 /** A touch is a tap (a punch) when it lifts within this long and this near where it began; else it was a drag. */
@@ -64,15 +68,22 @@ export function wirePageInput(p: PageInputParts): void {
   };
   canvas.addEventListener('pointermove', moveHand);
   canvas.addEventListener('pointerleave', () => mouse.release());
+  // A click on the VH punches through the point clicked; a click off it punches towards the point under the cursor at
+  // the VH's distance, or, where that is no farther than the hand already is, says so and does nothing.
   const punchAt = (ev: PointerEvent) => {
     const [x, y] = ndc(ev);
     const picked = view.pickVh(x, y);
     const ray = view.pointerRay(x, y);
     const target = picked
       ? add(picked.point, scale(picked.dir, PUNCH_FOLLOW_THROUGH_M))
-      : mouse.planePoint(ray.origin, ray.dir);
-    if (!target) return;
-    p.alpha().punch({ hand: mouse.activeHand, target, peakSpeedMps: p.settings().punchPeakSpeedMps });
+      : mouse.vhDistancePoint(ray.origin, ray.dir);
+    const alpha = p.alpha();
+    const hand = mouse.activeHand;
+    if (!target || dist(target, alpha.userHand(hand).pos) < MIN_PUNCH_M) {
+      notify(APP_TEXT.clickOff, 'info', 3000);
+      return;
+    }
+    alpha.punch({ hand, target, peakSpeedMps: p.settings().punchPeakSpeedMps });
   };
   // A touch has no hover: where the finger goes down, the hand goes; it punches only if the touch was a tap.
   let touchDown: { ms: number; x: number; y: number } | undefined;

@@ -4,8 +4,11 @@ import type { Mujoco } from '../physics/load-mujoco';
 import { nodeMujoco } from '../physics/node-mujoco';
 import { SimAlpha } from '../game/sim-alpha';
 import {
+  EXCHANGE_GAP_S,
   EXCHANGE_LEAD_S,
   EXCHANGE_MAX_S,
+  EXCHANGE_MIN_S,
+  exchangeStartS,
   REPLAY_KEEP_S,
   ReplayPlayer,
   ReplayRecorder,
@@ -41,6 +44,19 @@ describe('the replay player', () => {
   });
 });
 
+describe('the last exchange', () => {
+  it('opens before the first of the last threat’s back-to-back predictions, not the last one', () => {
+    const renewed = [2, 3, 3.01, 3.02, 3.03, 3.2];
+    expect(exchangeStartS(renewed, 0, 4)).toBeCloseTo(3 - EXCHANGE_LEAD_S, 9);
+    // A threat after a pause is a new exchange.
+    expect(exchangeStartS([1, 1 + EXCHANGE_GAP_S + 0.1], 0, 4)).toBeCloseTo(1.5 - EXCHANGE_LEAD_S, 9);
+  });
+  it('spans at least EXCHANGE_MIN_S, reaching back when the threat was just now', () => {
+    expect(exchangeStartS([3.9], 0, 4)).toBeCloseTo(4 - EXCHANGE_MIN_S, 9);
+    expect(exchangeStartS([], 0, 4)).toBeCloseTo(4 - EXCHANGE_MAX_S, 9);
+  });
+});
+
 describe('the replay recorder', () => {
   let mj: Mujoco;
   beforeAll(async () => {
@@ -66,7 +82,7 @@ describe('the replay recorder', () => {
     expect(k && [...all[5].xpos]).toEqual(k?.xpos);
     expect(all[5].bodies.vh.head).toEqual(k?.head);
     // An exchange opens EXCHANGE_LEAD_S before its prediction; one older than what is kept is not used.
-    const triggerS = w.time - 1;
+    const triggerS = w.time - 1.5;
     const exchange = rec.lastExchange([1, triggerS]);
     expect(exchange[0].t).toBeGreaterThanOrEqual(triggerS - EXCHANGE_LEAD_S - 1e-9);
     expect(exchange[0].t).toBeLessThan(triggerS - EXCHANGE_LEAD_S + frameS);

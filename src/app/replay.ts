@@ -10,9 +10,13 @@ import { vhGaze } from '../render/vh-gaze';
 
 /** How much of Sim α's past is kept, s. */
 export const REPLAY_KEEP_S = 6;
-/** An exchange starts this long before the prediction that opened it and lasts at most this long, s. */
+/** An exchange starts this long before the first prediction of the last threat, and lasts at least the first and
+ * at most the second of these, s. */
 export const EXCHANGE_LEAD_S = 0.5;
+export const EXCHANGE_MIN_S = 1.5;
 export const EXCHANGE_MAX_S = 2.5;
+/** Predictions this close together answer one threat (while a threat lasts they are renewed back to back), s. */
+export const EXCHANGE_GAP_S = 0.4;
 
 export const REPLAY_TEXT = defineCatalog('replay', {
   nothing: {
@@ -71,17 +75,24 @@ export class ReplayRecorder {
   }
 
   /**
-   * The last exchange: from EXCHANGE_LEAD_S before the last prediction started (the trigger), for at most
-   * EXCHANGE_MAX_S; without a prediction in what is kept, the last EXCHANGE_MAX_S.
+   * The last exchange: from EXCHANGE_LEAD_S before the first prediction of the last threat (its predictions follow
+   * one another less than EXCHANGE_GAP_S apart), for at least EXCHANGE_MIN_S (earlier, if what follows is shorter)
+   * and at most EXCHANGE_MAX_S; without a prediction in what is kept, the last EXCHANGE_MAX_S.
    */
   lastExchange(predictionStartsS: readonly number[]): ReplayFrame[] {
     if (!this.frames.length) return [];
-    const first = this.frames[0].t;
-    const last = this.frames[this.frames.length - 1].t;
-    const starts = predictionStartsS.filter((t) => t >= first && t <= last);
-    const fromS = starts.length ? starts[starts.length - 1] - EXCHANGE_LEAD_S : last - EXCHANGE_MAX_S;
+    const fromS = exchangeStartS(predictionStartsS, this.frames[0].t, this.frames[this.frames.length - 1].t);
     return this.frames.filter((f) => f.t >= fromS - 1e-9 && f.t <= fromS + EXCHANGE_MAX_S + 1e-9);
   }
+}
+
+/** Where the last exchange starts (ReplayRecorder.lastExchange), given the frames kept from firstS to lastS, s. */
+export function exchangeStartS(predictionStartsS: readonly number[], firstS: number, lastS: number): number {
+  const starts = predictionStartsS.filter((t) => t >= firstS && t <= lastS);
+  let i = starts.length - 1;
+  while (i > 0 && starts[i] - starts[i - 1] < EXCHANGE_GAP_S) i--;
+  const threatS = i >= 0 ? starts[i] - EXCHANGE_LEAD_S : lastS - EXCHANGE_MAX_S;
+  return Math.min(threatS, lastS - EXCHANGE_MIN_S);
 }
 
 /** A replay being played: which frame shows at a given wall time (slowed by the time scale). */

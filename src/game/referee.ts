@@ -1,6 +1,7 @@
 // The referee of a round: it keeps the score (score.ts's rules), names each touch as it begins, and says which
-// user punches the VH stopped (a fist that meets it at PUNCH_STOP_CONTACT_N or more).
-import type { Role } from '../body/roles';
+// user punches the VH stopped (a fist that meets it at PUNCH_STOP_CONTACT_N or more). Each VH attack counts once as
+// it begins, and once more if it lands, however many times its fist touches you.
+import { SIDES, type Role, type Side } from '../body/roles';
 import { PUNCH_STOP_CONTACT_N, type Punch } from '../input/punch';
 import type { HumanContact } from '../physics/sim';
 import { EMPTY_SCORE, punchOutcome, touchOf, userFistOf, type Score, type Touch } from './score';
@@ -14,6 +15,8 @@ export class Referee {
   private readonly punchTouches = new Map<Punch, Set<Role>>();
   /** The body pairs touching after the last step (a touch begins when its pair was not). */
   private touching = new Set<string>();
+  /** Each VH arm's running attack, and whether it has landed yet. */
+  private readonly vhAttack: Record<Side, { landed: boolean } | undefined> = { left: undefined, right: undefined };
 
   /** A user punch starts: it will count once, when it ends. */
   started(p: Punch): void {
@@ -34,6 +37,17 @@ export class Referee {
     this.score[punchOutcome(touched)]++;
   }
 
+  /** The VH's arms that attack this step (its mind's state): an attack counts once, as it begins. */
+  vhAttacking(attacking: (arm: Side) => boolean): void {
+    for (const arm of SIDES) {
+      if (!attacking(arm)) this.vhAttack[arm] = undefined;
+      else if (!this.vhAttack[arm]) {
+        this.vhAttack[arm] = { landed: false };
+        this.score.vhAttacks++;
+      }
+    }
+  }
+
   /** One step's contacts: touches that begin, the VH bodies each running punch's fist met; the punches stopped. */
   contacts(contacts: readonly HumanContact[], running: readonly Punch[]): Set<Punch> {
     const now = new Set<string>();
@@ -47,9 +61,13 @@ export class Referee {
         this.punchTouches.get(punch)?.add(c.vhRole);
         if (c.normalForceN >= PUNCH_STOP_CONTACT_N) stopped.add(punch);
       }
-      const touch = this.touching.has(key) ? undefined : touchOf(c);
+      const touch = this.touching.has(key) ? undefined : touchOf(c, (arm) => this.vhAttack[arm] !== undefined);
       if (!touch) continue;
-      if (touch.kind === 'on you') this.score.landedOnYou++;
+      const attack = touch.kind === 'on you' ? this.vhAttack[c.vhRole === 'left_hand' ? 'left' : 'right'] : undefined;
+      if (attack && !attack.landed) {
+        attack.landed = true;
+        this.score.landedOnYou++;
+      }
       this.score.feedback++;
       this.onTouch(touch);
     }
@@ -61,6 +79,7 @@ export class Referee {
   humansReset(): void {
     this.punchTouches.clear();
     this.touching.clear();
+    this.vhAttack.left = this.vhAttack.right = undefined;
   }
 
   resetScore(): void {

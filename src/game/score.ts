@@ -8,6 +8,9 @@ export type PunchOutcome = 'landed' | 'blocked' | 'dodged';
 
 export interface Score {
   landed: number;
+  /** The VH's attacks, each counted once as it strikes. */
+  vhAttacks: number;
+  /** The VH's attacks that landed on you (its fist touched your head or chest), each counted once. */
   landedOnYou: number;
   blocked: number;
   dodged: number;
@@ -15,7 +18,14 @@ export interface Score {
   feedback: number;
 }
 
-export const EMPTY_SCORE: Readonly<Score> = { landed: 0, landedOnYou: 0, blocked: 0, dodged: 0, feedback: 0 };
+export const EMPTY_SCORE: Readonly<Score> = {
+  landed: 0,
+  vhAttacks: 0,
+  landedOnYou: 0,
+  blocked: 0,
+  dodged: 0,
+  feedback: 0,
+};
 
 /** A new touch the page shows: where, and what it means. */
 export interface Touch {
@@ -35,15 +45,21 @@ export function punchOutcome(touched: ReadonlySet<Role>): PunchOutcome {
   return touched.size ? 'blocked' : 'dodged';
 }
 
-/** What a contact that has just begun means, if anything: a fist on a head or chest, or on a guarding arm. */
-export function touchOf(c: HumanContact): Touch | undefined {
+/**
+ * What a contact that has just begun means, if anything: a fist on a head or chest, or on a guarding arm. A VH fist
+ * on you means something only while that arm attacks (`attacking`): a fallen VH lying against you, or its guard
+ * brushing your head, is no punch.
+ */
+export function touchOf(c: HumanContact, attacking: (arm: Side) => boolean = () => true): Touch | undefined {
   const at = { vhRole: c.vhRole, avatarRole: c.avatarRole, pos: c.pos };
   if (isFist(c.avatarRole) && isTarget(c.vhRole)) return { kind: 'landed', ...at };
-  if (isFist(c.vhRole) && isTarget(c.avatarRole)) return { kind: 'on you', ...at };
+  const vhFist = fistSide(c.vhRole);
+  if (vhFist && isTarget(c.avatarRole)) return attacking(vhFist) ? { kind: 'on you', ...at } : undefined;
   if (isFist(c.avatarRole) && isArm(c.vhRole)) return { kind: 'blocked', ...at };
   return undefined;
 }
 
+const fistSide = (r: Role): Side | undefined => (r === 'left_hand' ? 'left' : r === 'right_hand' ? 'right' : undefined);
+
 /** Which of the avatar's fists a contact is of, if any. */
-export const userFistOf = (c: HumanContact): Side | undefined =>
-  c.avatarRole === 'left_hand' ? 'left' : c.avatarRole === 'right_hand' ? 'right' : undefined;
+export const userFistOf = (c: HumanContact): Side | undefined => fistSide(c.avatarRole);

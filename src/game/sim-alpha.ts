@@ -139,6 +139,8 @@ export class SimAlpha implements MindWorld {
       stepCommands(this.mind ? this.mind.update(this) : [], this.handPlans(now), now),
     );
     this.touchedSinceReset.record(t, contacts);
+    const mindState = this.mind?.state;
+    this.referee.vhAttacking((arm) => mindState?.[arm] === 'attack');
     for (const p of this.referee.contacts(contacts, this.punches)) this.stop(p);
     const afterS = this.world.time;
     if (this.fallWatch.update(afterS, this.bodyPos('vh', 'waist')[2])) {

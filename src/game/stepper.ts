@@ -46,6 +46,8 @@ export class Stepper<W extends SteppedWorld = SimAlpha> {
   /** Wall time Sim α waited for late predictions, s, and how many waits. */
   heldS = 0;
   holds = 0;
+  /** Sim α time stepped in all, s (across resets). */
+  ranS = 0;
   readonly simRate = new RateMeter();
   /** Real time: while paused, Sim α stands still (singleStep moves it one frame). */
   paused = false;
@@ -59,6 +61,8 @@ export class Stepper<W extends SteppedWorld = SimAlpha> {
   /** What the drain waits for now, and the prediction it waited for last (each is waited for once). */
   private waiting: Promise<void> | undefined;
   private waitedFor: Promise<void> | undefined;
+  /** Sim α stands still for a late prediction now (real time: the page need not draw the same scene again). */
+  holding = false;
   private sliceStartMs = performance.now();
   /** Sim α time this world has run (a divergence does not restart it; a new world does), s. */
   private worldS = 0;
@@ -142,6 +146,7 @@ export class Stepper<W extends SteppedWorld = SimAlpha> {
       this.fail(e);
     }
     this.simRate.add(nowMs, ran * world.timestep);
+    this.ranS += ran * world.timestep;
   }
 
   /** What to await before the next step: a frame for the page during a long asked-for run, or a due prediction. */
@@ -155,11 +160,13 @@ export class Stepper<W extends SteppedWorld = SimAlpha> {
     if (!late || late === this.waitedFor || !(holdMs > 0)) return undefined;
     this.waitedFor = late;
     this.holds++;
+    this.holding = true;
     const startMs = performance.now();
     let timer: ReturnType<typeof setTimeout> | undefined;
     const limit = Number.isFinite(holdMs) ? new Promise<void>((r) => (timer = setTimeout(r, holdMs))) : late;
     return Promise.race([late, limit]).then(() => {
       clearTimeout(timer);
+      this.holding = false;
       this.heldS += (performance.now() - startMs) / 1000;
     });
   }

@@ -4,6 +4,7 @@ import { punchTarget, type Punch } from './punch';
 
 const geometry = {
   avatarX: 0.75,
+  vhX: 0,
   shoulders: {
     left: [0.75, -0.2, 1.33] as [number, number, number],
     right: [0.75, 0.2, 1.33] as [number, number, number],
@@ -34,6 +35,15 @@ function at(m: MouseSource, t: number) {
 }
 
 describe('mouse source', () => {
+  it('finds the point under the pointer at the VH distance, within the arm reach', () => {
+    const { m } = mouse('right', 0.3);
+    const p = m.vhDistancePoint([1.2, 0.2, 1.33], [-1, 0, 0])!;
+    // Straight ahead of the right shoulder: 0.75 m away, beyond the 0.6 m reach, so held at the reach.
+    expect(p[0]).toBeCloseTo(0.15, 9);
+    expect(p[1]).toBeCloseTo(0.2, 9);
+    expect(m.vhDistancePoint([1.2, 0.2, 1.33], [1, 0, 0])).toBeUndefined();
+  });
+
   it('puts the active hand where the pointer ray meets the plane in front of the avatar', () => {
     const { m } = mouse('right', 0.3);
     m.pointerMoved([1.2, 0.1, 1.5], [-1, 0, 0]);

@@ -24,6 +24,8 @@ interface HandMove {
 export interface MouseGeometry {
   /** Avatar pelvis x (it faces −x), m. */
   avatarX: number;
+  /** The VH's chest x (it faces +x, the avatar): the distance a click off the VH punches to, m. */
+  vhX: number;
   /** Avatar shoulders, world, for the reach limit. */
   shoulders: Record<Side, Vec3>;
   /** Farthest a hand centre can be from its shoulder, m. */
@@ -67,7 +69,16 @@ export class MouseSource implements InputSource {
 
   /** Where a pointer ray meets the hand plane, limited to what the active arm can reach; undefined if it misses. */
   planePoint(origin: Vec3, dir: Vec3): Vec3 | undefined {
-    const planeX = this.geom.avatarX - this.depthM;
+    return this.rayAtX(origin, dir, this.geom.avatarX - this.depthM);
+  }
+
+  /** Where a pointer ray reaches the VH's distance, limited to what the active arm can reach: a click off the VH
+   * punches there. Undefined if the ray never gets there. */
+  vhDistancePoint(origin: Vec3, dir: Vec3): Vec3 | undefined {
+    return this.rayAtX(origin, dir, this.geom.vhX);
+  }
+
+  private rayAtX(origin: Vec3, dir: Vec3, planeX: number): Vec3 | undefined {
     if (Math.abs(dir[0]) < 1e-9) return undefined;
     const s = (planeX - origin[0]) / dir[0];
     if (s <= 0) return undefined;

@@ -10,6 +10,24 @@ import type { MindWorld } from './world-view';
 
 /** The 2005 system's step, the unit of its attack probability, s. */
 const ORIGINAL_STEP_S = 0.006;
+/**
+ * Balance first (ours, issue 23): the VH attacks only from its stance, its chest within this of where the guard has
+ * it (horizontally), m, and its centre of mass slower than this, m/s. From a stance a step back has left behind, the
+ * reach at the user pulled the torque VH forward into a step it fell over.
+ */
+export const ATTACK_STANCE_M = 0.06;
+export const ATTACK_MAX_COM_SPEED_MPS = 0.15;
+
+/** Whether the VH stands where it can attack without losing its balance. */
+export function attackBalanced(w: MindWorld): boolean {
+  const chest = w.bodyPos('vh', 'chest');
+  const guard = w.vhTargets.chest.pos;
+  const v = w.bodyVel('vh', 'waist');
+  return (
+    Math.hypot(chest[0] - guard[0], chest[1] - guard[1]) <= ATTACK_STANCE_M &&
+    Math.hypot(v[0], v[1]) <= ATTACK_MAX_COM_SPEED_MPS
+  );
+}
 
 export class SpontaneousAttacks {
   private strike: { arm: Side; atS: number; target: Vec3; durationS: number } | undefined;
@@ -45,6 +63,7 @@ export class SpontaneousAttacks {
       return;
     }
     if (strike || predicting || state.body !== 'wait' || state.left === 'attack' || state.right === 'attack') return;
+    if (!attackBalanced(w)) return;
     const perStep = 1 - Math.pow(1 - p.attackProbabilityPer6ms, w.timestep / ORIGINAL_STEP_S);
     if (this.random() >= perStep) return;
     const arm: Side = this.random() < 0.5 ? 'left' : 'right';

@@ -14,7 +14,19 @@ export type Part = 'body' | Side;
 
 export type MindEvent =
   | { t: number; kind: 'prediction'; id: number; hand: Side; speedMps: number; timeToContactS: number }
-  | { t: number; kind: 'result'; id: number; lookAheadS: number; stoppedBy: string; contacts: number; wallMs: number }
+  | {
+      t: number;
+      kind: 'result';
+      id: number;
+      lookAheadS: number;
+      stoppedBy: string;
+      contacts: number;
+      /** The busiest worker's compute time, and the wall time from request to arrival (modelled under the manual
+       * clock), ms; late: after the deadline. */
+      wallMs: number;
+      tookMs: number;
+      late: boolean;
+    }
   | {
       t: number;
       kind: 'decision';

@@ -36,6 +36,18 @@ export interface MindSnapshot {
   handPath: Vec3[];
   /** The ensemble's planned hand paths (one per rollout). */
   fan: Vec3[][];
+  /** The budget (budget.ts): a Sim β step's measured cost, the last plan, the results so far and the late ones. */
+  budget: {
+    stepUs: number;
+    horizonS: number;
+    members: number;
+    expectedMs: number;
+    lastTookMs: number;
+    results: number;
+    late: number;
+    /** Due results dropped because the contact they answer was already past when they came (a stale state). */
+    stale: number;
+  };
 }
 
 type LastPrediction = Pick<MindSnapshot, 'lastLookAheadS' | 'handPath' | 'fan' | 'decision'>;
@@ -46,9 +58,13 @@ export class Mind {
   private readonly reactions: Reactions;
   private readonly attacks: SpontaneousAttacks;
   private last: LastPrediction = { lastLookAheadS: 0, handPath: [], fan: [] };
+  /** Due results whose decision contact was already past (re-checked before use, and dropped). */
+  private stale = 0;
   /** Wall time and Sim α time from the attack onset (the trigger) to the first reaction (a dodge or a guard), ms and s. */
   lastDecisionLatencyMs = 0;
   lastDecisionLatencyS = 0;
+  /** The wall-time latency of each first reaction, the last MAX_LOGGED_EVENTS, ms. */
+  readonly decisionLatenciesMs: number[] = [];
 
   constructor(
     public params: MindParams,
@@ -70,6 +86,11 @@ export class Mind {
     return this.reactions.state;
   }
 
+  /** A prediction is running or waiting to be used. */
+  get predicting(): boolean {
+    return this.scheduler.predicting;
+  }
+
   reset(): void {
     this.reactions.reset();
     this.scheduler.reset();
@@ -89,6 +110,16 @@ export class Mind {
       predicting: s.predicting,
       contactsSoFar: s.contactsSoFar,
       betaSpeed: s.betaSpeed,
+      budget: {
+        stepUs: s.budget.stepMs * 1000,
+        horizonS: s.lastPlan?.horizonS ?? 0,
+        members: s.lastPlan?.members ?? 0,
+        expectedMs: s.lastPlan?.expectedMs ?? 0,
+        lastTookMs: s.budget.lastRoundTripMs,
+        results: s.budget.results,
+        late: s.budget.late,
+        stale: this.stale,
+      },
       ...structuredClone(this.last),
     };
   }
@@ -106,7 +137,10 @@ export class Mind {
       const r = this.scheduler.takeDue(w);
       if (r) {
         this.last = { ...this.last, lastLookAheadS: r.lookAheadS, handPath: r.handPath, fan: r.fan };
-        const d = r.decision;
+        // A late result is re-checked against the state it now meets: a contact already past is no decision.
+        const past = r.decision !== undefined && r.decision.predictedTimeS < w.time;
+        if (past) this.stale++;
+        const d = past ? undefined : r.decision;
         if (d) {
           this.last.decision = {
             probability: r.probability,
@@ -122,10 +156,13 @@ export class Mind {
           if (calm && reacting(this.reactions.state)) {
             this.lastDecisionLatencyMs = performance.now() - this.scheduler.onsetWallMs;
             this.lastDecisionLatencyS = w.time - this.scheduler.onsetS;
+            this.decisionLatenciesMs.push(this.lastDecisionLatencyMs);
+            if (this.decisionLatenciesMs.length > MAX_LOGGED_EVENTS) this.decisionLatenciesMs.shift();
           }
         }
       }
-      if (this.scheduler.maybePredict(w, this.reactions.all()) === 'over') this.reactions.threatOver(w);
+      const answering = reacting(this.reactions.state);
+      if (this.scheduler.maybePredict(w, this.reactions.all(), answering) === 'over') this.reactions.threatOver(w);
       if (this.params.spontaneousAttacks) this.attacks.update(w, this.reactions, this.scheduler.predicting);
     }
     return this.reactions.all();

@@ -219,6 +219,28 @@ export const MIND_SPECS = [
     source:
       'ours: like a worker round trip (measured ≈ 10–20 ms). Manual clock: a result is used exactly this long after its request (deterministic). Real time: on arrival, and Sim α holds at this age until it arrives (at most maxPredictionHoldMs of wall time), so a slow machine slows the world rather than blinding the VH',
   }),
+  num({
+    ...simBeta,
+    key: 'predictionDeadlineMs',
+    default: 20,
+    unit: 'ms',
+    range: [1, 500],
+    step: 1,
+    label: { en: 'Prediction deadline', ja: '予測の締め切り' },
+    source:
+      'ours: the wall time a result should arrive within; each request is planned to fit it (a horizon of the time to contact plus a margin, as many ensemble members as fit) from the measured cost of a Sim β step, and one later is counted late',
+  }),
+  num({
+    ...simBeta,
+    key: 'modelledStepCostUs',
+    default: 0,
+    unit: 'µs',
+    range: [0, 10000],
+    step: 10,
+    label: { en: 'Modelled Sim β step cost', ja: 'Sim β の 1 ステップの想定コスト' },
+    source:
+      'ours: manual clock only. 0 = exact: a result is used predictionLatencyS after its request; above 0 the clock models the machine: a result is due after its busiest worker’s steps × this cost (plus the round trip), as late as the live page would get it',
+  }),
   bool({
     ...guard,
     key: 'braceOnBlock',

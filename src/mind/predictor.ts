@@ -12,6 +12,8 @@ export interface PredictorStats {
   wallMs: number;
   /** Simulated seconds per wall second of the last prediction. */
   speed: number;
+  /** Sim β steps its busiest worker ran for it (the wall time is that worker's). */
+  steps: number;
 }
 
 export interface PredictionCallbacks {
@@ -23,12 +25,15 @@ export interface PredictionCallbacks {
 }
 
 export interface Predictor {
+  /** Workers that share an ensemble's members (the budget plans for them). */
+  readonly workers: number;
   request(req: PredictionRequest, cb: PredictionCallbacks): void;
   dispose(): void;
 }
 
 /** Sim β in this thread: the request runs to the end at once (results are used at their due time by the mind). */
 export class LocalPredictor implements Predictor {
+  readonly workers = 1;
   private readonly beta: World;
 
   constructor(mj: Mujoco, scene: SceneOptions, gains?: ControlGains) {
@@ -45,7 +50,7 @@ export class LocalPredictor implements Predictor {
       return;
     }
     const wallMs = performance.now() - t0;
-    cb.onResult(result, { wallMs, speed: predictionSpeed(result.lookAheadS, wallMs) });
+    cb.onResult(result, { wallMs, speed: predictionSpeed(result.lookAheadS, wallMs), steps: result.steps });
   }
 
   dispose(): void {

@@ -1,11 +1,15 @@
 // Scheduling of predictions (paper Fig. 2, 3.3): the user's hands, the trigger, one pending request to Sim β at
-// a time, renewed with the newest fit every repredictIntervalS while the threat lasts, and when a result may be
-// used: as soon as it arrives (real time) or exactly predictionLatencyS after the request (manual clock, so runs
-// are deterministic), in both cases no sooner than reactionDelayS after the request. A result not yet arrived
-// predictionLatencyS after its request (plus the delay) holds Sim α: waitFor says so in either clock.
+// a time (so the cadence is what the pool delivers), renewed with the newest fit every repredictIntervalS while the
+// threat lasts, each planned within the budget (budget.ts: the horizon and the members that fit the deadline), and
+// when a result may be used: as soon as it arrives (real time) or, under the manual clock (deterministic), exactly
+// predictionLatencyS after the request, or after its modelled cost (modelledStepCostUs); in every case no sooner
+// than reactionDelayS after the request. A prediction made while the VH is not yet answering, not arrived by its
+// deadline (the manual clock: by predictionLatencyS), holds Sim α: waitFor says so. Once the VH answers, a
+// renewal refines the answer and never holds it in real time.
 import { SIDES, hand, type Side } from '../body/roles';
 import type { Reach } from '../control/reach';
 import { seededRandom } from '../math/random';
+import { planPrediction, PredictionBudget, ROUND_TRIP_MS, type PredictionPlan } from './budget';
 import { add, scale, type Vec3 } from '../math/vec';
 import type { LogEvent } from './events';
 import { handPlanTarget, type HandPlan } from './hand-plan';
@@ -27,6 +31,9 @@ interface Pending {
   dueS: number;
   /** Sim α waits for the result from this time on (waitFor). */
   holdS: number;
+  /** Sim α time and wall time of the request, s and ms. */
+  requestS: number;
+  requestWallMs: number;
   result?: PredictionResult;
   failed?: boolean;
   /** Resolves when the result (or a failure) arrives; made by the first waitFor. */
@@ -65,6 +72,10 @@ export class PredictionScheduler {
   onsetS = 0;
   /** Simulated seconds per wall second of the last prediction. */
   betaSpeed = 0;
+  /** What a Sim β step costs, and how many results were late. */
+  readonly budget = new PredictionBudget();
+  /** The last request's plan. */
+  lastPlan: PredictionPlan | undefined;
 
   constructor(
     private readonly params: MindParams,
@@ -128,7 +139,7 @@ export class PredictionScheduler {
    * `vhReaches` are what the VH will go on doing. Returns 'over' when the hand the VH answers no longer threatens
    * it (a feint that stopped short), so the reaction can end.
    */
-  maybePredict(w: MindWorld, vhReaches: Reach[]): ThreatNews {
+  maybePredict(w: MindWorld, vhReaches: Reach[], answering = false): ThreatNews {
     if (w.time + 1e-12 < this.lastRequestS + this.params.repredictIntervalS) return 'none';
     if (this.pending) {
       this.maybeSupersede(w, vhReaches);
@@ -143,7 +154,7 @@ export class PredictionScheduler {
         this.onsetS = w.time;
       }
       this.threatHand = this.params.triggerMode === 'approach' ? side : undefined;
-      this.request(w, side, found.plan, vhReaches, found.trigger);
+      this.request(w, side, found.plan, vhReaches, found.trigger, { renewal: answering });
       return 'none';
     }
     if (this.threatHand && !this.stillThreatens(w, this.threatHand)) {
@@ -169,7 +180,7 @@ export class PredictionScheduler {
     this.onsetWallMs = performance.now();
     this.onsetS = w.time;
     this.threatHand = this.params.triggerMode === 'approach' ? side : undefined;
-    this.request(w, side, found.plan, vhReaches, found.trigger, true);
+    this.request(w, side, found.plan, vhReaches, found.trigger, { superseded: true });
   }
 
   /** The trigger for one hand, with the plan to send; undefined when it does not fire. */
@@ -206,19 +217,45 @@ export class PredictionScheduler {
     return firstWithinReach(path, w.time, targets, touching, undefined, THREAT_SAMPLE_S) !== undefined;
   }
 
+  /**
+   * The plan for a request: from the measured step cost in real time, from the modelled one under the manual clock
+   * (the exact mode models a machine that costs nothing, so every member fits).
+   */
+  private plan(trig: TriggerResult): PredictionPlan {
+    const p = this.params;
+    const stepMs = this.manualClock ? p.modelledStepCostUs / 1000 : this.budget.stepMs;
+    return planPrediction(trig.timeToContactS, stepMs, {
+      horizonS: p.horizonS,
+      timestepS: p.simBetaTimestepS,
+      ensembleSize: p.ensembleSize,
+      workers: this.predictor.workers,
+      deadlineMs: p.predictionDeadlineMs,
+    });
+  }
+
+  /** Under the manual clock, the wall time a result of `steps` (its busiest worker's) is taken to have cost, ms. */
+  private modelledCostMs(steps: number): number {
+    const p = this.params;
+    return p.modelledStepCostUs > 0
+      ? ROUND_TRIP_MS + (steps * p.modelledStepCostUs) / 1000
+      : p.predictionLatencyS * 1000;
+  }
+
   private request(
     w: MindWorld,
     side: Side,
     plan: HandPlan,
     vhReaches: Reach[],
     trig: TriggerResult,
-    superseded = false,
+    { superseded = false, renewal = false }: { superseded?: boolean; renewal?: boolean } = {},
   ): void {
     const id = this.nextId++;
     const t = w.time;
     const p = this.params;
+    const budgeted = this.plan(trig);
+    this.lastPlan = budgeted;
     const random = seededRandom((this.ensembleSeed ^ Math.imul(id, 0x9e3779b1)) >>> 0);
-    const members = this.hands[side].members(plan, p.ensembleSize - 1, random).map((m) => ({ [side]: m }));
+    const members = this.hands[side].members(plan, budgeted.members - 1, random).map((m) => ({ [side]: m }));
     const req: PredictionRequest = {
       id,
       state: w.getState(),
@@ -226,12 +263,26 @@ export class PredictionScheduler {
       vhReaches,
       handPlans: { [side]: plan },
       members: members.length ? members : undefined,
-      horizonS: p.horizonS,
+      horizonS: budgeted.horizonS,
       mediumWindowS: p.mediumWindowS,
     };
-    const holdS = t + p.predictionLatencyS + p.reactionDelayS;
+    // Real time holds only while the VH is not yet answering (a renewal refines an answer), and only past the deadline.
+    const holdS = this.manualClock
+      ? t + p.predictionLatencyS + p.reactionDelayS
+      : renewal
+        ? Infinity
+        : t + p.predictionDeadlineMs / 1000 + p.reactionDelayS;
     const dueS = this.manualClock ? holdS : t + p.reactionDelayS;
-    const pending: Pending = { id, hand: side, superseded, dueS, holdS, found: 0 };
+    const pending: Pending = {
+      id,
+      hand: side,
+      superseded,
+      dueS,
+      holdS,
+      requestS: t,
+      requestWallMs: performance.now(),
+      found: 0,
+    };
     this.pending = pending;
     this.lastRequestS = t;
     this.log({ t, kind: 'prediction', id, hand: side, speedMps: trig.speedMps, timeToContactS: trig.timeToContactS });
@@ -240,6 +291,9 @@ export class PredictionScheduler {
         if (this.pending !== pending) return;
         pending.result = r;
         this.betaSpeed = stats.speed;
+        const tookMs = this.manualClock ? this.modelledCostMs(stats.steps) : performance.now() - pending.requestWallMs;
+        if (this.manualClock) pending.dueS = Math.max(pending.dueS, t + tookMs / 1000 + p.reactionDelayS);
+        this.budget.record(stats.steps, stats.wallMs, tookMs, p.predictionDeadlineMs);
         const contacts = r.contacts.length;
         this.log({
           t: w.time,
@@ -249,6 +303,8 @@ export class PredictionScheduler {
           stoppedBy: r.stoppedBy,
           contacts,
           wallMs: stats.wallMs,
+          tookMs,
+          late: tookMs > p.predictionDeadlineMs,
         });
         pending.arrived?.();
       },

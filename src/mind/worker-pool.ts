@@ -43,7 +43,7 @@ export function shareOut(req: PredictionRequest, n: number): PredictionRequest[]
 }
 
 export class WorkerPool implements Predictor {
-  private readonly workers: WorkerPredictor[];
+  private readonly predictors: WorkerPredictor[];
   /** One more worker, loaded, for whichever of the pool's is found dead (sim-beta-worker.ts). */
   private readonly spare: SpareWorker;
 
@@ -59,7 +59,7 @@ export class WorkerPool implements Predictor {
   ) {
     const spare = new SpareWorker({ type: 'init', scene, gains, wasmUrl }, spawn);
     this.spare = spare;
-    this.workers = Array.from(
+    this.predictors = Array.from(
       { length: Math.max(1, size) },
       () => new WorkerPredictor(() => spare.take(), onCrash, silenceMs),
     );
@@ -71,21 +71,25 @@ export class WorkerPool implements Predictor {
   }
 
   get size(): number {
-    return this.workers.length;
+    return this.predictors.length;
+  }
+  get workers(): number {
+    return this.predictors.length;
   }
 
   /** Resolves when every worker has loaded MuJoCo and the model. */
   async whenReady(): Promise<void> {
-    await Promise.all(this.workers.map((w) => w.whenReady()));
+    await Promise.all(this.predictors.map((w) => w.whenReady()));
   }
 
   request(req: PredictionRequest, cb: PredictionCallbacks): void {
-    const shares = shareOut(req, this.workers.length);
+    const shares = shareOut(req, this.predictors.length);
     const parts = new Array<PredictionResult | undefined>(shares.length);
     let wallMs = 0;
+    let steps = 0;
     let failed = false;
     shares.forEach((share, i) => {
-      this.workers[i].request(share, {
+      this.predictors[i].request(share, {
         onContact: cb.onContact,
         onError: (message) => {
           if (failed) return;
@@ -94,10 +98,13 @@ export class WorkerPool implements Predictor {
         },
         onResult: (r, stats) => {
           parts[i] = r;
-          wallMs = Math.max(wallMs, stats.wallMs);
+          if (stats.wallMs >= wallMs) {
+            wallMs = stats.wallMs;
+            steps = stats.steps;
+          }
           if (failed || parts.some((p) => !p)) return;
           const result = combineResults(parts as PredictionResult[]);
-          cb.onResult(result, { wallMs, speed: predictionSpeed(result.lookAheadS, wallMs) });
+          cb.onResult(result, { wallMs, speed: predictionSpeed(result.lookAheadS, wallMs), steps });
         },
       });
     });
@@ -105,6 +112,6 @@ export class WorkerPool implements Predictor {
 
   dispose(): void {
     this.spare.dispose();
-    for (const w of this.workers) w.dispose();
+    for (const w of this.predictors) w.dispose();
   }
 }

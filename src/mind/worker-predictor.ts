@@ -23,6 +23,7 @@ const SILENCE_CHECK_MS = 50;
 const CHECK_LATE_MS = 100;
 
 export class WorkerPredictor implements Predictor {
+  readonly workers = 1;
   private timer: ReturnType<typeof setTimeout> | undefined;
   private silenceCheck: ReturnType<typeof setInterval> | undefined;
   private lastHeardMs = 0;
@@ -72,7 +73,11 @@ export class WorkerPredictor implements Predictor {
             }
             this.pending = undefined;
             this.stopTimers();
-            p.onResult(m.result, { wallMs: m.wallMs, speed: predictionSpeed(m.result.lookAheadS, m.wallMs) });
+            p.onResult(m.result, {
+              wallMs: m.wallMs,
+              speed: predictionSpeed(m.result.lookAheadS, m.wallMs),
+              steps: m.result.steps,
+            });
           }
         } else {
           reject(new Error(m.message));

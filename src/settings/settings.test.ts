@@ -71,6 +71,8 @@ const PRE_SCHEMA_DEFAULTS = {
   predictionEnabled: true,
   spontaneousAttacks: true,
   predictionLatencyS: 0.01,
+  predictionDeadlineMs: 20,
+  modelledStepCostUs: 0,
   pelvisKp: 3000,
   pelvisKd: 300,
   pelvisKr: 600,

@@ -49,18 +49,18 @@ describe('the visitor HUD', () => {
       predicting: false,
       moves: {},
       simTimeS: 0,
-      score: { landed: 1, landedOnYou: 2, blocked: 3, dodged: 4 },
+      score: { landed: 1, vhAttacks: 5, landedOnYou: 2, blocked: 3, dodged: 4 },
       clock: 'real time',
       timeScale: 0.25,
     };
     expect(formatVisitorHud(f, 'en')).toEqual([
       'VH: no reaction (prediction off)',
-      'Score: you landed 1 · VH landed 2 · blocked 3 · dodged 4',
+      'Score: you landed 1 · blocked 3 · dodged 4 · VH landed 2 of 5',
       'Slow motion 0.25×',
     ]);
     expect(formatVisitorHud({ ...f, clock: 'paused' }, 'ja')).toEqual([
       'VH: 反応なし（予測オフ）',
-      'スコア: あなたの命中 1・VH の命中 2・ブロック 3・回避 4',
+      'スコア: あなたの命中 1・ブロック 3・回避 4・VH の命中 2／5 回',
       '一時停止中（Space で再開、. で 1 フレーム）',
     ]);
   });

@@ -43,8 +43,8 @@ export const HUD_TEXT = defineCatalog('hud', {
   inSeconds: { en: 'in {s} s', ja: '{s} 秒後' },
   justNow: { en: 'just now', ja: 'たった今' },
   score: {
-    en: 'Score: you landed {landed} · VH landed {onYou} · blocked {blocked} · dodged {dodged}',
-    ja: 'スコア: あなたの命中 {landed}・VH の命中 {onYou}・ブロック {blocked}・回避 {dodged}',
+    en: 'Score: you landed {landed} · blocked {blocked} · dodged {dodged} · VH landed {onYou} of {vhAttacks}',
+    ja: 'スコア: あなたの命中 {landed}・ブロック {blocked}・回避 {dodged}・VH の命中 {onYou}／{vhAttacks} 回',
   },
   paused: { en: 'Paused (Space resumes, . steps)', ja: '一時停止中（Space で再開、. で 1 フレーム）' },
   slowMotion: { en: 'Slow motion {scale}×', ja: 'スロー再生 {scale} 倍' },
@@ -58,14 +58,18 @@ export const HUD_TEXT = defineCatalog('hud', {
     ja: 'Sim α の 1 ステップ 平均 {mean} µs、p99 {p99} µs   描画 {draw} ms（ピクセル比 {ratio}）',
   },
   realTime: {
-    en: 'real-time factor {factor}   dropped {dropped} s   held for Sim β {held} s ({holds}×)',
-    ja: '実時間比 {factor}   切り捨て {dropped} s   Sim β 待ち {held} s（{holds} 回）',
+    en: 'real-time factor {factor}   dropped {dropped} s   held for Sim β {held} s ({holds}×)   worker restarts {restarts}',
+    ja: '実時間比 {factor}   切り捨て {dropped} s   Sim β 待ち {held} s（{holds} 回）   ワーカー再起動 {restarts} 回',
+  },
+  budget: {
+    en: 'budget: step {stepUs} µs   plan {horizon} ms × K {members} ≈ {expected} ms   last {took} ms   late {late} of {results}   stale {stale}',
+    ja: '予算: 1 ステップ {stepUs} µs   計画 {horizon} ms × K {members} ≈ {expected} ms   直近 {took} ms   遅延 {late}／{results}   失効 {stale}',
   },
   input: { en: 'input {input}', ja: '入力 {input}' },
   mouseInput: { en: 'mouse ({hand} hand, plane {depth} m)', ja: 'マウス（{hand}手、手の平面 {depth} m）' },
   devScore: {
-    en: 'score: you landed {landed}   VH landed {onYou}   blocked {blocked}   dodged {dodged}',
-    ja: 'スコア: あなたの命中 {landed}   VH の命中 {onYou}   ブロック {blocked}   回避 {dodged}',
+    en: 'score: you landed {landed}   blocked {blocked}   dodged {dodged}   VH landed {onYou} of {vhAttacks}',
+    ja: 'スコア: あなたの命中 {landed}   ブロック {blocked}   回避 {dodged}   VH の命中 {onYou}／{vhAttacks} 回',
   },
   mindOff: { en: 'VH mind off (no reaction)', ja: 'VH の予測オフ（反応なし）' },
   states: {
@@ -106,6 +110,7 @@ export const HUD_TEXT = defineCatalog('hud', {
 
 export interface Score {
   landed: number;
+  vhAttacks: number;
   landedOnYou: number;
   blocked: number;
   dodged: number;
@@ -118,7 +123,13 @@ const CLOCK_TEXT: Record<Clock, Label> = {
   manual: HUD_TEXT.clockManual,
 };
 
-const scoreParams = (s: Score) => ({ landed: s.landed, onYou: s.landedOnYou, blocked: s.blocked, dodged: s.dodged });
+const scoreParams = (s: Score) => ({
+  landed: s.landed,
+  onYou: s.landedOnYou,
+  vhAttacks: s.vhAttacks,
+  blocked: s.blocked,
+  dodged: s.dodged,
+});
 
 // ---- The visitor HUD ----
 
@@ -235,6 +246,8 @@ export interface HudFigures {
   /** Wall time Sim α held for late predictions, s, over this many holds. */
   heldS: number;
   holds: number;
+  /** Sim β workers found dead and replaced. */
+  workerRestarts: number;
   score: Score;
   clock: Clock;
   simTimeS: number;
@@ -259,6 +272,7 @@ export function formatHud(f: HudFigures, lang: Lang): string {
       dropped: f.droppedS.toFixed(2),
       held: f.heldS.toFixed(2),
       holds: f.holds,
+      restarts: f.workerRestarts,
     }),
     fill(HUD_TEXT.input, { input: f.input }),
     fill(HUD_TEXT.devScore, scoreParams(f.score)),
@@ -277,6 +291,16 @@ export function formatMindHud(m: MindSnapshot | undefined, enabled: boolean, lan
       status: m.predicting ? fill(HUD_TEXT.predicting, { contacts: m.contactsSoFar }) : HUD_TEXT.idle,
       ms: (m.lastLookAheadS * 1000).toFixed(0),
       speed: m.betaSpeed.toFixed(0),
+    }),
+    fill(HUD_TEXT.budget, {
+      stepUs: m.budget.stepUs.toFixed(0),
+      horizon: (m.budget.horizonS * 1000).toFixed(0),
+      members: m.budget.members,
+      expected: m.budget.expectedMs.toFixed(0),
+      took: m.budget.lastTookMs.toFixed(0),
+      late: m.budget.late,
+      results: m.budget.results,
+      stale: m.budget.stale,
     }),
     d
       ? fill(HUD_TEXT.decision, {

@@ -21,6 +21,11 @@ onLangChange((lang) => {
   for (const [id, text] of shownText) show(id, text);
 });
 
+/** For developers only (the console, in English, as notify logs it): a visitor is not shown it. */
+export function logForDevelopers(text: string | Label): void {
+  console.warn(`[rvh] ${asLabel(text).en}`);
+}
+
 export function notify(text: string | Label, level: Level = 'info', ms = 6000): void {
   const box = document.getElementById('messages');
   if (!box) return;

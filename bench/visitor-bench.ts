@@ -1,0 +1,148 @@
+// The live bench (issue 23): what a visitor does, at real time with the default settings. A real mouse
+// (Playwright's) moves onto a point of the VH's head or chest, arrives 150 ms before the click, and clicks, one
+// click every ~3 s, for a set time; once on an idle machine and once with a CPU hog (a second process spinning one
+// core, as on a weak laptop). Figures are printed, never asserted.
+import { spawn, type ChildProcess } from 'node:child_process';
+import type { Page } from '@playwright/test';
+import type { RvhApi, RvhClock } from '../src/app/automation';
+import type { Score } from '../src/game/score';
+import { seededRandom } from '../src/math/random';
+import { withChromium } from './chromium';
+
+declare global {
+  interface Window {
+    rvh: RvhApi;
+  }
+}
+
+/** Between clicks, and from the pointer's arrival to the click, ms. */
+const CLICK_EVERY_MS = 3000;
+const ARRIVE_BEFORE_MS = 150;
+/** Clicked points scatter this far around the region's centre (VH frame: y left, z up), m. */
+const SCATTER_M = 0.04;
+
+export interface VisitorFigures {
+  hog: boolean;
+  wallS: number;
+  clicks: number;
+  score: Score;
+  clock: RvhClock;
+  /** Sim α seconds per wall second over the run. */
+  realTimeFactor: number;
+  /** Wall time held per click, ms. */
+  heldPerClickMs: number;
+  latencyMs: { p50: number; p95: number; max: number; n: number };
+  budget: { results: number; late: number; stale: number; stepUs: number } | undefined;
+  pageErrors: string[];
+  /** Messages a visitor saw (the on-page notices), by text. */
+  notices: Record<string, number>;
+}
+
+const quantile = (xs: number[], q: number) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length ? s[Math.min(s.length - 1, Math.floor(q * s.length))] : NaN;
+};
+
+/** A process spinning one core until killed. */
+const cpuHog = (): ChildProcess => spawn(process.execPath, ['-e', 'for(;;){}'], { stdio: 'ignore' });
+
+async function clickAt(page: Page, region: 'head' | 'chest', dy: number, dz: number): Promise<void> {
+  const point = await page.evaluate(
+    ({ region, dy, dz }) => {
+      const c = window.rvh.state().vh[region].pos;
+      return window.rvh.screenPoint([c[0], c[1] + dy, c[2] + dz]);
+    },
+    { region, dy, dz },
+  );
+  await page.mouse.move(point.x, point.y, { steps: 4 });
+  await page.waitForTimeout(ARRIVE_BEFORE_MS);
+  await page.mouse.down();
+  await page.mouse.up();
+}
+
+export async function benchVisitor(seconds: number, hog: boolean): Promise<VisitorFigures> {
+  const hogProcess = hog ? cpuHog() : undefined;
+  try {
+    return await withChromium(5193, async (browser, url) => {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+      const pageErrors: string[] = [];
+      const notices: Record<string, number> = {};
+      page.on('pageerror', (e) => pageErrors.push(String(e)));
+      page.on('console', (m) => {
+        if (m.type() === 'error') pageErrors.push(m.text());
+      });
+      await page.goto(url);
+      await page.evaluate(() => window.rvh.ready);
+      await page.exposeFunction('rvhNotice', (text: string) => (notices[text] = (notices[text] ?? 0) + 1));
+      await page.evaluate(() => {
+        const box = document.getElementById('messages');
+        if (!box) return;
+        new MutationObserver((records) => {
+          for (const r of records)
+            for (const n of r.addedNodes)
+              (window as unknown as { rvhNotice(t: string): void }).rvhNotice(n.textContent ?? '');
+        }).observe(box, { childList: true });
+      });
+      await page.waitForTimeout(2000);
+      const random = seededRandom(23);
+      const before = await page.evaluate(() => ({ score: window.rvh.score(), clock: window.rvh.clock() }));
+      const startMs = Date.now();
+      let clicks = 0;
+      while (Date.now() - startMs < seconds * 1000) {
+        const clickStartMs = Date.now();
+        const region = clicks % 2 ? 'chest' : 'head';
+        await clickAt(page, region, (2 * random() - 1) * SCATTER_M, (2 * random() - 1) * SCATTER_M);
+        clicks++;
+        await page.waitForTimeout(Math.max(0, CLICK_EVERY_MS - (Date.now() - clickStartMs)));
+      }
+      await page.waitForTimeout(1000);
+      const wallS = (Date.now() - startMs) / 1000;
+      const after = await page.evaluate(() => ({
+        score: window.rvh.score(),
+        clock: window.rvh.clock(),
+        budget: window.rvh.state().mind?.budget,
+      }));
+      await page.close();
+      const score = Object.fromEntries(
+        Object.entries(after.score).map(([k, v]) => [k, v - before.score[k as keyof Score]]),
+      ) as unknown as Score;
+      const lat = after.clock.decisionLatenciesMs.slice(before.clock.decisionLatenciesMs.length);
+      return {
+        hog,
+        wallS,
+        clicks,
+        score,
+        clock: after.clock,
+        realTimeFactor: (after.clock.ranS - before.clock.ranS) / wallS,
+        heldPerClickMs: ((after.clock.heldS - before.clock.heldS) * 1000) / Math.max(1, clicks),
+        latencyMs: { p50: quantile(lat, 0.5), p95: quantile(lat, 0.95), max: Math.max(...lat), n: lat.length },
+        budget: after.budget && {
+          results: after.budget.results,
+          late: after.budget.late,
+          stale: after.budget.stale,
+          stepUs: after.budget.stepUs,
+        },
+        pageErrors,
+        notices,
+      };
+    });
+  } finally {
+    hogProcess?.kill();
+  }
+}
+
+export function formatVisitor(f: VisitorFigures): string {
+  const s = f.score;
+  const pct = (n: number) => `${((100 * n) / Math.max(1, f.clicks)).toFixed(0)} %`;
+  return [
+    `${f.hog ? 'with a CPU hog' : 'idle'}: ${f.wallS.toFixed(0)} s, ${f.clicks} clicks`,
+    `  clicks landed ${s.landed} (${pct(s.landed)}), blocked ${s.blocked}, dodged ${s.dodged}`,
+    `  VH attacks ${s.vhAttacks}, landed on you ${s.landedOnYou}`,
+    `  falls ${f.clock.falls}, worker restarts ${f.clock.workerRestarts}, page errors ${f.pageErrors.length}`,
+    `  real-time factor ${f.realTimeFactor.toFixed(2)}, held ${f.heldPerClickMs.toFixed(1)} ms per click (${f.clock.holds} holds), dropped ${f.clock.droppedS.toFixed(1)} s`,
+    `  decision latency p50 ${f.latencyMs.p50.toFixed(0)} / p95 ${f.latencyMs.p95.toFixed(0)} / max ${f.latencyMs.max.toFixed(0)} ms (${f.latencyMs.n} reactions)`,
+    `  results ${f.budget?.results ?? 0}, late ${f.budget?.late ?? 0}, stale ${f.budget?.stale ?? 0}, step ${(f.budget?.stepUs ?? 0).toFixed(0)} µs`,
+    `  notices: ${JSON.stringify(f.notices)}`,
+    ...f.pageErrors.slice(0, 5).map((e) => `  page error: ${e}`),
+  ].join('\n');
+}
