@@ -2,7 +2,14 @@
 // says until a predictor takes it, so one can be started ahead of need. The pool keeps one such spare loaded: a
 // worker found dead is replaced by one that can predict at once, not one that must first load MuJoCo (0.5–1 s of
 // wall time on a small machine, longer than the whole of issue 11's 1 s from a silent death to predictions back).
-import type { FromWorker, Heartbeat, ToWorker } from './worker-protocol';
+import {
+  BEAT_AT_MS,
+  BEAT_CHUNK_MS,
+  HEARTBEAT_SLOTS,
+  type FromWorker,
+  type Heartbeat,
+  type ToWorker,
+} from './worker-protocol';
 
 export type WorkerInit = Extract<ToWorker, { type: 'init' }>;
 
@@ -20,7 +27,10 @@ export class SimBetaWorker {
     const g = globalThis as { crossOriginIsolated?: boolean };
     this.heartbeat =
       typeof SharedArrayBuffer !== 'undefined' && g.crossOriginIsolated === true
-        ? { lastBeatMs: new Int32Array(new SharedArrayBuffer(4)), pageOriginMs: performance.timeOrigin }
+        ? {
+            lastBeatMs: new Int32Array(new SharedArrayBuffer(4 * HEARTBEAT_SLOTS)),
+            pageOriginMs: performance.timeOrigin,
+          }
         : undefined;
     this.worker = spawn();
     this.worker.onmessage = (ev: MessageEvent<FromWorker>) => {
@@ -41,7 +51,12 @@ export class SimBetaWorker {
    * heartbeat; undefined without one.
    */
   lastBeatMs(): number | undefined {
-    return this.heartbeat && Atomics.load(this.heartbeat.lastBeatMs, 0);
+    return this.heartbeat && Atomics.load(this.heartbeat.lastBeatMs, BEAT_AT_MS);
+  }
+
+  /** How long the worker's last chunk took it, by its own clock, ms (0 before one); undefined without a heartbeat. */
+  lastChunkMs(): number | undefined {
+    return this.heartbeat && Atomics.load(this.heartbeat.lastBeatMs, BEAT_CHUNK_MS);
   }
 
   /** Hand its messages to a predictor, those that came while it waited first. */

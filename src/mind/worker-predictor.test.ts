@@ -4,8 +4,8 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import type { PredictionRequest } from './sim-beta';
 import { SPARE_REFILL_DELAY_MS, SpareWorker, type WorkerInit } from './sim-beta-worker';
-import { WorkerPredictor, WORKER_SILENCE_MS } from './worker-predictor';
-import type { FromWorker, Heartbeat, ToWorker } from './worker-protocol';
+import { SILENCE_CHUNKS, WorkerPredictor, WORKER_SILENCE_MS } from './worker-predictor';
+import { BEAT_AT_MS, BEAT_CHUNK_MS, type FromWorker, type Heartbeat, type ToWorker } from './worker-protocol';
 
 /** A Web Worker that only records: what it was sent, whether it was terminated; the test speaks for it. */
 class StandInWorker {
@@ -27,10 +27,11 @@ class StandInWorker {
   say(m: FromWorker): void {
     this.onmessage?.({ data: m });
   }
-  /** What a worker writes after each chunk of a rollout, at page time ms. */
-  beat(ms: number): void {
+  /** What a worker writes after each chunk of a rollout, at page time ms, a chunk that took it chunkMs. */
+  beat(ms: number, chunkMs = 5): void {
     const init = this.sent.find((m) => m.type === 'init') as { heartbeat?: Heartbeat };
-    Atomics.store(init.heartbeat!.lastBeatMs, 0, ms);
+    Atomics.store(init.heartbeat!.lastBeatMs, BEAT_CHUNK_MS, chunkMs);
+    Atomics.store(init.heartbeat!.lastBeatMs, BEAT_AT_MS, ms);
   }
   predictions(): number {
     return this.sent.filter((m) => m.type === 'predict').length;
@@ -88,11 +89,11 @@ describe('a silent Sim β worker', () => {
     // The spare loads while it waits; what it says then reaches the predictor that takes it.
     spare.say({ type: 'ready' });
     predictor.request(request(1), cb);
-    first.say({ type: 'progress', id: 1 });
+    first.say({ type: 'progress', id: 1, chunkMs: 5 });
     pass(WORKER_SILENCE_MS.realTime);
     expect(errors).toEqual([]);
     pass(100);
-    expect(errors).toEqual(['Sim β was silent for 300 ms; the worker was restarted']);
+    expect(errors).toEqual([`Sim β was silent for ${WORKER_SILENCE_MS.realTime + 50} ms; the worker was restarted`]);
     expect(first.terminated).toBe(true);
     predictor.request(request(2), cb);
     expect(spare.predictions()).toBe(1);
@@ -109,20 +110,33 @@ describe('a silent Sim β worker', () => {
 
   it('is judged by its heartbeat when the page’s check comes late: found at once if dead, kept if it progressed', () => {
     const { predictor, first, errors, cb } = predictorWithSpare();
+    const busyMs = WORKER_SILENCE_MS.realTime + 150;
     predictor.request(request(1), cb);
     pass(100);
     first.beat(nowMs);
-    // The page's thread is busy for 400 ms: the next check comes late. The worker progressed meanwhile (its
-    // messages wait behind the page), so it is alive.
-    nowMs += 390;
+    // The page's thread is busy: the next check comes late. The worker progressed meanwhile (its messages wait
+    // behind the page), so it is alive.
+    nowMs += busyMs - 10;
     first.beat(nowMs);
     nowMs += 10;
     vi.advanceTimersByTime(50);
     expect(errors).toEqual([]);
     // Busy again, and this time the worker made no progress: the late check finds it.
-    nowMs += 400;
+    nowMs += busyMs;
     vi.advanceTimersByTime(50);
-    expect(errors).toEqual(['Sim β was silent for 410 ms; the worker was restarted']);
+    expect(errors).toEqual([`Sim β was silent for ${busyMs + 10} ms; the worker was restarted`]);
+    predictor.dispose();
+  });
+
+  it('is judged against its own pace: a worker whose chunks take long (starved of the CPU) is given longer', () => {
+    const { predictor, first, errors, cb } = predictorWithSpare();
+    const chunkMs = 100;
+    predictor.request(request(1), cb);
+    first.beat(nowMs, chunkMs);
+    pass(SILENCE_CHUNKS * chunkMs - 20);
+    expect(errors).toEqual([]);
+    pass(100);
+    expect(errors).toEqual([`Sim β was silent for ${SILENCE_CHUNKS * chunkMs + 50} ms; the worker was restarted`]);
     predictor.dispose();
   });
 
@@ -130,7 +144,7 @@ describe('a silent Sim β worker', () => {
     vi.stubGlobal('crossOriginIsolated', false);
     const { predictor, errors, cb } = predictorWithSpare();
     predictor.request(request(1), cb);
-    nowMs += 400;
+    nowMs += WORKER_SILENCE_MS.realTime + 150;
     vi.advanceTimersByTime(50);
     expect(errors).toEqual([]);
     pass(60);

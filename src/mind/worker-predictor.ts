@@ -14,9 +14,13 @@ export const PREDICTION_TIMEOUT_MS = 15000;
 
 /**
  * A ready worker silent this long while a prediction is due is dead (a busy loop, a closed worker, a lost handler),
- * ms of wall time. Under the manual clock a false verdict would change a deterministic run, so it waits longer.
+ * ms of wall time, or SILENCE_CHUNKS of its own last chunk's time if that is longer: a worker is judged against its
+ * own pace, so one the CPU starves (a busy page, another program) is slow, not dead. Under the manual clock a false
+ * verdict would change a deterministic run, so it waits longer. (250 ms in real time restarted a live worker on a
+ * busy 2-core machine: "silent for 408 ms".)
  */
-export const WORKER_SILENCE_MS = { realTime: 250, manualClock: 1000 } as const;
+export const WORKER_SILENCE_MS = { realTime: 500, manualClock: 1000 } as const;
+export const SILENCE_CHUNKS = 10;
 /** How often silence is checked, ms; a check this much later than asked means the page's own thread was busy (the
  * worker's messages may be waiting behind it), so without a shared heartbeat that check gives no verdict. */
 const SILENCE_CHECK_MS = 50;
@@ -28,6 +32,8 @@ export class WorkerPredictor implements Predictor {
   private silenceCheck: ReturnType<typeof setInterval> | undefined;
   private lastHeardMs = 0;
   private lastCheckMs = 0;
+  /** The worker's last chunk's time by its own clock, ms (its messages say it too). */
+  private lastChunkMs = 0;
   private isReady = false;
   private worker: SimBetaWorker | undefined;
   private ready: Promise<void> | undefined;
@@ -52,6 +58,7 @@ export class WorkerPredictor implements Predictor {
     const worker = this.spawn();
     this.worker = worker;
     this.isReady = false;
+    this.lastChunkMs = 0;
     this.ready = new Promise<void>((resolve, reject) => {
       const onMessage = (m: FromWorker) => {
         if (worker !== this.worker) return;
@@ -59,7 +66,7 @@ export class WorkerPredictor implements Predictor {
         if (m.type === 'ready') {
           this.isReady = true;
           resolve();
-        } else if (m.type === 'progress') return;
+        } else if (m.type === 'progress') this.lastChunkMs = m.chunkMs;
         else if (m.type === 'contact') {
           if (this.pending?.id === m.id) this.pending.onContact?.(m.contact);
         } else if (m.type === 'result') {
@@ -122,7 +129,8 @@ export class WorkerPredictor implements Predictor {
     const beatMs = this.worker?.lastBeatMs();
     if ((late && beatMs === undefined) || !this.isReady || !this.pending) return;
     const heardMs = Math.max(this.lastHeardMs, beatMs ?? -Infinity);
-    if (now - heardMs > this.silenceMs)
+    const chunkMs = Math.max(this.lastChunkMs, this.worker?.lastChunkMs() ?? 0);
+    if (now - heardMs > Math.max(this.silenceMs, SILENCE_CHUNKS * chunkMs))
       this.replace(`Sim β was silent for ${Math.round(now - heardMs)} ms; the worker was restarted`);
   }
 

@@ -3,7 +3,7 @@
 import { fetchWithProgress, loadMujocoFromBytes } from '../physics/load-mujoco';
 import { ensembleRollout, type PredictionRequest } from '../mind/sim-beta';
 import { World } from '../world/world';
-import type { FromWorker, Heartbeat, ToWorker } from '../mind/worker-protocol';
+import { BEAT_AT_MS, BEAT_CHUNK_MS, type FromWorker, type Heartbeat, type ToWorker } from '../mind/worker-protocol';
 
 let beta: World | undefined;
 let latest: PredictionRequest | undefined;
@@ -12,15 +12,14 @@ let heartbeat: Heartbeat | undefined;
 
 const post = (m: FromWorker) => (self as unknown as Worker).postMessage(m);
 
-/** Alive and progressing, said both ways: in the shared heartbeat (when there is one) and as a message. */
-function progress(id: number): void {
-  if (heartbeat)
-    Atomics.store(
-      heartbeat.lastBeatMs,
-      0,
-      Math.round(performance.timeOrigin + performance.now() - heartbeat.pageOriginMs),
-    );
-  post({ type: 'progress', id });
+/** Alive and progressing at this pace, said both ways: in the shared heartbeat (when there is one) and as a message. */
+function progress(id: number, chunkMs: number): void {
+  if (heartbeat) {
+    const at = Math.round(performance.timeOrigin + performance.now() - heartbeat.pageOriginMs);
+    Atomics.store(heartbeat.lastBeatMs, BEAT_CHUNK_MS, Math.ceil(chunkMs));
+    Atomics.store(heartbeat.lastBeatMs, BEAT_AT_MS, at);
+  }
+  post({ type: 'progress', id, chunkMs });
 }
 
 /** Yield to the event loop without setTimeout's clamping, so queued messages are handled. */
@@ -39,6 +38,7 @@ async function run(): Promise<void> {
       const req = latest;
       latest = undefined;
       const t0 = performance.now();
+      let chunkStartMs = t0;
       const chunks = ensembleRollout(beta, req);
       for (;;) {
         const next = chunks.next();
@@ -47,8 +47,10 @@ async function run(): Promise<void> {
           break;
         }
         for (const contact of next.value) post({ type: 'contact', id: req.id, contact });
-        progress(req.id);
+        const nowMs = performance.now();
+        progress(req.id, nowMs - chunkStartMs);
         await yieldToMessages();
+        chunkStartMs = performance.now();
         if (latest) break;
       }
     }
