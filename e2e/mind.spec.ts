@@ -169,6 +169,51 @@ test('the VH attacks on its own, with one arm at a time, and the score counts ea
   expect(out.score.landedOnYou).toBeLessThanOrEqual(out.score.vhAttacks);
 });
 
+test('a decision delayed 150 ms by the modelled clock does not throw the VH', async ({ page }) => {
+  await openApp(page, 'clock=manual&seed=5');
+  const out = await page.evaluate(async () => {
+    const rvh = window.rvh;
+    // 2 ms a Sim β step: a rollout of 75 steps (0.3 s at Δt1 = 4 ms) is due 152 ms after its request.
+    rvh.settings.spontaneousAttacks = false;
+    rvh.settings.modelledStepCostUs = 2000;
+    const runs = [];
+    for (const [hand, region] of [
+      ['left', 'head'],
+      ['right', 'chest'],
+      ['right', 'head'],
+      ['left', 'chest'],
+    ] as const) {
+      rvh.reset();
+      await rvh.step(300);
+      const c = rvh.state().vh[region].pos;
+      rvh.punch({ hand, target: [c[0] + 0.05, c[1], c[2]], duration: 0.6 });
+      let lowestWaistM = Infinity;
+      for (let i = 0; i < 20; i++) {
+        await rvh.step(100);
+        lowestWaistM = Math.min(lowestWaistM, rvh.state().vh.waist.pos[2]);
+      }
+      const events = rvh.events();
+      const first = events.find((e) => e.kind === 'result');
+      runs.push({
+        lowestWaistM,
+        tookMs: first?.kind === 'result' ? first.tookMs : 0,
+        reacted: events.some((e) => e.kind === 'decision'),
+        falls: rvh.clock().falls,
+      });
+    }
+    return runs;
+  });
+  // Decisions 150 ms late were answered (the VH reacted), and none threw it.
+  const answered = out.filter((r) => r.reacted);
+  expect(answered.length).toBeGreaterThanOrEqual(2);
+  for (const r of answered) expect(r.tookMs).toBeGreaterThanOrEqual(150);
+  for (const r of out) {
+    // Standing: the waist stays near its 0.88 m (a fallen VH lies at 0.2–0.4 m).
+    expect(r.lowestWaistM).toBeGreaterThan(0.7);
+  }
+  expect(out.at(-1)?.falls).toBe(0);
+});
+
 /** Reset, then a left straight at the head under the manual clock: the mind's event kinds. */
 const punchHead = (page: Page) =>
   page.evaluate(async () => {

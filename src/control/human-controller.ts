@@ -15,6 +15,23 @@ export interface BodyTarget {
   vel: Vec3;
   /** A guard that braces: the stiffer, stronger guard gains instead of the hand's. */
   brace?: boolean;
+  /** At most this force, N (below the gains' own limit). */
+  maxForceN?: number;
+}
+
+/**
+ * An avatar hand touching the VH presses on it with at most this, N (ours, issue 23): the user's hand is an input
+ * (a mouse, SPIDAR-H, a punch's path), not a muscle, and 250 N held against a guard for 0.1 s threw the torque VH.
+ * The fist's impact (its momentum) is not limited.
+ */
+export const AVATAR_PRESS_MAX_N = 80;
+
+/** The avatar's command with each target of a body touching the VH held to AVATAR_PRESS_MAX_N. */
+export function pressingAtMost(cmd: HumanCommand, touching: ReadonlySet<Role>): HumanCommand {
+  if (!touching.size || !cmd.bodyTargets.some((t) => touching.has(t.role))) return cmd;
+  return {
+    bodyTargets: cmd.bodyTargets.map((t) => (touching.has(t.role) ? { ...t, maxForceN: AVATAR_PRESS_MAX_N } : t)),
+  };
 }
 
 /** What a human is told to do this step. Plain data, so it can be sent to Sim β. */
@@ -55,8 +72,14 @@ export function groupOfTarget(role: Role): PostureGroup | undefined {
 
 /** The task gains a body target is tracked with: a braced guard's, else its body's (head, chest, hand or forearm). */
 export function targetGains(rig: HumanRig, t: BodyTarget): TaskGains {
-  if (t.brace) return rig.guardGains;
-  return t.role === 'head' ? rig.headGains : t.role === 'chest' ? rig.chestGains : rig.handGains;
+  const g = t.brace
+    ? rig.guardGains
+    : t.role === 'head'
+      ? rig.headGains
+      : t.role === 'chest'
+        ? rig.chestGains
+        : rig.handGains;
+  return t.maxForceN === undefined ? g : { ...g, maxForceN: Math.min(g.maxForceN, t.maxForceN) };
 }
 
 export function buildRig(

@@ -134,8 +134,9 @@ export class Mind {
     this.scheduler.observe(w);
     this.reactions.finishReaches(w, this.scheduler.threatened);
     if (this.params.predictionEnabled) {
-      const r = this.scheduler.takeDue(w);
-      if (r) {
+      const due = this.scheduler.takeDue(w);
+      if (due) {
+        const r = due.result;
         this.last = { ...this.last, lastLookAheadS: r.lookAheadS, handPath: r.handPath, fan: r.fan };
         // A late result is re-checked against the state it now meets: a contact already past is no decision.
         const past = r.decision !== undefined && r.decision.predictedTimeS < w.time;
@@ -152,7 +153,7 @@ export class Mind {
             pos: d.pos,
           };
           const calm = !reacting(this.reactions.state);
-          this.reactions.decide(w, d, r.id);
+          this.reactions.decide(w, d, r.id, due.late);
           if (calm && reacting(this.reactions.state)) {
             this.lastDecisionLatencyMs = performance.now() - this.scheduler.onsetWallMs;
             this.lastDecisionLatencyS = w.time - this.scheduler.onsetS;

@@ -116,7 +116,11 @@ export class Reactions {
   }
 
   /** A prediction's decision contact: the state machines step, and a ① starts (or hurries) the dodge and guard. */
-  decide(w: MindWorld, d: PredictedContact, id: number): void {
+  /**
+   * A due decision. A late one (balance first) is answered by the arms alone: its body move would start with the
+   * fist already near, too fast for the torque VH's balance (a lean back started 150 ms late threw it).
+   */
+  decide(w: MindWorld, d: PredictedContact, id: number, late = false): void {
     const prior = this.answering;
     const retarget =
       d.pattern === 1 && prior && (prior.vhRole !== d.vhRole || dist(prior.pos, d.pos) > REVISE_DISTANCE_M);
@@ -136,7 +140,7 @@ export class Reactions {
     if (d.pattern === 1) {
       this.answering = { vhRole: d.vhRole, pos: d.pos };
       // A new target is answered afresh, from where the body now is; the same one only hurries.
-      this.react(w, d, retarget ? WAITING : from, id, retarget === true);
+      this.react(w, d, retarget ? WAITING : from, id, retarget === true, late);
       if (retarget) this.log({ t: w.time, kind: 'revised', why: 'new target', to: { ...this.state } });
     }
     this.log({
@@ -180,7 +184,14 @@ export class Reactions {
    * that was already dodging or guarding keeps its target (a fresh dodge from where the body now is would add up)
    * and only hurries if the new prediction puts the contact earlier.
    */
-  private react(w: MindWorld, d: PredictedContact, from: ActionState, id: number, retargeted: boolean): void {
+  private react(
+    w: MindWorld,
+    d: PredictedContact,
+    from: ActionState,
+    id: number,
+    retargeted: boolean,
+    armsOnly: boolean,
+  ): void {
     const t0 = w.time;
     const t1 = d.predictedTimeS;
     const p = this.params;
@@ -193,7 +204,10 @@ export class Reactions {
       this.partEnd[part] = tf + p.reachHoldS;
     };
     const dodgeTf = t0 + dodgeDuration(t0, t1, p.dodgeTimeShare, p.dodgeMinDurationS);
-    if (this.state.body === 'dodge' && from.body === 'dodge' && this.reaches.body.length) hurry('body', dodgeTf);
+    // Late, a body move already under way goes on as it was (not hurried), and none starts.
+    if (this.state.body === 'dodge' && from.body === 'dodge' && this.reaches.body.length) {
+      if (!armsOnly) hurry('body', dodgeTf);
+    } else if (this.state.body === 'dodge' && armsOnly) this.fire({ kind: 'done', part: 'body' });
     else if (this.state.body === 'dodge') {
       const [reaction, reaches] = moves.body === 'step back' ? this.stepBack(w, a, d.pos) : this.dodge(w, a, d);
       this.log({ t: t0, kind: 'reaction', id, reaction, region: d.vhRole });

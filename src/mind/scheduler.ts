@@ -126,12 +126,16 @@ export class PredictionScheduler {
     }
   }
 
-  /** The finished prediction, once it is due (paper: t0 = the real time when the prediction ends); a failed one is dropped. */
-  takeDue(w: MindWorld): PredictionResult | undefined {
+  /**
+   * The finished prediction, once it is due (paper: t0 = the real time when the prediction ends); a failed one is
+   * dropped. Late: used more than the deadline (and the reaction delay) of Sim α time after its request.
+   */
+  takeDue(w: MindWorld): { result: PredictionResult; late: boolean } | undefined {
     const p = this.pending;
     if (!p || (!p.result && !p.failed) || w.time + 1e-12 < p.dueS) return undefined;
     this.pending = undefined;
-    return p.result;
+    const lateAfterS = this.params.predictionDeadlineMs / 1000 + this.params.reactionDelayS;
+    return p.result && { result: p.result, late: w.time - p.requestS > lateAfterS + 1e-9 };
   }
 
   /**

@@ -70,6 +70,27 @@ export class ContactReader {
     return contacts;
   }
 
+  /** The avatar's bodies in mjData's current contact list touching the VH (no forces: after mj_step1 there are none yet). */
+  avatarRolesTouching(): Set<Role> {
+    const roles = new Set<Role>();
+    if (this.data.ncon === 0) return roles;
+    const vec = this.data.contact;
+    try {
+      const n = vec.size();
+      for (let i = 0; i < n; i++) {
+        const c = vec.get(i);
+        if (!c) continue;
+        const a = this.geomRefs[c.geom1];
+        const b = this.geomRefs[c.geom2];
+        if (a && b && a.human !== b.human) roles.add(a.human === 'avatar' ? a.role : b.role);
+        c.delete();
+      }
+    } finally {
+      vec.delete();
+    }
+    return roles;
+  }
+
   dispose(): void {
     this.forceBuffer.delete();
   }

@@ -180,6 +180,11 @@ export class Sim implements BodyView {
     this.mj.mj_step1(this.model, this.data);
   }
 
+  /** Between beginStep and endStep: the avatar's bodies touching the VH in this step's state. */
+  avatarTouchingVh(): Set<Role> {
+    return this.contactReader.avatarRolesTouching();
+  }
+
   /** Second half (mj_step2); throws DivergenceError if MuJoCo reset a diverging state in either half. */
   endStep(): void {
     this.mj.mj_step2(this.model, this.data);

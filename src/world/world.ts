@@ -5,7 +5,7 @@
 import { generateSceneMjcf, type SceneOptions } from '../body/mjcf';
 import type { HumanId, Role } from '../body/roles';
 import { DEFAULT_CONTROL_GAINS, type ControlGains } from '../control/gains';
-import type { HumanCommand } from '../control/human-controller';
+import { pressingAtMost, type HumanCommand } from '../control/human-controller';
 import { controlBoth, rigHumans, type Rigs } from '../control/humans';
 import { rotateInverse, sub, toVec3, type Vec3 } from '../math/vec';
 import type { Mujoco } from '../physics/load-mujoco';
@@ -64,7 +64,7 @@ export class World {
   step(commands: (t: number) => StepCommands, push?: Push): readonly HumanContact[] {
     this.sim.beginStep();
     const c = commands(this.sim.time);
-    controlBoth(this.sim, this.rigs, c.vh, c.avatar);
+    controlBoth(this.sim, this.rigs, c.vh, pressingAtMost(c.avatar, this.sim.avatarTouchingVh()));
     if (push) this.sim.addWrench(this.sim.bodyId(push.human, push.role), push.forceN, [0, 0, 0]);
     this.sim.endStep();
     return this.sim.contacts;
