@@ -1,10 +1,10 @@
 // The VH answers the punches people really throw (default settings, manual clock, seeded): slow punches, hooks,
 // uppercuts, feints, punches that change target, and a real mouse click-punch.
-import { expect, test, type Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
 import type { RvhPunch } from '../src/app/automation';
 import { PUNCH_STOP_CONTACT_N } from '../src/input/punch';
 import type { MindEvent } from '../src/mind/events';
-import { openApp } from './helpers';
+import { shareApp, test } from './helpers';
 
 interface Outcome {
   landed: { vh: string; peakNormalForceN: number }[];
@@ -57,29 +57,34 @@ async function throwAt(
 
 const reactions = (o: Outcome) => o.events.filter((e) => e.kind === 'reaction');
 
+// Every test resets the humans before it throws (throwAt), so they share one page.
+const app = shareApp('clock=manual&seed=11');
+
 test.describe('with the default settings', () => {
-  test.beforeEach(async ({ page }) => {
-    await openApp(page, 'clock=manual&seed=11');
-    await page.evaluate(() => {
+  test.beforeEach(async () => {
+    await app.page.evaluate(() => {
       window.rvh.settings.spontaneousAttacks = false;
     });
   });
 
-  test('a slow (1 m/s) straight punch is answered and does not land', async ({ page }) => {
+  test('a slow (1 m/s) straight punch is answered and does not land', async () => {
+    const { page } = app;
     const o = await throwAt(page, 'head', { hand: 'right', peakSpeedMps: 1 });
     expect(reactions(o).length).toBeGreaterThan(0);
     expect(o.landed).toEqual([]);
   });
 
   for (const shape of ['hook', 'uppercut'] as const) {
-    test(`a ${shape} is answered and does not land`, async ({ page }) => {
+    test(`a ${shape} is answered and does not land`, async () => {
+      const { page } = app;
       const o = await throwAt(page, 'head', { hand: 'right', shape, peakSpeedMps: 4 });
       expect(reactions(o).length).toBeGreaterThan(0);
       expect(o.landed).toEqual([]);
     });
   }
 
-  test('a feint that stops short has its reaction called off', async ({ page }) => {
+  test('a feint that stops short has its reaction called off', async () => {
+    const { page } = app;
     const o = await throwAt(page, 'head', { hand: 'right', feintShare: 0.6, peakSpeedMps: 4 });
     expect(reactions(o).length).toBeGreaterThan(0);
     const over = o.events.find((e) => e.kind === 'revised' && e.why === 'threat over');
@@ -88,9 +93,8 @@ test.describe('with the default settings', () => {
     expect(o.landed).toEqual([]);
   });
 
-  test('a punch that changes target half-way gets its new region guarded, or meets the guard on its way', async ({
-    page,
-  }) => {
+  test('a punch that changes target half-way gets its new region guarded, or meets the guard on its way', async () => {
+    const { page } = app;
     const o = await throwAt(page, 'head', { hand: 'right', peakSpeedMps: 2 }, 'chest');
     const answered = reactions(o).map((e) => (e.kind === 'reaction' ? e.region : ''));
     expect(answered).toContain('head');
@@ -99,7 +103,8 @@ test.describe('with the default settings', () => {
     expect(o.landed).toEqual([]);
   });
 
-  test('a straight punch at the head is parried, one at the chest met by a step back', async ({ page }) => {
+  test('a straight punch at the head is parried, one at the chest met by a step back', async () => {
+    const { page } = app;
     const head = await throwAt(page, 'head', { hand: 'right', peakSpeedMps: 2 });
     expect(reactions(head).map((e) => e.kind === 'reaction' && e.reaction)).toContain('parry');
     expect(head.landed).toEqual([]);
@@ -108,7 +113,8 @@ test.describe('with the default settings', () => {
     expect(chest.landed).toEqual([]);
   });
 
-  test('a blocked punch’s peak force stays below a landed one’s', async ({ page }) => {
+  test('a blocked punch’s peak force stays below a landed one’s', async () => {
+    const { page } = app;
     const blocked = await throwAt(page, 'chest', { hand: 'right', peakSpeedMps: 4 });
     expect(blocked.landed).toEqual([]);
     expect(blocked.blockedPeakN).toBeGreaterThan(0);
@@ -121,8 +127,8 @@ test.describe('with the default settings', () => {
   });
 });
 
-test('real mouse click-punches at the VH’s head, then its chest, are answered and do not land', async ({ page }) => {
-  await openApp(page, 'clock=manual&seed=11');
+test('real mouse click-punches at the VH’s head, then its chest, are answered and do not land', async () => {
+  const { page } = app;
   await page.evaluate(() => {
     window.rvh.settings.spontaneousAttacks = false;
   });

@@ -1,4 +1,5 @@
-import { expect, test } from '@playwright/test';
+import { expect } from '@playwright/test';
+import { test } from './helpers';
 import { FAULTS, openChaos, runChaos } from './chaos';
 
 test.beforeEach(async ({ page }) => {

@@ -1,5 +1,5 @@
-import { expect, test } from '@playwright/test';
-import { openApp } from './helpers';
+import { expect } from '@playwright/test';
+import { openApp, test } from './helpers';
 
 // The haptic loop off the main thread (issue 11, problem 8): under the real-time clock the SPIDAR-H host runs in
 // its worker and the emulated device in its own, so a page whose main thread stalls (WebGL on a CPU, a long task)

@@ -1,6 +1,6 @@
-import { expect, test, type Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
 import { simBetaWorkers, WORKER_FAULT } from './chaos';
-import { openApp } from './helpers';
+import { messagesGone, openApp, shareApp, test } from './helpers';
 
 /** The 8 attacks of the paper's section 4.3: left/right head, left/right chest, each with either hand. */
 const ATTACKS = (['head', 'chest'] as const).flatMap((region) =>
@@ -54,92 +54,162 @@ async function attack(page: Page, a: (typeof ATTACKS)[number]): Promise<AttackOu
   }, a);
 }
 
-test.describe('in paper mode the VH reacts to the 8 attacks of section 4.3', () => {
-  test.beforeEach(async ({ page }) => {
-    await openApp(page, 'clock=manual&seed=11');
-    await page.evaluate(() => {
-      // The paper's model (PAPER_MODE, src/mind/params.ts): the speed trigger, the degree-1 fit, one rollout.
-      Object.assign(window.rvh.settings, {
-        spontaneousAttacks: false,
-        triggerMode: 'speed',
-        extrapolation: 'polynomial',
-        ensembleSize: 1,
-        repredictIntervalS: 0.04,
-        braceOnBlock: false,
+/** Reset, then a left straight at the head under the manual clock: the mind's event kinds. */
+const punchHead = (page: Page) =>
+  page.evaluate(async () => {
+    window.rvh.reset();
+    await window.rvh.step(300);
+    const h = window.rvh.state().vh.head.pos;
+    window.rvh.punch({ hand: 'left', target: [h[0] + 0.05, h[1] + 0.04, h[2]], duration: 0.3 });
+    await window.rvh.step(600);
+    return window.rvh.events().map((e) => e.kind);
+  });
+
+// The manual-clock tests of seed 11 share a page: each resets the humans before it punches.
+test.describe(() => {
+  const app = shareApp('clock=manual&seed=11');
+
+  test.describe('in paper mode the VH reacts to the 8 attacks of section 4.3', () => {
+    test.beforeEach(async () => {
+      await app.page.evaluate(() => {
+        // The paper's model (PAPER_MODE, src/mind/params.ts): the speed trigger, the degree-1 fit, one rollout.
+        Object.assign(window.rvh.settings, {
+          spontaneousAttacks: false,
+          triggerMode: 'speed',
+          extrapolation: 'polynomial',
+          ensembleSize: 1,
+          repredictIntervalS: 0.04,
+          braceOnBlock: false,
+        });
       });
     });
+    test('each is predicted ① and answered, or stopped by the guard in its way; none lands', async () => {
+      const { page } = app;
+      let answered = 0;
+      for (const a of ATTACKS) {
+        const out = await attack(page, a);
+        const what = `${a.side} ${a.region} with the ${a.hand} hand`;
+        expect(out.landed, what).toEqual([]);
+        if (!out.firstHigh) {
+          // A cross to the chest meets the guarding hand before the speed trigger fires, and stops there.
+          expect(out.touched.length, `${what}: not predicted, so stopped by the guard`).toBeGreaterThan(0);
+          expect(
+            out.touched.every((vh) => /forearm|hand|upper_arm/.test(vh)),
+            `${what}: ${out.touched.join(', ')}`,
+          ).toBe(true);
+          continue;
+        }
+        expect(out.firstHigh.avatar, what).toBe(`${a.hand}_hand`);
+        expect(['head', 'chest'], what).toContain(out.firstHigh.vh);
+        expect(out.firstHigh.t, what).toBeLessThan(out.arriveS);
+        expect(out.reacted, what).toBe(true);
+        answered++;
+      }
+      expect(answered).toBeGreaterThanOrEqual(6);
+    });
   });
-  test('each is predicted ① and answered, or stopped by the guard in its way; none lands', async ({ page }) => {
-    let answered = 0;
+
+  test('the HUD shows the mind and rvh.state() carries it', async () => {
+    const { page } = app;
+    const s = await page.evaluate(async () => {
+      // The developer HUD names the states and the decision contact as rvh.state() does.
+      window.rvh.settings.hud = 'developer';
+      window.rvh.settings.spontaneousAttacks = false;
+      window.rvh.reset();
+      await window.rvh.step(300);
+      const st = window.rvh.state();
+      window.rvh.punch({
+        hand: 'right',
+        target: [st.vh.head.pos[0] + 0.05, st.vh.head.pos[1], st.vh.head.pos[2]],
+        duration: 0.3,
+      });
+      // Step until the first ① decision is in (the mind re-predicts every 10 ms, so later ones follow).
+      for (let i = 0; i < 60 && window.rvh.state().mind?.decision?.glyph !== '①'; i++) await window.rvh.step(5);
+      return window.rvh.state().mind;
+    });
+    expect(s?.state.body).toBe('dodge');
+    expect(s?.decision?.glyph).toBe('①');
+    expect(s?.lastLookAheadS).toBeGreaterThan(0);
+    await expect(page.locator('#hud')).toContainText('VH body dodge');
+    await expect(page.locator('#hud')).toContainText('decision ①');
+  });
+
+  test.describe(() => {
+    // A message is logged once while it is shown: the last test's must have gone before a fault is counted.
+    test.beforeEach(() => messagesGone(app.page));
+
+    for (const [fault, message] of [
+      ['close', 'silent'],
+      ['hang', 'silent'],
+      ['nan', 'invalid result'],
+    ] as const) {
+      test(`a Sim β worker that fails (${fault}) is found, replaced at once, and the next prediction works`, async () => {
+        const { page } = app;
+        // Each message shown is also logged once: the console keeps it after the message expires.
+        const shown: string[] = [];
+        page.on('console', (m) => shown.push(m.text()));
+        await page.evaluate(() => {
+          window.rvh.settings.spontaneousAttacks = false;
+        });
+        const workers = await simBetaWorkers(page);
+        expect(workers).toHaveLength(1);
+        await workers[0].evaluate(WORKER_FAULT[`worker ${fault}`]);
+        const first = await punchHead(page);
+        expect(first).toContain('error');
+        expect(shown.filter((t) => t.startsWith('[rvh]') && t.includes(message))).toHaveLength(1);
+        const second = await punchHead(page);
+        expect(second).toContain('decision');
+        expect(second).not.toContain('error');
+      });
+    }
+  });
+});
+
+// And those of seed 11 with predict=off.
+test.describe(() => {
+  const app = shareApp('clock=manual&seed=11&predict=off');
+
+  test('with predict=off the VH makes no move: the 8 punches land, or meet its still guard', async () => {
+    const { page } = app;
+    await expect(page.locator('#hud')).toContainText('no reaction');
+    let landed = 0;
     for (const a of ATTACKS) {
       const out = await attack(page, a);
       const what = `${a.side} ${a.region} with the ${a.hand} hand`;
-      expect(out.landed, what).toEqual([]);
-      if (!out.firstHigh) {
-        // A cross to the chest meets the guarding hand before the speed trigger fires, and stops there.
-        expect(out.touched.length, `${what}: not predicted, so stopped by the guard`).toBeGreaterThan(0);
+      expect(out.firstHigh, what).toBeUndefined();
+      expect(out.reacted, what).toBe(false);
+      expect(out.touched.length, `${what} touched the VH`).toBeGreaterThan(0);
+      // A fist that meets the guard stops there (input/punch.ts); one that gets past it lands on its region.
+      if (out.landed.length) {
+        expect(out.landed[0].vh, what).toBe(a.region);
+        landed++;
+      } else
         expect(
           out.touched.every((vh) => /forearm|hand|upper_arm/.test(vh)),
           `${what}: ${out.touched.join(', ')}`,
         ).toBe(true);
-        continue;
-      }
-      expect(out.firstHigh.avatar, what).toBe(`${a.hand}_hand`);
-      expect(['head', 'chest'], what).toContain(out.firstHigh.vh);
-      expect(out.firstHigh.t, what).toBeLessThan(out.arriveS);
-      expect(out.reacted, what).toBe(true);
-      answered++;
     }
-    expect(answered).toBeGreaterThanOrEqual(6);
+    expect(landed).toBeGreaterThanOrEqual(4);
   });
-});
 
-test('with predict=off the VH makes no move: the 8 punches land, or meet its still guard', async ({ page }) => {
-  await openApp(page, 'clock=manual&seed=11&predict=off');
-  await expect(page.locator('#hud')).toContainText('no reaction');
-  let landed = 0;
-  for (const a of ATTACKS) {
-    const out = await attack(page, a);
-    const what = `${a.side} ${a.region} with the ${a.hand} hand`;
-    expect(out.firstHigh, what).toBeUndefined();
-    expect(out.reacted, what).toBe(false);
-    expect(out.touched.length, `${what} touched the VH`).toBeGreaterThan(0);
-    // A fist that meets the guard stops there (input/punch.ts); one that gets past it lands on its region.
-    if (out.landed.length) {
-      expect(out.landed[0].vh, what).toBe(a.region);
-      landed++;
-    } else
-      expect(
-        out.touched.every((vh) => /forearm|hand|upper_arm/.test(vh)),
-        `${what}: ${out.touched.join(', ')}`,
-      ).toBe(true);
-  }
-  expect(landed).toBeGreaterThanOrEqual(4);
-});
-
-test('the HUD shows the mind and rvh.state() carries it', async ({ page }) => {
-  await openApp(page, 'clock=manual&seed=11');
-  const s = await page.evaluate(async () => {
-    // The developer HUD names the states and the decision contact as rvh.state() does.
-    window.rvh.settings.hud = 'developer';
-    window.rvh.settings.spontaneousAttacks = false;
-    window.rvh.reset();
-    await window.rvh.step(300);
-    const st = window.rvh.state();
-    window.rvh.punch({
-      hand: 'right',
-      target: [st.vh.head.pos[0] + 0.05, st.vh.head.pos[1], st.vh.head.pos[2]],
-      duration: 0.3,
+  test('the Sim β worker reproduces Sim α’s own trajectory under the same controls', async () => {
+    const { page } = app;
+    const r = await page.evaluate(async () => {
+      window.rvh.settings.simBetaTimestepS = 0.001;
+      await window.rvh.step(200);
+      const h = window.rvh.state().vh.head.pos;
+      // Short of the VH, so no contact ends the prediction early; the punch makes the check non-trivial.
+      window.rvh.punch({ hand: 'left', target: [h[0] + 0.25, h[1] + 0.1, h[2] - 0.05], duration: 0.3 });
+      const before = window.rvh.state().avatar.left_hand.pos;
+      const check = await window.rvh.compareSimBeta(400);
+      const after = window.rvh.state().avatar.left_hand.pos;
+      return { ...check, moved: Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]) };
     });
-    // Step until the first ① decision is in (the mind re-predicts every 10 ms, so later ones follow).
-    for (let i = 0; i < 60 && window.rvh.state().mind?.decision?.glyph !== '①'; i++) await window.rvh.step(5);
-    return window.rvh.state().mind;
+    expect(r.betaTimestepS).toBe(0.001);
+    expect(r.steps).toBe(400);
+    expect(r.moved).toBeGreaterThan(0.1);
+    expect(r.maxDifferenceM).toBeLessThan(1e-9);
   });
-  expect(s?.state.body).toBe('dodge');
-  expect(s?.decision?.glyph).toBe('①');
-  expect(s?.lastLookAheadS).toBeGreaterThan(0);
-  await expect(page.locator('#hud')).toContainText('VH body dodge');
-  await expect(page.locator('#hud')).toContainText('decision ①');
 });
 
 test('the VH attacks on its own, with one arm at a time', async ({ page }) => {
@@ -156,44 +226,6 @@ test('the VH attacks on its own, with one arm at a time', async ({ page }) => {
   expect(out.attacks.length).toBeGreaterThan(0);
   expect(out.bothAttacking).toBe(false);
 });
-
-/** Reset, then a left straight at the head under the manual clock: the mind's event kinds. */
-const punchHead = (page: Page) =>
-  page.evaluate(async () => {
-    window.rvh.reset();
-    await window.rvh.step(300);
-    const h = window.rvh.state().vh.head.pos;
-    window.rvh.punch({ hand: 'left', target: [h[0] + 0.05, h[1] + 0.04, h[2]], duration: 0.3 });
-    await window.rvh.step(600);
-    return window.rvh.events().map((e) => e.kind);
-  });
-
-for (const [fault, message] of [
-  ['close', 'silent'],
-  ['hang', 'silent'],
-  ['nan', 'invalid result'],
-] as const) {
-  test(`a Sim β worker that fails (${fault}) is found, replaced at once, and the next prediction works`, async ({
-    page,
-  }) => {
-    // Each message shown is also logged once: the console keeps it after the message expires.
-    const shown: string[] = [];
-    page.on('console', (m) => shown.push(m.text()));
-    await openApp(page, 'clock=manual&seed=11');
-    await page.evaluate(() => {
-      window.rvh.settings.spontaneousAttacks = false;
-    });
-    const workers = await simBetaWorkers(page);
-    expect(workers).toHaveLength(1);
-    await workers[0].evaluate(WORKER_FAULT[`worker ${fault}`]);
-    const first = await punchHead(page);
-    expect(first).toContain('error');
-    expect(shown.filter((t) => t.startsWith('[rvh]') && t.includes(message))).toHaveLength(1);
-    const second = await punchHead(page);
-    expect(second).toContain('decision');
-    expect(second).not.toContain('error');
-  });
-}
 
 test('in real time a silent Sim β worker is replaced and the VH answers again', async ({ page }) => {
   await openApp(page, 'seed=11');
@@ -219,23 +251,4 @@ test('in real time a silent Sim β worker is replaced and the VH answers again',
   await page.waitForTimeout(1500);
   await punch();
   await expect.poll(results, { timeout: 30_000 }).toBeGreaterThan(before);
-});
-
-test('the Sim β worker reproduces Sim α’s own trajectory under the same controls', async ({ page }) => {
-  await openApp(page, 'clock=manual&seed=11&predict=off');
-  const r = await page.evaluate(async () => {
-    window.rvh.settings.simBetaTimestepS = 0.001;
-    await window.rvh.step(200);
-    const h = window.rvh.state().vh.head.pos;
-    // Short of the VH, so no contact ends the prediction early; the punch makes the check non-trivial.
-    window.rvh.punch({ hand: 'left', target: [h[0] + 0.25, h[1] + 0.1, h[2] - 0.05], duration: 0.3 });
-    const before = window.rvh.state().avatar.left_hand.pos;
-    const check = await window.rvh.compareSimBeta(400);
-    const after = window.rvh.state().avatar.left_hand.pos;
-    return { ...check, moved: Math.hypot(after[0] - before[0], after[1] - before[1], after[2] - before[2]) };
-  });
-  expect(r.betaTimestepS).toBe(0.001);
-  expect(r.steps).toBe(400);
-  expect(r.moved).toBeGreaterThan(0.1);
-  expect(r.maxDifferenceM).toBeLessThan(1e-9);
 });

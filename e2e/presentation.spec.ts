@@ -1,37 +1,42 @@
 // The page for visitors and the projector: presentation mode, fullscreen, help, pause and single step.
-import { expect, test } from '@playwright/test';
-import { openApp } from './helpers';
+import { expect } from '@playwright/test';
+import { openApp, shareApp, test } from './helpers';
 
-test('presentation mode hides the HUD and the panel, and Esc restores them', async ({ page }) => {
-  await openApp(page, 'clock=manual&seed=7');
-  await expect(page.locator('#hud')).toBeVisible();
-  await page.keyboard.press('p');
-  await expect(page.locator('#hud')).toBeHidden();
-  await expect(page.locator('#panel')).toBeHidden();
-  await page.keyboard.press('Escape');
-  await expect(page.locator('#hud')).toBeVisible();
-  await expect(page.locator('#panel')).toBeVisible();
-  await page.click('#present');
-  await expect(page.locator('#panel')).toBeHidden();
-});
+// The tests of the manual clock's default page share it.
+test.describe(() => {
+  const app = shareApp('clock=manual&seed=7');
 
-test('F requests fullscreen, and ? opens the help', async ({ page }) => {
-  await openApp(page, 'clock=manual&seed=7');
-  await page.evaluate(() => {
-    const w = window as unknown as { fullscreenRequests: number };
-    w.fullscreenRequests = 0;
-    document.documentElement.requestFullscreen = () => {
-      w.fullscreenRequests++;
-      return Promise.resolve();
-    };
+  test('presentation mode hides the HUD and the panel, and Esc restores them', async () => {
+    const { page } = app;
+    await expect(page.locator('#hud')).toBeVisible();
+    await page.keyboard.press('p');
+    await expect(page.locator('#hud')).toBeHidden();
+    await expect(page.locator('#panel')).toBeHidden();
+    await page.keyboard.press('Escape');
+    await expect(page.locator('#hud')).toBeVisible();
+    await expect(page.locator('#panel')).toBeVisible();
+    await page.click('#present');
+    await expect(page.locator('#panel')).toBeHidden();
   });
-  await page.keyboard.press('f');
-  expect(await page.evaluate(() => (window as unknown as { fullscreenRequests: number }).fullscreenRequests)).toBe(1);
-  await expect(page.locator('#help')).toBeHidden();
-  await page.keyboard.press('?');
-  await expect(page.locator('#help')).toBeVisible();
-  await page.keyboard.press('Escape');
-  await expect(page.locator('#help')).toBeHidden();
+
+  test('F requests fullscreen, and ? opens the help', async () => {
+    const { page } = app;
+    await page.evaluate(() => {
+      const w = window as unknown as { fullscreenRequests: number };
+      w.fullscreenRequests = 0;
+      document.documentElement.requestFullscreen = () => {
+        w.fullscreenRequests++;
+        return Promise.resolve();
+      };
+    });
+    await page.keyboard.press('f');
+    expect(await page.evaluate(() => (window as unknown as { fullscreenRequests: number }).fullscreenRequests)).toBe(1);
+    await expect(page.locator('#help')).toBeHidden();
+    await page.keyboard.press('?');
+    await expect(page.locator('#help')).toBeVisible();
+    await page.keyboard.press('Escape');
+    await expect(page.locator('#help')).toBeHidden();
+  });
 });
 
 test('pause stops Sim α time, and a single step advances it by one frame', async ({ page }) => {

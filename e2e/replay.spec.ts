@@ -1,5 +1,5 @@
-import { expect, test } from '@playwright/test';
-import { openApp } from './helpers';
+import { expect } from '@playwright/test';
+import { openApp, test } from './helpers';
 
 type Bodies = Record<'vh' | 'avatar', Record<string, number[]>>;
 
@@ -13,17 +13,20 @@ test('a replay of the last exchange reproduces the recorded body positions exact
   });
   const head = await page.evaluate(() => window.rvh.state().vh.head.pos);
   await page.evaluate((target) => window.rvh.punch({ hand: 'right', target, duration: 0.3 }), head);
-  // Live: the bodies after every 17 steps (one 1/60 s frame of Sim α at Δt0 = 1 ms, as the replay keeps them).
+  // Live: the bodies after every 17 steps (one 1/60 s frame of Sim α at Δt0 = 1 ms, as the replay keeps them), 60
+  // times, in one round trip.
   const live = new Map<string, Bodies>();
-  for (let i = 0; i < 60; i++) {
-    const s = await page.evaluate(async () => {
+  const snapshots = await page.evaluate(async () => {
+    const out: { t: number; bodies: Bodies }[] = [];
+    for (let i = 0; i < 60; i++) {
       await window.rvh.step(17);
       const st = window.rvh.state();
       const pick = (h: 'vh' | 'avatar') => Object.fromEntries(Object.entries(st[h]).map(([r, b]) => [r, b.pos]));
-      return { t: st.time, bodies: { vh: pick('vh'), avatar: pick('avatar') } };
-    });
-    live.set(s.t.toFixed(6), s.bodies);
-  }
+      out.push({ t: st.time, bodies: { vh: pick('vh'), avatar: pick('avatar') } });
+    }
+    return out;
+  });
+  for (const s of snapshots) live.set(s.t.toFixed(6), s.bodies);
   expect((await page.evaluate(() => window.rvh.events())).some((e) => e.kind === 'prediction')).toBe(true);
 
   await page.keyboard.press('l');
@@ -34,8 +37,9 @@ test('a replay of the last exchange reproduces the recorded body positions exact
   let matched = 0;
   for (const camera of ['user', 'side'] as const) {
     await page.evaluate((c) => (window.rvh.settings.camera = c), camera);
-    for (let i = 0; i < frames; i++) {
-      const f = await page.evaluate((k) => window.rvh.replay.show(k), i);
+    // Every frame held and drawn in turn, in one round trip.
+    const shown = await page.evaluate((n) => Array.from({ length: n }, (_, k) => window.rvh.replay.show(k)), frames);
+    for (const f of shown) {
       // three.js poses meshes in float32: the drawn geoms are the recorded ones to float32 precision.
       expect(f.drawnErrorM).toBeLessThan(1e-5);
       const recorded = live.get(f.t.toFixed(6));

@@ -1,6 +1,6 @@
-import { expect, test, type Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
 import type { Calibration } from '../src/devices/spidar/calibration';
-import { distance, openApp as openPage } from './helpers';
+import { distance, openApp as openPage, test } from './helpers';
 
 // The emulated SPIDAR-H (the C core in WASM behind a fake navigator.serial) under the manual clock: its
 // device clock ticks in lockstep with Sim α, so every step is one millisecond for the device too, and no

@@ -1,7 +1,8 @@
 // The legibility study (paper 4.3) as a participant does it: the keyboard, real replays in Chromium, the answers
 // exported and kept across a reload; and a recorded clip replayed exactly, with the avatar not drawn.
 import { readFileSync } from 'node:fs';
-import { expect, test, type Page } from '@playwright/test';
+import { expect, type Page } from '@playwright/test';
+import { test } from './helpers';
 import type { StudyApi } from '../src/study/page';
 import { REGIONS } from '../src/study/regions';
 import { fromCsv, type Answer } from '../src/study/results';
