@@ -193,10 +193,12 @@ async function resetApp(page: Page, fresh: FreshState): Promise<void> {
 const MESSAGE_MS = 6000;
 
 /**
- * Wait until the page shows no message: a message is logged to the console once, when it first shows, and a repeat
- * while it is shown only counts up. On a shared page, a test that counts the messages it caused waits for those of
- * the tests before it to expire first.
+ * Wait until the page shows no message (with `text`, none with it): a message is logged to the console once, when it
+ * first shows, and a repeat while it is shown only counts up. On a shared page, a test that counts the messages it
+ * caused waits for those of the tests before it to expire first.
  */
-export async function messagesGone(page: Page): Promise<void> {
-  await expect(page.locator('#messages .msg')).toHaveCount(0, { timeout: MESSAGE_MS + 5000 });
+export async function messagesGone(page: Page, text?: string): Promise<void> {
+  await expect(page.locator('#messages .msg').filter({ hasText: text })).toHaveCount(0, {
+    timeout: MESSAGE_MS + 5000,
+  });
 }

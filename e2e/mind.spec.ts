@@ -134,35 +134,33 @@ test.describe(() => {
     await expect(page.locator('#hud')).toContainText('decision ①');
   });
 
-  test.describe(() => {
-    // A message is logged once while it is shown: the last test's must have gone before a fault is counted.
-    test.beforeEach(() => messagesGone(app.page));
-
-    for (const [fault, message] of [
-      ['close', 'silent'],
-      ['hang', 'silent'],
-      ['nan', 'invalid result'],
-    ] as const) {
-      test(`a Sim β worker that fails (${fault}) is found, replaced at once, and the next prediction works`, async () => {
-        const { page } = app;
-        // Each message shown is also logged once: the console keeps it after the message expires.
-        const shown: string[] = [];
-        page.on('console', (m) => shown.push(m.text()));
-        await page.evaluate(() => {
-          window.rvh.settings.spontaneousAttacks = false;
-        });
-        const workers = await simBetaWorkers(page);
-        expect(workers).toHaveLength(1);
-        await workers[0].evaluate(WORKER_FAULT[`worker ${fault}`]);
-        const first = await punchHead(page);
-        expect(first).toContain('error');
-        expect(shown.filter((t) => t.startsWith('[rvh]') && t.includes(message))).toHaveLength(1);
-        const second = await punchHead(page);
-        expect(second).toContain('decision');
-        expect(second).not.toContain('error');
+  // Between the two silent workers the invalid result's test runs, so the first's message has mostly expired.
+  for (const [fault, message] of [
+    ['close', 'silent'],
+    ['nan', 'invalid result'],
+    ['hang', 'silent'],
+  ] as const) {
+    test(`a Sim β worker that fails (${fault}) is found, replaced at once, and the next prediction works`, async () => {
+      const { page } = app;
+      // A message is logged once while it is shown: a test before's like it must have gone before this one counts.
+      await messagesGone(page, message);
+      // Each message shown is also logged once: the console keeps it after the message expires.
+      const shown: string[] = [];
+      page.on('console', (m) => shown.push(m.text()));
+      await page.evaluate(() => {
+        window.rvh.settings.spontaneousAttacks = false;
       });
-    }
-  });
+      const workers = await simBetaWorkers(page);
+      expect(workers).toHaveLength(1);
+      await workers[0].evaluate(WORKER_FAULT[`worker ${fault}`]);
+      const first = await punchHead(page);
+      expect(first).toContain('error');
+      expect(shown.filter((t) => t.startsWith('[rvh]') && t.includes(message))).toHaveLength(1);
+      const second = await punchHead(page);
+      expect(second).toContain('decision');
+      expect(second).not.toContain('error');
+    });
+  }
 });
 
 // And those of seed 11 with predict=off.
