@@ -5,17 +5,6 @@ import { expect, type Page } from '@playwright/test';
 import { openApp, shareApp, test } from './helpers';
 import { DEV_PORT, testDevServer, type ViteServer } from './servers';
 
-// The catalogs are read from the page's own modules, which only a dev server serves: these tests run on the tests'
-// dev server, not on the build the others use.
-let dev: ViteServer | undefined;
-test.beforeAll(async () => {
-  dev = await testDevServer();
-});
-test.afterAll(async () => {
-  await dev?.stop();
-});
-test.use({ baseURL: `http://127.0.0.1:${DEV_PORT}` });
-
 type Lang = 'ja' | 'en';
 
 /** Every catalog the page registered, and the study's strings: the problems found, and every key. */
@@ -66,6 +55,16 @@ async function typeInto(page: Page, key: string, typed: string): Promise<string>
 // The tests in the browser's default language share a page: the language, the HUD, the help and the form are put
 // back before each.
 test.describe(() => {
+  // The catalogs are read from the page's own modules, which only a dev server serves: these tests run on the
+  // tests' dev server, not on the build the others use (declared first: it starts before the shared page opens).
+  let dev: ViteServer | undefined;
+  test.beforeAll(async () => {
+    dev = await testDevServer();
+  });
+  test.afterAll(async () => {
+    await dev?.stop();
+  });
+  test.use({ baseURL: `http://127.0.0.1:${DEV_PORT}` });
   const app = shareApp();
 
   test('every catalog has both languages with the same parameters', async () => {
@@ -203,6 +202,7 @@ test.describe(() => {
   });
 });
 
+// Reads no catalog: on the build, which loads faster than the dev server's modules.
 test('the browser’s language is the default, and a choice survives a reload', async ({ browser }) => {
   const context = await browser.newContext({ locale: 'ja-JP' });
   const page = await context.newPage();
