@@ -3,22 +3,12 @@
 // Content-Security-Policy with no violation. And the tests run beside `npm start`.
 import { expect, test, type Page, type Response } from '@playwright/test';
 import { securityHeaders, type ServedBy } from '../tools/headers';
-import { E2E_PORT, testDevServer, viteServer, type ViteServer } from './servers';
+import { DEV_URL, E2E_PORT, viteServer, type ViteServer } from './servers';
 
 /** The test server is `vite preview` of the build (playwright.config.ts); a dev server of the tests' own (their
  * cache dir) and one as `npm start` runs it (Vite's default cache dir) get ports of their own beside it. */
 const preview = { url: `http://127.0.0.1:${E2E_PORT}/` };
 const APP_PORT = E2E_PORT + 2000;
-
-let dev: ViteServer | undefined;
-
-test.beforeAll(async () => {
-  dev = await testDevServer();
-});
-
-test.afterAll(async () => {
-  await dev?.stop();
-});
 
 /** Every CSP violation and console error of the page and its workers (a violation in a worker is logged there). */
 async function watch(page: Page): Promise<{ violations: () => Promise<string[]>; errors: string[] }> {
@@ -126,7 +116,7 @@ test('the dev server sends the headers (with inline <style> elements, for Vite�
   page,
 }) => {
   const seen = await watch(page);
-  const doc = await page.goto(`${dev!.url}?clock=manual&seed=7`);
+  const doc = await page.goto(`${DEV_URL}?clock=manual&seed=7`);
   expectSecurityHeaders(doc ?? undefined, 'dev', 'the dev page');
   await page.evaluate(() => window.rvh.ready);
   await expect(page.locator('#loading')).toBeHidden();
@@ -151,7 +141,7 @@ test('the tests run beside the app: a dev server with Vite’s default cache dir
     if (!running) throw e;
     appUrl = running[1];
   }
-  const testUrl = dev!.url;
+  const testUrl = DEV_URL;
   expect(appUrl, 'the tests’ dev server must not hold the lock of Vite’s default cache dir').not.toBe(testUrl);
   try {
     for (const url of [appUrl, testUrl]) {

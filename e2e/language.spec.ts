@@ -3,7 +3,7 @@
 // what was typed.
 import { expect, type Page } from '@playwright/test';
 import { openApp, shareApp, test } from './helpers';
-import { DEV_PORT, testDevServer, type ViteServer } from './servers';
+import { DEV_URL } from './servers';
 
 type Lang = 'ja' | 'en';
 
@@ -56,15 +56,8 @@ async function typeInto(page: Page, key: string, typed: string): Promise<string>
 // back before each.
 test.describe(() => {
   // The catalogs are read from the page's own modules, which only a dev server serves: these tests run on the
-  // tests' dev server, not on the build the others use (declared first: it starts before the shared page opens).
-  let dev: ViteServer | undefined;
-  test.beforeAll(async () => {
-    dev = await testDevServer();
-  });
-  test.afterAll(async () => {
-    await dev?.stop();
-  });
-  test.use({ baseURL: `http://127.0.0.1:${DEV_PORT}` });
+  // tests' dev server, not on the build the others use.
+  test.use({ baseURL: DEV_URL });
   const app = shareApp();
 
   test('every catalog has both languages with the same parameters', async () => {

@@ -1,5 +1,5 @@
-// The e2e tests' Vite processes: the test server's port, its cache dir and its build's dir, and Vite servers run
-// from a test (a dev server of the tests' own, one as `npm start` runs it).
+// The e2e tests' Vite processes: the test server's port, its cache dir and its build's dir, the tests' own dev
+// server's port, and Vite servers run from a test (one as `npm start` runs it).
 import { spawn } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 
@@ -59,13 +59,8 @@ export async function viteServer(args: string[], env: NodeJS.ProcessEnv): Promis
   };
 }
 
-/** The tests' own dev server (their cache dir), for specs that need what only a dev server serves (src/ modules). */
+/** The tests' own dev server (their cache dir), for specs that need what only a dev server serves (src/ modules).
+ * Playwright starts it beside the test server (playwright.config.ts), once for the run: Vite allows one dev server
+ * per cache dir, so specs in parallel workers could not each start their own. */
 export const DEV_PORT = E2E_PORT + 1000;
-
-/** Start the tests' dev server (one at a time: Vite allows one per cache dir); stop it after the spec. */
-export function testDevServer(): Promise<ViteServer> {
-  return viteServer(['--host', '127.0.0.1', '--port', String(DEV_PORT), '--strictPort'], {
-    ...process.env,
-    RVH_VITE_CACHE_DIR: testCacheDir(E2E_PORT),
-  });
-}
+export const DEV_URL = `http://127.0.0.1:${DEV_PORT}/`;
