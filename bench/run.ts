@@ -37,6 +37,8 @@ import {
   type Spread as LivenessSpread,
 } from './liveness-bench';
 import { benchLibraryLanding } from './landing-shard';
+import { benchMocap } from './mocap-bench';
+import { TARGET_PARTS, type MocapOutcome } from './mocap-episode';
 import { largestRecovered, PUSH_DIRECTIONS, sceneOf } from './torque-bench';
 import { attackTrials, type AttackOutcome } from '../src/study/attack-trial';
 import { ATTACKS, attackKey } from '../src/study/regions';
@@ -478,6 +480,100 @@ async function visitorBench(): Promise<void> {
   writeResult('visitor.json', { seconds, runs });
 }
 
+/** Median of the defined values, s → ms; '—' for none. */
+function medianMs(xs: readonly (number | undefined)[]): string {
+  const v = xs.flatMap((x) => (x === undefined ? [] : [x * 1000])).sort((a, b) => a - b);
+  return v.length ? fixed(v[Math.floor(v.length / 2)], 0) : '—';
+}
+
+/** Issue 23's real punches: the takes' 10 punches at head and chest, with and without reaction, per input path. */
+async function mocapBench(): Promise<void> {
+  console.log(
+    '\n== Real punches (issue 23): motion capture, retargeted onto the avatar, at the VH’s head and chest ==',
+  );
+  const mj = await nodeMujoco();
+  const m = await benchMocap(mj);
+  if (!m) return;
+  const o = m.outcomes;
+  const count = (xs: readonly MocapOutcome[], part?: string) => {
+    const mine = part ? xs.filter((x) => x.part === part) : xs;
+    return `${mine.filter((x) => x.landed).length}/${mine.length}`;
+  };
+  const groups = [
+    ['manual', 'direct', 'manual clock, SimAlpha.input = mocap source'],
+    ['manual', 'spidar', 'manual clock, emulated SPIDAR-H grips → host source'],
+    ['live', 'direct', 'live (real time, Chromium, worker pool), mocap source'],
+  ] as const;
+  const rows = groups.flatMap(([clock, path, name]) =>
+    [false, true].flatMap((reactive) => {
+      const xs = o.filter((x) => x.clock === clock && x.path === path && x.reactive === reactive);
+      if (!xs.length) return [];
+      const reacted = xs.filter((x) => x.reactionS !== undefined);
+      const early = reacted.filter((x) => x.contactS === undefined || x.reactionS! < x.contactS);
+      return [
+        [
+          name,
+          reactive ? 'yes' : 'no (predict=off)',
+          count(xs),
+          count(xs, 'head'),
+          count(xs, 'chest'),
+          `${reacted.length} (${early.length} before contact)`,
+          medianMs(xs.map((x) => x.predictionS)),
+          medianMs(xs.map((x) => x.reactionS)),
+          medianMs(xs.map((x) => x.contactS)),
+        ],
+      ];
+    }),
+  );
+  console.log(
+    `\nData: ${m.dir}. Landed: the fist touched the VH’s head or chest. Times are ms after the punch’s start (medians).`,
+  );
+  console.log(
+    table(
+      ['input path', 'reaction', 'landed', 'head', 'chest', 'reacted', 'prediction ms', 'reaction ms', 'contact ms'],
+      rows,
+    ),
+  );
+  const direct = o.filter((x) => x.clock === 'manual' && x.path === 'direct');
+  const at = (x: MocapOutcome | undefined) =>
+    x
+      ? `${x.landed ? 'landed' : 'no'}${x.reactionS === undefined ? '' : ` (reacted ${fixed(x.reactionS * 1000, 0)})`}`
+      : '—';
+  const punchRows = direct
+    .filter((x) => x.reactive && x.part === 'head')
+    .map((x) => {
+      const pick = (part: string, reactive: boolean) =>
+        direct.find((y) => y.take === x.take && y.index === x.index && y.part === part && y.reactive === reactive);
+      return [
+        `${x.take.replace(/\.bvh$/, '')} #${x.index}`,
+        x.hand,
+        fixed(x.peakSpeedMps, 1),
+        `${fixed(x.peakAtS * 1000, 0)} / ${fixed(x.arriveS * 1000, 0)}`,
+        ...TARGET_PARTS.flatMap((part) => [at(pick(part, false)), at(pick(part, true))]),
+      ];
+    });
+  console.log(
+    '\nPer punch, manual clock, direct (peak: outward peak speed; reacted: the first reaction, ms after the start):',
+  );
+  console.log(
+    table(
+      [
+        'punch',
+        'hand',
+        'peak m/s',
+        'peak / arrival ms',
+        'head, no reaction',
+        'head, reaction',
+        'chest, no reaction',
+        'chest, reaction',
+      ],
+      punchRows,
+    ),
+  );
+  console.log('Targets (issue 23): with reaction ≤ 10 % land; without reaction ≥ 90 % reach the VH');
+  writeResult('mocap.json', m);
+}
+
 /** Every bench by the name `npm run bench -- <name>` runs; `npm run bench` alone runs them all in this order. */
 const BENCHES: Record<string, () => Promise<void>> = {
   step: stepBench,
@@ -491,6 +587,7 @@ const BENCHES: Record<string, () => Promise<void>> = {
   liveness: livenessBench,
   harness: harnessBench,
   visitor: visitorBench,
+  mocap: mocapBench,
 };
 
 /** The benches the arguments name (all of them for none); throws naming the known ones for an unknown name. */
