@@ -17,11 +17,10 @@ import {
   parseBvh,
   retargetPunch,
   retargetedAt,
-  type BvhRig,
 } from './bvh-punch';
 import { MocapSource } from './mocap-source';
 
-const RIG: BvhRig = { ...BANDAI_RIG, hips: 'Hips' };
+const RIG = BANDAI_RIG;
 const FPS = 30;
 /** The synthetic performer's shoulders stand 140 units high; mapped onto 1.4 m, a unit is 1 cm. */
 const SHOULDER_UNITS = 140;

@@ -246,10 +246,10 @@ function backAt(path: HandPath, p: MocapPunch, limit: number): number {
 function extensionRate(p: HandPath): number[] {
   const e = p.extensionM;
   const n = e.length;
-  return e.map(
-    (_, k) =>
-      (e[Math.min(n - 1, k + 1)] - e[Math.max(0, k - 1)]) / (p.dtS * (Math.min(n - 1, k + 1) - Math.max(0, k - 1))),
-  );
+  return e.map((_, k) => {
+    const [lo, hi] = [Math.max(0, k - 1), Math.min(n - 1, k + 1)];
+    return (e[hi] - e[lo]) / ((hi - lo) * p.dtS);
+  });
 }
 
 /**
