@@ -87,13 +87,15 @@ export class FrameLoop {
     this.drawHud();
     if (this.p.manualClock ? !this.manualFrameDue(nowMs) : !this.liveFrameDue(nowMs)) return;
     const s = this.p.settings();
-    if (!this.p.replay.frame(nowMs, s.timeScale)) this.poseLive(s);
-    const drawMs = this.p.view.render();
-    this.drawMicros.push(drawMs * 1000);
+    // The quality is set before drawing: a new pixel ratio resizes (and so clears) the canvas, and under the manual
+    // clock no later frame would draw it again.
     const maxRatio = Math.min(window.devicePixelRatio, 2);
     this.p.view.setQuality(
       s.adaptiveQuality ? this.quality.frame(elapsedMs, s.frameBudgetMs) : { pixelRatio: maxRatio, shadows: true },
     );
+    if (!this.p.replay.frame(nowMs, s.timeScale)) this.poseLive(s);
+    const drawMs = this.p.view.render();
+    this.drawMicros.push(drawMs * 1000);
     for (const resolve of this.asked.splice(0)) resolve();
   }
 
