@@ -50,6 +50,13 @@ export interface MindSnapshot {
   };
 }
 
+/**
+ * Balance first: a decision older than this (Sim α time since its request) is answered by the arms alone, s. A body
+ * move started 150 ms late threw the torque VH, and with 0.06 s here the e2e's late punches still did; a result Sim α
+ * held for is used at about the deadline, 20 ms, and may move the body.
+ */
+export const BODY_MOVE_MAX_AGE_S = 0.03;
+
 type LastPrediction = Pick<MindSnapshot, 'lastLookAheadS' | 'handPath' | 'fan' | 'decision'>;
 
 export class Mind {
@@ -153,7 +160,7 @@ export class Mind {
             pos: d.pos,
           };
           const calm = !reacting(this.reactions.state);
-          this.reactions.decide(w, d, r.id, due.late);
+          this.reactions.decide(w, d, r.id, due.ageS > BODY_MOVE_MAX_AGE_S);
           if (calm && reacting(this.reactions.state)) {
             this.lastDecisionLatencyMs = performance.now() - this.scheduler.onsetWallMs;
             this.lastDecisionLatencyS = w.time - this.scheduler.onsetS;

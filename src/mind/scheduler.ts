@@ -128,14 +128,13 @@ export class PredictionScheduler {
 
   /**
    * The finished prediction, once it is due (paper: t0 = the real time when the prediction ends); a failed one is
-   * dropped. Late: used more than the deadline (and the reaction delay) of Sim α time after its request.
+   * dropped. Its age: the Sim α time since its request, beyond the reaction delay, s.
    */
-  takeDue(w: MindWorld): { result: PredictionResult; late: boolean } | undefined {
+  takeDue(w: MindWorld): { result: PredictionResult; ageS: number } | undefined {
     const p = this.pending;
     if (!p || (!p.result && !p.failed) || w.time + 1e-12 < p.dueS) return undefined;
     this.pending = undefined;
-    const lateAfterS = this.params.predictionDeadlineMs / 1000 + this.params.reactionDelayS;
-    return p.result && { result: p.result, late: w.time - p.requestS > lateAfterS + 1e-9 };
+    return p.result && { result: p.result, ageS: w.time - p.requestS - this.params.reactionDelayS };
   }
 
   /**
