@@ -1,6 +1,6 @@
 // The contacts between the two humans after a step: which bodies touch, where, and with what force (contacts with
 // the floor, or within one human, are left out).
-import type { MjData, MjModel } from '@mujoco/mujoco';
+import type { MjContact, MjData, MjModel } from '@mujoco/mujoco';
 import type { Role } from '../body/roles';
 import type { Mujoco } from './load-mujoco';
 import type { BodyRef } from './model-index';
@@ -33,62 +33,56 @@ export class ContactReader {
   /** The cross-human contacts of mjData's current contact list. */
   read(): HumanContact[] {
     const contacts: HumanContact[] = [];
-    if (this.data.ncon === 0) return contacts;
-    const vec = this.data.contact;
-    try {
-      const n = vec.size();
-      for (let i = 0; i < n; i++) {
-        const c = vec.get(i);
-        if (!c) continue;
-        const a = this.geomRefs[c.geom1];
-        const b = this.geomRefs[c.geom2];
-        if (a && b && a.human !== b.human) {
-          this.mj.mj_contactForce(this.model, this.data, i, this.forceBuffer);
-          const p = c.pos as Float64Array;
-          const f = this.forceBuffer.GetView() as Float64Array;
-          // Rows of frame are the contact axes (normal first, from geom1 to geom2); the force in that frame
-          // is what geom1 exerts on geom2.
-          const fr = c.frame as Float64Array;
-          const sign = a.human === 'vh' ? 1 : -1;
-          const world: [number, number, number] = [0, 1, 2].map(
-            (k) => sign * (f[0] * fr[k] + f[1] * fr[3 + k] + f[2] * fr[6 + k]),
-          ) as [number, number, number];
-          const [vhRef, avRef] = a.human === 'vh' ? [a, b] : [b, a];
-          contacts.push({
-            vhRole: vhRef.role,
-            avatarRole: avRef.role,
-            pos: [p[0], p[1], p[2]],
-            normalForceN: f[0],
-            forceOnAvatarN: world,
-          });
-        }
-        c.delete();
-      }
-    } finally {
-      vec.delete();
-    }
+    this.eachHumanPair((c, i, a, b) => {
+      this.mj.mj_contactForce(this.model, this.data, i, this.forceBuffer);
+      const p = c.pos as Float64Array;
+      const f = this.forceBuffer.GetView() as Float64Array;
+      // Rows of frame are the contact axes (normal first, from geom1 to geom2); the force in that frame
+      // is what geom1 exerts on geom2.
+      const fr = c.frame as Float64Array;
+      const sign = a.human === 'vh' ? 1 : -1;
+      const world: [number, number, number] = [0, 1, 2].map(
+        (k) => sign * (f[0] * fr[k] + f[1] * fr[3 + k] + f[2] * fr[6 + k]),
+      ) as [number, number, number];
+      const [vhRef, avRef] = a.human === 'vh' ? [a, b] : [b, a];
+      contacts.push({
+        vhRole: vhRef.role,
+        avatarRole: avRef.role,
+        pos: [p[0], p[1], p[2]],
+        normalForceN: f[0],
+        forceOnAvatarN: world,
+      });
+    });
     return contacts;
   }
 
   /** The avatar's bodies in mjData's current contact list touching the VH (no forces: after mj_step1 there are none yet). */
   avatarRolesTouching(): Set<Role> {
     const roles = new Set<Role>();
-    if (this.data.ncon === 0) return roles;
+    this.eachHumanPair((_c, _i, a, b) => roles.add(a.human === 'avatar' ? a.role : b.role));
+    return roles;
+  }
+
+  /** Each contact of mjData's list between the two humans, with its index and both geoms' bodies; every copy freed. */
+  private eachHumanPair(visit: (c: MjContact, i: number, a: BodyRef, b: BodyRef) => void): void {
+    if (this.data.ncon === 0) return;
     const vec = this.data.contact;
     try {
       const n = vec.size();
       for (let i = 0; i < n; i++) {
         const c = vec.get(i);
         if (!c) continue;
-        const a = this.geomRefs[c.geom1];
-        const b = this.geomRefs[c.geom2];
-        if (a && b && a.human !== b.human) roles.add(a.human === 'avatar' ? a.role : b.role);
-        c.delete();
+        try {
+          const a = this.geomRefs[c.geom1];
+          const b = this.geomRefs[c.geom2];
+          if (a && b && a.human !== b.human) visit(c, i, a, b);
+        } finally {
+          c.delete();
+        }
       }
     } finally {
       vec.delete();
     }
-    return roles;
   }
 
   dispose(): void {
