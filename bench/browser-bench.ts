@@ -1,15 +1,12 @@
 // The Chromium half of `npm run bench`: bench/run.ts opens this page and reads window.benchResult.
 import wasmUrl from '@mujoco/mujoco/mujoco.wasm?url';
 import { fetchWithProgress, loadMujocoFromBytes } from '../src/physics/load-mujoco';
-import { DEFAULT_SCENE } from '../src/body/mjcf';
-import { DEFAULT_CONTROL_GAINS } from '../src/control/gains';
-import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
-import { poolSize, WorkerPool } from '../src/mind/worker-pool';
 import { benchLive, benchSimBeta, type BetaFigure, type LiveFigure } from './mind-bench';
 import { runAll, type StepFigures } from './step-bench';
 import { defaultLibrary, runLibraryEpisodeLive, type LibraryOutcome } from './landing-bench';
+import type { WorkerPool } from '../src/mind/worker-pool';
+import { benchWorkerPool } from './bench-pool';
 import { eventLoopYielder } from './yield';
-import { spawnSimBeta } from '../src/workers/spawn';
 import type { Mujoco } from '../src/physics/load-mujoco';
 
 export interface BrowserBench {
@@ -51,15 +48,7 @@ window.benchResult = (async () => {
   const mj = await loadMujocoFromBytes(await fetchWithProgress(wasmUrl));
   const simAlpha = runAll(mj, 'Chromium', steps);
   const simBeta = benchSimBeta(mj, [1, 2, 4]);
-  const predictor = new WorkerPool(
-    { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS },
-    DEFAULT_CONTROL_GAINS,
-    wasmUrl,
-    spawnSimBeta,
-    (m) => console.error(m),
-    poolSize(navigator.hardwareConcurrency),
-  );
-  await predictor.whenReady();
+  const predictor = await benchWorkerPool();
   const live = await benchLive(mj, predictor, 4);
   const library = await liveLibrary(mj, predictor);
   predictor.dispose();

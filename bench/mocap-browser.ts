@@ -2,13 +2,10 @@
 // (the data stays outside the served tree); each punch runs at real time with Sim β in the worker pool.
 import wasmUrl from '@mujoco/mujoco/mujoco.wasm?url';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
-import { DEFAULT_CONTROL_GAINS } from '../src/control/gains';
 import { SimAlpha } from '../src/game/sim-alpha';
-import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
-import { poolSize, WorkerPool } from '../src/mind/worker-pool';
 import { fetchWithProgress, loadMujocoFromBytes } from '../src/physics/load-mujoco';
-import { spawnSimBeta } from '../src/workers/spawn';
 import { runMocapEpisode, takePunches, TARGET_PARTS, type MocapOutcome, type TakeText } from './mocap-episode';
+import { benchWorkerPool } from './bench-pool';
 import { eventLoopYielder } from './yield';
 
 declare global {
@@ -20,15 +17,7 @@ declare global {
 window.mocapLive = async (takes) => {
   const out = document.getElementById('out') as HTMLElement;
   const mj = await loadMujocoFromBytes(await fetchWithProgress(wasmUrl));
-  const predictor = new WorkerPool(
-    { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS },
-    DEFAULT_CONTROL_GAINS,
-    wasmUrl,
-    spawnSimBeta,
-    (m) => console.error(m),
-    poolSize(navigator.hardwareConcurrency),
-  );
-  await predictor.whenReady();
+  const predictor = await benchWorkerPool();
   const w = new SimAlpha(mj, DEFAULT_SCENE);
   const punches = takePunches(takes, w);
   w.dispose();
