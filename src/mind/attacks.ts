@@ -12,11 +12,11 @@ import type { MindWorld } from './world-view';
 const ORIGINAL_STEP_S = 0.006;
 /**
  * Balance first (ours, issue 23): the VH attacks only from its stance, its chest within this of where the guard has
- * it (horizontally), m, and its centre of mass slower than this, m/s. From a stance a step back has left behind, the
+ * it (horizontally), m, and its waist slower than this (horizontally), m/s. From a stance a step back has left behind, the
  * reach at the user pulled the torque VH forward into a step it fell over.
  */
 export const ATTACK_STANCE_M = 0.06;
-export const ATTACK_MAX_COM_SPEED_MPS = 0.15;
+export const ATTACK_MAX_WAIST_SPEED_MPS = 0.15;
 
 /** Whether the VH stands where it can attack without losing its balance. */
 export function attackBalanced(w: MindWorld): boolean {
@@ -25,7 +25,7 @@ export function attackBalanced(w: MindWorld): boolean {
   const v = w.bodyVel('vh', 'waist');
   return (
     Math.hypot(chest[0] - guard[0], chest[1] - guard[1]) <= ATTACK_STANCE_M &&
-    Math.hypot(v[0], v[1]) <= ATTACK_MAX_COM_SPEED_MPS
+    Math.hypot(v[0], v[1]) <= ATTACK_MAX_WAIST_SPEED_MPS
   );
 }
 

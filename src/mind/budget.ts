@@ -35,6 +35,9 @@ export interface PredictionPlan {
   expectedMs: number;
 }
 
+/** The wall time a result of `steps` (its busiest worker's) takes at stepMs a step, the round trip included, ms. */
+export const resultCostMs = (steps: number, stepMs: number): number => ROUND_TRIP_MS + steps * stepMs;
+
 /** Sim β steps the busiest worker runs for `members` members over horizonS. */
 export const busiestSteps = (horizonS: number, timestepS: number, members: number, workers: number): number =>
   Math.ceil(members / Math.max(1, workers)) * Math.ceil(horizonS / timestepS - 1e-9);
@@ -46,7 +49,7 @@ export const busiestSteps = (horizonS: number, timestepS: number, members: numbe
 export function planPrediction(timeToContactS: number, stepMs: number, lim: BudgetLimits): PredictionPlan {
   const ttc = Number.isFinite(timeToContactS) ? Math.max(0, timeToContactS) : lim.horizonS;
   const horizonS = Math.min(lim.horizonS, Math.max(HORIZON_MIN_S, ttc + HORIZON_MARGIN_S));
-  const expected = (k: number) => ROUND_TRIP_MS + busiestSteps(horizonS, lim.timestepS, k, lim.workers) * stepMs;
+  const expected = (k: number) => resultCostMs(busiestSteps(horizonS, lim.timestepS, k, lim.workers), stepMs);
   let members = Math.max(1, lim.ensembleSize);
   while (members > 1 && expected(members) > lim.deadlineMs) members--;
   return { horizonS, members, expectedMs: expected(members) };

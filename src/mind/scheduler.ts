@@ -9,7 +9,7 @@
 import { SIDES, hand, type Side } from '../body/roles';
 import type { Reach } from '../control/reach';
 import { seededRandom } from '../math/random';
-import { planPrediction, PredictionBudget, ROUND_TRIP_MS, type PredictionPlan } from './budget';
+import { planPrediction, PredictionBudget, resultCostMs, type PredictionPlan } from './budget';
 import { add, scale, type Vec3 } from '../math/vec';
 import type { LogEvent } from './events';
 import { handPlanTarget, type HandPlan } from './hand-plan';
@@ -239,9 +239,7 @@ export class PredictionScheduler {
   /** Under the manual clock, the wall time a result of `steps` (its busiest worker's) is taken to have cost, ms. */
   private modelledCostMs(steps: number): number {
     const p = this.params;
-    return p.modelledStepCostUs > 0
-      ? ROUND_TRIP_MS + (steps * p.modelledStepCostUs) / 1000
-      : p.predictionLatencyS * 1000;
+    return p.modelledStepCostUs > 0 ? resultCostMs(steps, p.modelledStepCostUs / 1000) : p.predictionLatencyS * 1000;
   }
 
   private request(
