@@ -1,4 +1,5 @@
 /// <reference types="vitest/config" />
+import { availableParallelism } from 'node:os';
 import { defineConfig } from 'vite';
 // '.js' names tools/headers.ts (TypeScript's resolution), as Vite's coming native config loader needs an extension.
 import { securityHeaders } from './tools/headers.js';
@@ -19,5 +20,8 @@ export default defineConfig({
     include: ['src/**/*.test.ts', 'models/**/*.test.ts', 'tools/**/*.test.ts'],
     testTimeout: 60_000,
     pool: 'forks',
+    // Vitest's default leaves a core idle (CPUs − 1: one worker on a 2-core machine); the tests never read the wall
+    // clock, so a worker per core halves the run.
+    maxWorkers: Math.max(2, availableParallelism()),
   },
 });

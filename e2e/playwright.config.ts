@@ -12,7 +12,7 @@ export default defineConfig({
   testDir: '.',
   timeout: 120_000,
   expect: { timeout: 30_000 },
-  workers: 1,
+  workers: 2,
   reporter: [['list']],
   use: {
     baseURL: `http://127.0.0.1:${E2E_PORT}`,
@@ -30,6 +30,11 @@ export default defineConfig({
       ],
     },
   },
+  projects: [
+    { name: 'shared', testIgnore: /haptic-worker\.spec\.ts/ },
+    // Its stalls time the main thread against the device worker: run alone, after the rest.
+    { name: 'alone', testMatch: /haptic-worker\.spec\.ts/, dependencies: ['shared'] },
+  ],
   webServer: [
     {
       // The app as it ships: built once (a few seconds), then served by `vite preview`. A page loads in a third of
