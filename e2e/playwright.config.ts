@@ -12,6 +12,7 @@ export default defineConfig({
   testDir: '.',
   timeout: 120_000,
   expect: { timeout: 30_000 },
+  // One per core: the specs share only the servers, each worker its own browser.
   workers: 2,
   reporter: [['list']],
   use: {
