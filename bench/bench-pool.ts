@@ -2,13 +2,13 @@
 import wasmUrl from '@mujoco/mujoco/mujoco.wasm?url';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
 import { DEFAULT_CONTROL_GAINS } from '../src/control/gains';
-import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
 import { poolSize, WorkerPool } from '../src/mind/worker-pool';
 import { spawnSimBeta } from '../src/workers/spawn';
+import { simBetaScene } from '../src/mind/sim-beta-scene';
 
 export async function benchWorkerPool(): Promise<WorkerPool> {
   const predictor = new WorkerPool(
-    { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS },
+    simBetaScene(DEFAULT_SCENE),
     DEFAULT_CONTROL_GAINS,
     wasmUrl,
     spawnSimBeta,

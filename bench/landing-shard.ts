@@ -8,6 +8,7 @@ import { LocalPredictor } from '../src/mind/predictor';
 import type { Mujoco } from '../src/physics/load-mujoco';
 import { nodeMujoco } from '../src/physics/node-mujoco';
 import { defaultLibrary, landingTables, runLibraryEpisode, type LibraryOutcome } from './landing-bench';
+import { simBetaScene } from '../src/mind/sim-beta-scene';
 
 export interface LibraryLandingOptions {
   /** Every `shards`-th punch from `shard`. */
@@ -25,7 +26,7 @@ export function benchLibraryLanding(
   opts: LibraryLandingOptions = {},
 ): LibraryOutcome[] {
   const { shard = 0, shards = 1, scene = DEFAULT_SCENE, reactions = [true, false] } = opts;
-  const predictor = new LocalPredictor(mj, { ...scene, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
+  const predictor = new LocalPredictor(mj, simBetaScene(scene));
   const lib = defaultLibrary(mj, variations, undefined, scene).filter((_, i) => i % shards === shard);
   const out: LibraryOutcome[] = [];
   lib.forEach((entry, i) => {

@@ -2,7 +2,6 @@
 // reaction, recorded once per run through the study's own recorder (Sim α, manual clock, Sim β in this thread),
 // classified from the VH's motion alone, leave-one-out, over the whole clip and the anticipation window.
 import { DEFAULT_SCENE } from '../src/body/mjcf';
-import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
 import { LocalPredictor } from '../src/mind/predictor';
 import type { Mujoco } from '../src/physics/load-mujoco';
 import { clipId } from '../src/study/clip';
@@ -11,6 +10,7 @@ import { leaveOneOut, OBSERVER_WINDOWS, type ObserverScore } from '../src/study/
 import { PAPER_RESULTS } from '../src/study/paper-results';
 import { recordClip, type RecordedClip } from '../src/study/record';
 import { ATTACKS, REGIONS } from '../src/study/regions';
+import { simBetaScene } from '../src/mind/sim-beta-scene';
 
 export interface LegibilityFigure {
   variations: number;
@@ -19,7 +19,7 @@ export interface LegibilityFigure {
 
 /** Record the library and score it; the clips' seeds depend on the attack and the variation only. */
 export function benchLegibility(mj: Mujoco, variations: number): LegibilityFigure {
-  const predictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
+  const predictor = new LocalPredictor(mj, simBetaScene(DEFAULT_SCENE));
   const clips: RecordedClip[] = [];
   try {
     for (const condition of CONDITIONS)

@@ -16,6 +16,7 @@ import { runRollout } from '../src/mind/sim-beta';
 import { World } from '../src/world/world';
 import { regionPoint } from '../src/study/record';
 import { eventLoopYielder } from './yield';
+import { simBetaScene } from '../src/mind/sim-beta-scene';
 
 export const ATTACKS = (['head', 'chest'] as const).flatMap((region) =>
   (['left', 'right'] as const).flatMap((side) => (['left', 'right'] as const).map((hand) => ({ region, side, hand }))),
@@ -232,7 +233,7 @@ export function benchLanding(
   variations: number,
   params: MindParams = DEFAULT_MIND_PARAMS,
 ): LandingFigure[] {
-  const predictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
+  const predictor = new LocalPredictor(mj, simBetaScene(DEFAULT_SCENE));
   const out: LandingFigure[] = [];
   for (const peakSpeedMps of [2, 4, 6]) {
     for (const reactive of [true, false]) {

@@ -9,7 +9,6 @@ import { fileURLToPath } from 'node:url';
 import { DEFAULT_SCENE } from '../src/body/mjcf';
 import { nodeSpidarModule } from '../src/devices/spidar/node-core';
 import { SimAlpha } from '../src/game/sim-alpha';
-import { DEFAULT_MIND_PARAMS } from '../src/mind/params';
 import { LocalPredictor } from '../src/mind/predictor';
 import type { Mujoco } from '../src/physics/load-mujoco';
 import { withChromium } from './chromium';
@@ -22,6 +21,7 @@ import {
   type MocapOutcome,
   type TakeText,
 } from './mocap-episode';
+import { simBetaScene } from '../src/mind/sim-beta-scene';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const BENCH_PORT = 5193;
@@ -46,7 +46,7 @@ async function manualRuns(mj: Mujoco, takes: readonly TakeText[]): Promise<Mocap
   const w = new SimAlpha(mj, DEFAULT_SCENE);
   const punches = takePunches(takes, w);
   w.dispose();
-  const predictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
+  const predictor = new LocalPredictor(mj, simBetaScene(DEFAULT_SCENE));
   const spidarModule = await nodeSpidarModule();
   const out: MocapOutcome[] = [];
   const paths: InputPath[] = ['direct', 'spidar'];

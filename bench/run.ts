@@ -42,6 +42,7 @@ import { TARGET_PARTS, type MocapOutcome } from './mocap-episode';
 import { largestRecovered, PUSH_DIRECTIONS, sceneOf } from './torque-bench';
 import { attackTrials, type AttackOutcome } from '../src/study/attack-trial';
 import { ATTACKS, attackKey } from '../src/study/regions';
+import { simBetaScene } from '../src/mind/sim-beta-scene';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const STEPS = Number(process.env.RVH_BENCH_STEPS ?? 5000);
@@ -642,7 +643,7 @@ async function mindFigures(mj: Mujoco, browser: BrowserBench) {
       ]),
     ),
   );
-  const localPredictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
+  const localPredictor = new LocalPredictor(mj, simBetaScene(DEFAULT_SCENE));
   const liveNode = await benchLive(mj, localPredictor, 4);
   localPredictor.dispose();
   console.log(

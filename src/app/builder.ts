@@ -14,6 +14,7 @@ import { controlGainsOf, mindParamsOf, sceneOptionsOf, type Settings } from '../
 import { SimAlpha } from '../game/sim-alpha';
 import { spawnSimBeta } from '../workers/spawn';
 import type { UrlOptions } from './url-options';
+import { simBetaScene } from '../mind/sim-beta-scene';
 
 export function viewOptionsOf(s: Settings): ViewOptions {
   const screen = {
@@ -57,7 +58,7 @@ export class PredictorCache {
   ) {}
 
   for(s: Settings): WorkerPool {
-    const scene = { ...sceneOptionsOf(s), timestepS: s.simBetaTimestepS };
+    const scene = simBetaScene(sceneOptionsOf(s), s.simBetaTimestepS);
     const gains = controlGainsOf(s);
     const key = JSON.stringify({ scene, gains });
     if (this.predictor && key === this.key) return this.predictor;

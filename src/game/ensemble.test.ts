@@ -7,6 +7,7 @@ import { Mind } from '../mind/mind';
 import { DEFAULT_MIND_PARAMS } from '../mind/params';
 import { LocalPredictor } from '../mind/predictor';
 import { SimAlpha } from './sim-alpha';
+import { simBetaScene } from '../mind/sim-beta-scene';
 
 let mj: Mujoco;
 beforeAll(async () => {
@@ -17,7 +18,7 @@ describe('an ensemble of K rollouts in the mind', () => {
   /** One punch at the VH's head under the manual clock with K = 4; the mind's log. */
   function run(seed: number): string {
     const params = { ...DEFAULT_MIND_PARAMS, ensembleSize: 4, spontaneousAttacks: false };
-    const predictor = new LocalPredictor(mj, { ...DEFAULT_SCENE, timestepS: params.simBetaTimestepS });
+    const predictor = new LocalPredictor(mj, simBetaScene(DEFAULT_SCENE, params.simBetaTimestepS));
     const w = new SimAlpha(mj, DEFAULT_SCENE);
     w.mind = new Mind(params, predictor, seededRandom(seed), true, seed);
     w.run(300);

@@ -178,6 +178,7 @@ export class Sim implements BodyView {
   beginStep(): void {
     this.divergence.begin(this.data.time);
     this.mj.mj_step1(this.model, this.data);
+    this.contactReader.scan();
   }
 
   /** Between beginStep and endStep: the avatar's bodies touching the VH in this step's state. */

@@ -4,7 +4,6 @@ import type { SceneOptions } from '../body/mjcf';
 import { SimAlpha } from '../game/sim-alpha';
 import { rollPitchYaw, wrapAngle, type Vec3 } from '../math/vec';
 import { seededRandom } from '../math/random';
-import { DEFAULT_MIND_PARAMS } from '../mind/params';
 import { LocalPredictor } from '../mind/predictor';
 import { ContactLog } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
@@ -13,6 +12,7 @@ import { manualClock } from '../game/clock';
 import { Stepper } from '../game/stepper';
 import { studyMind, throwAttack } from './record';
 import { ATTACKS, attackKey } from './regions';
+import { simBetaScene } from '../mind/sim-beta-scene';
 
 export interface AttackOutcome {
   attack: string;
@@ -31,7 +31,7 @@ export interface AttackOutcome {
 
 /** Settled like a study clip (0.6 s), each attack thrown as the study throws it (seeded), then WATCH_S watched. */
 export async function attackTrials(mj: Mujoco, scene: SceneOptions, seed: number): Promise<AttackOutcome[]> {
-  const predictor = new LocalPredictor(mj, { ...scene, timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS });
+  const predictor = new LocalPredictor(mj, simBetaScene(scene));
   const out: AttackOutcome[] = [];
   try {
     for (const [i, attack] of ATTACKS.entries()) {

@@ -2,7 +2,6 @@
 // the manual clock) and stored; kept in memory for the trials, the replay check and the automated observer.
 import { DEFAULT_SCENE } from '../body/mjcf';
 import { fill } from '../i18n/catalog';
-import { DEFAULT_MIND_PARAMS } from '../mind/params';
 import { LocalPredictor } from '../mind/predictor';
 import type { Mujoco } from '../physics/load-mujoco';
 import { loadingDone, loadingProgress } from '../ui/messages';
@@ -12,6 +11,7 @@ import { recordClip, type RecordedClip } from './record';
 import { REGIONS } from './regions';
 import type { StudyStore } from './store';
 import { STUDY_TEXT } from './strings';
+import { simBetaScene } from '../mind/sim-beta-scene';
 
 /** The clips' format; a change makes every browser record them afresh. */
 const CLIP_FORMAT = 'clip-v2';
@@ -36,10 +36,7 @@ export class ClipLibrary {
   /** Every clip the trials need, the loading screen showing the progress. */
   async record(trials: readonly Trial[]): Promise<void> {
     const needed = [...new Map(trials.map((tr) => [clipId(tr), tr])).values()];
-    const predictor = new LocalPredictor(this.mj, {
-      ...DEFAULT_SCENE,
-      timestepS: DEFAULT_MIND_PARAMS.simBetaTimestepS,
-    });
+    const predictor = new LocalPredictor(this.mj, simBetaScene(DEFAULT_SCENE));
     try {
       for (const [i, trial] of needed.entries()) {
         const id = clipId(trial);
