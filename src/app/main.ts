@@ -285,18 +285,8 @@ installAutomation(
     },
     clock: () => {
       const { stepper, alpha, workerRestarts, falls } = need();
-      const { ranS, heldS, holds, droppedS } = stepper;
       const decisionLatenciesMs = [...(alpha.mind?.decisionLatenciesMs ?? [])];
-      return {
-        ranS,
-        realTimeFactor: stepper.simRate.rate(),
-        heldS,
-        holds,
-        droppedS,
-        workerRestarts,
-        falls,
-        decisionLatenciesMs,
-      };
+      return { ...stepper.figures(), workerRestarts, falls, decisionLatenciesMs };
     },
   },
   ready,

@@ -74,6 +74,12 @@ export class Stepper<W extends SteppedWorld = SimAlpha> {
     return this.askedSteps + this.owedSteps > 0;
   }
 
+  /** The clock's figures: Sim α time run, its rate against the wall clock, time held and dropped. */
+  figures(): { ranS: number; realTimeFactor: number; heldS: number; holds: number; droppedS: number } {
+    const { ranS, heldS, holds, droppedS } = this;
+    return { ranS, realTimeFactor: this.simRate.rate(), heldS, holds, droppedS };
+  }
+
   /** Forget the time owed (a new world starts from its own time). */
   restart(): void {
     this.accumulatorS = 0;

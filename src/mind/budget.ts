@@ -2,6 +2,7 @@
 // one member costs is measured from every result (its busiest worker's steps against its wall time); a request is
 // then planned to arrive within the deadline: a horizon only as long as the predicted time to contact plus a margin,
 // and as many ensemble members as fit. A result that arrives after its deadline is late, and counted.
+import type { MindParams } from './params';
 
 /** The horizon reaches this far past the trigger's time to contact (the fist's contact, then the decision's), s. */
 export const HORIZON_MARGIN_S = 0.15;
@@ -54,6 +55,35 @@ export function planPrediction(timeToContactS: number, stepMs: number, lim: Budg
   while (members > 1 && expected(members) > lim.deadlineMs) members--;
   return { horizonS, members, expectedMs: expected(members) };
 }
+
+/** The mind's settings the budget reads. */
+export type BudgetParams = Pick<
+  MindParams,
+  | 'horizonS'
+  | 'simBetaTimestepS'
+  | 'ensembleSize'
+  | 'predictionDeadlineMs'
+  | 'modelledStepCostUs'
+  | 'predictionLatencyS'
+>;
+
+/**
+ * The plan for a request: from the measured step cost in real time (stepMs), from the modelled one under the manual
+ * clock (stepMs undefined; the exact mode models a machine that costs nothing, so every member fits).
+ */
+export function planRequest(p: BudgetParams, timeToContactS: number, stepMs: number | undefined, workers: number) {
+  return planPrediction(timeToContactS, stepMs ?? p.modelledStepCostUs / 1000, {
+    horizonS: p.horizonS,
+    timestepS: p.simBetaTimestepS,
+    ensembleSize: p.ensembleSize,
+    workers,
+    deadlineMs: p.predictionDeadlineMs,
+  });
+}
+
+/** Under the manual clock, the wall time a result of `steps` (its busiest worker's) is taken to have cost, ms. */
+export const modelledCostMs = (p: BudgetParams, steps: number): number =>
+  p.modelledStepCostUs > 0 ? resultCostMs(steps, p.modelledStepCostUs / 1000) : p.predictionLatencyS * 1000;
 
 /** The running cost of a step, and the count of results and late ones. */
 export class PredictionBudget {

@@ -9,7 +9,7 @@
 import { SIDES, hand, type Side } from '../body/roles';
 import type { Reach } from '../control/reach';
 import { seededRandom } from '../math/random';
-import { planPrediction, PredictionBudget, resultCostMs, type PredictionPlan } from './budget';
+import { modelledCostMs, planRequest, PredictionBudget, type PredictionPlan } from './budget';
 import { add, scale, type Vec3 } from '../math/vec';
 import type { LogEvent } from './events';
 import { handPlanTarget, type HandPlan } from './hand-plan';
@@ -220,28 +220,6 @@ export class PredictionScheduler {
     return firstWithinReach(path, w.time, targets, touching, undefined, THREAT_SAMPLE_S) !== undefined;
   }
 
-  /**
-   * The plan for a request: from the measured step cost in real time, from the modelled one under the manual clock
-   * (the exact mode models a machine that costs nothing, so every member fits).
-   */
-  private plan(trig: TriggerResult): PredictionPlan {
-    const p = this.params;
-    const stepMs = this.manualClock ? p.modelledStepCostUs / 1000 : this.budget.stepMs;
-    return planPrediction(trig.timeToContactS, stepMs, {
-      horizonS: p.horizonS,
-      timestepS: p.simBetaTimestepS,
-      ensembleSize: p.ensembleSize,
-      workers: this.predictor.workers,
-      deadlineMs: p.predictionDeadlineMs,
-    });
-  }
-
-  /** Under the manual clock, the wall time a result of `steps` (its busiest worker's) is taken to have cost, ms. */
-  private modelledCostMs(steps: number): number {
-    const p = this.params;
-    return p.modelledStepCostUs > 0 ? resultCostMs(steps, p.modelledStepCostUs / 1000) : p.predictionLatencyS * 1000;
-  }
-
   private request(
     w: MindWorld,
     side: Side,
@@ -253,7 +231,12 @@ export class PredictionScheduler {
     const id = this.nextId++;
     const t = w.time;
     const p = this.params;
-    const budgeted = this.plan(trig);
+    const budgeted = planRequest(
+      p,
+      trig.timeToContactS,
+      this.manualClock ? undefined : this.budget.stepMs,
+      this.predictor.workers,
+    );
     this.lastPlan = budgeted;
     const random = seededRandom((this.ensembleSeed ^ Math.imul(id, 0x9e3779b1)) >>> 0);
     const members = this.hands[side].members(plan, budgeted.members - 1, random).map((m) => ({ [side]: m }));
@@ -292,7 +275,7 @@ export class PredictionScheduler {
         if (this.pending !== pending) return;
         pending.result = r;
         this.betaSpeed = stats.speed;
-        const tookMs = this.manualClock ? this.modelledCostMs(stats.steps) : performance.now() - pending.requestWallMs;
+        const tookMs = this.manualClock ? modelledCostMs(p, stats.steps) : performance.now() - pending.requestWallMs;
         if (this.manualClock) pending.dueS = Math.max(pending.dueS, t + tookMs / 1000 + p.reactionDelayS);
         this.budget.record(stats.steps, stats.wallMs, tookMs, p.predictionDeadlineMs);
         const contacts = r.contacts.length;
