@@ -50,7 +50,7 @@ export function benchSimBeta(
 ): BetaFigure[] {
   const out: BetaFigure[] = [];
   for (const dt1Ms of dt1sMs) {
-    const beta = new World(mj, { ...scene, timestepS: dt1Ms / 1000 });
+    const beta = new World(mj, simBetaScene(scene, dt1Ms / 1000));
     const shortOf = new SimAlpha(mj, scene);
     shortOf.run(SETTLE_STEPS);
     const head = shortOf.bodyPos('vh', 'head');
