@@ -36,6 +36,21 @@ export interface VisitorFigures {
   pageErrors: string[];
   /** Messages a visitor saw (the on-page notices), by text. */
   notices: Record<string, number>;
+  /** Each click's story, from the mind's events in the 3 s after it (what a landed click lacked). */
+  clickStories: ClickStory[];
+}
+
+/** What the mind did about one click, and whether it landed. */
+export interface ClickStory {
+  /** Wall seconds into the run. */
+  atS: number;
+  landed: boolean;
+  /** Predictions asked for, results late, and the first reaction's Sim α time after the first prediction, ms. */
+  predictions: number;
+  late: number;
+  reactionAfterMs: number | undefined;
+  /** The VH's chest from where it stood at the start, m. */
+  offSpotM: number;
 }
 
 const quantile = (xs: number[], q: number) => {
@@ -58,6 +73,55 @@ async function clickAt(page: Page, region: 'head' | 'chest', dy: number, dz: num
   await page.waitForTimeout(ARRIVE_BEFORE_MS);
   await page.mouse.down();
   await page.mouse.up();
+}
+
+/** The mind's events since a click (Sim α time `at.t`), the score's landings since, and the VH's distance from its spot. */
+async function clickStory(
+  page: Page,
+  at: { t: number; landed: number },
+  spot: readonly number[],
+): Promise<Omit<ClickStory, 'atS'>> {
+  const now = await page.evaluate(
+    (t0) => ({
+      events: window.rvh.events().filter((e) => e.t >= t0),
+      landed: window.rvh.score().landed,
+      chest: window.rvh.state().vh.chest.pos,
+    }),
+    at.t,
+  );
+  const predictions = now.events.filter((e) => e.kind === 'prediction');
+  const reaction = now.events.find((e) => e.kind === 'reaction');
+  return {
+    landed: now.landed > at.landed,
+    predictions: predictions.length,
+    late: now.events.filter((e) => e.kind === 'result' && e.late).length,
+    reactionAfterMs: reaction && predictions.length ? (reaction.t - predictions[0].t) * 1000 : undefined,
+    offSpotM: Math.hypot(now.chest[0] - spot[0], now.chest[1] - spot[1]),
+  };
+}
+
+/** Landed clicks by what the mind did, and the landing share in each quarter of the run. */
+function storySummary(stories: readonly ClickStory[]): string[] {
+  const landed = stories.filter((c) => c.landed);
+  const unpredicted = landed.filter((c) => c.predictions === 0).length;
+  const unanswered = landed.filter((c) => c.predictions > 0 && c.reactionAfterMs === undefined).length;
+  const answered = landed.filter((c) => c.reactionAfterMs !== undefined);
+  const quarters = [0, 1, 2, 3].map((q) => {
+    const part = stories.filter((_, i) => Math.floor((4 * i) / stories.length) === q);
+    return `${part.filter((c) => c.landed).length}/${part.length}`;
+  });
+  const off = (xs: readonly ClickStory[]) =>
+    quantile(
+      xs.map((c) => c.offSpotM),
+      0.5,
+    ).toFixed(2);
+  return [
+    `  landed clicks: ${unpredicted} never predicted, ${unanswered} predicted but not answered, ${answered.length} answered (first reaction ${quantile(
+      answered.map((c) => c.reactionAfterMs!),
+      0.5,
+    ).toFixed(0)} ms median after the first prediction)`,
+    `  landed by quarter of the run: ${quarters.join(', ')}; VH off its spot (median) ${off(landed)} m when landed, ${off(stories.filter((c) => !c.landed))} m when not`,
+  ];
 }
 
 export async function benchVisitor(seconds: number, hog: boolean): Promise<VisitorFigures> {
@@ -86,14 +150,18 @@ export async function benchVisitor(seconds: number, hog: boolean): Promise<Visit
       await page.waitForTimeout(2000);
       const random = seededRandom(23);
       const before = await page.evaluate(() => ({ score: window.rvh.score(), clock: window.rvh.clock() }));
+      const spot = await page.evaluate(() => window.rvh.state().vh.chest.pos);
       const startMs = Date.now();
       let clicks = 0;
+      const clickStories: ClickStory[] = [];
       while (Date.now() - startMs < seconds * 1000) {
         const clickStartMs = Date.now();
         const region = clicks % 2 ? 'chest' : 'head';
+        const at = await page.evaluate(() => ({ t: window.rvh.state().time, landed: window.rvh.score().landed }));
         await clickAt(page, region, (2 * random() - 1) * SCATTER_M, (2 * random() - 1) * SCATTER_M);
         clicks++;
         await page.waitForTimeout(Math.max(0, CLICK_EVERY_MS - (Date.now() - clickStartMs)));
+        clickStories.push({ atS: (clickStartMs - startMs) / 1000, ...(await clickStory(page, at, spot)) });
       }
       await page.waitForTimeout(1000);
       const wallS = (Date.now() - startMs) / 1000;
@@ -124,6 +192,7 @@ export async function benchVisitor(seconds: number, hog: boolean): Promise<Visit
         },
         pageErrors,
         notices,
+        clickStories,
       };
     });
   } finally {
@@ -142,6 +211,7 @@ export function formatVisitor(f: VisitorFigures): string {
     `  real-time factor ${f.realTimeFactor.toFixed(2)}, held ${f.heldPerClickMs.toFixed(1)} ms per click (${f.clock.holds} holds), dropped ${f.clock.droppedS.toFixed(1)} s`,
     `  decision latency p50 ${f.latencyMs.p50.toFixed(0)} / p95 ${f.latencyMs.p95.toFixed(0)} / max ${f.latencyMs.max.toFixed(0)} ms (${f.latencyMs.n} reactions)`,
     `  results ${f.budget?.results ?? 0}, late ${f.budget?.late ?? 0}, stale ${f.budget?.stale ?? 0}, step ${(f.budget?.stepUs ?? 0).toFixed(0)} µs`,
+    ...storySummary(f.clickStories),
     `  notices: ${JSON.stringify(f.notices)}`,
     ...f.pageErrors.slice(0, 5).map((e) => `  page error: ${e}`),
   ].join('\n');
