@@ -51,6 +51,11 @@ export interface ClickStory {
   reactionAfterMs: number | undefined;
   /** The VH's chest from where it stood at the start, m. */
   offSpotM: number;
+  /** The decision contacts' patterns (① … ⑤), in order, and the results that found no contact. */
+  decisions: number[];
+  emptyResults: number;
+  /** Results that found a contact (a later one may still have been dropped as stale). */
+  contactResults: number;
 }
 
 const quantile = (xs: number[], q: number) => {
@@ -97,6 +102,9 @@ async function clickStory(
     late: now.events.filter((e) => e.kind === 'result' && e.late).length,
     reactionAfterMs: reaction && predictions.length ? (reaction.t - predictions[0].t) * 1000 : undefined,
     offSpotM: Math.hypot(now.chest[0] - spot[0], now.chest[1] - spot[1]),
+    decisions: now.events.flatMap((e) => (e.kind === 'decision' ? [e.pattern] : [])),
+    emptyResults: now.events.filter((e) => e.kind === 'result' && e.contacts === 0).length,
+    contactResults: now.events.filter((e) => e.kind === 'result' && e.contacts > 0).length,
   };
 }
 
@@ -110,6 +118,18 @@ function storySummary(stories: readonly ClickStory[]): string[] {
     const part = stories.filter((_, i) => Math.floor((4 * i) / stories.length) === q);
     return `${part.filter((c) => c.landed).length}/${part.length}`;
   });
+  const unansweredStories = landed.filter((c) => c.predictions > 0 && c.reactionAfterMs === undefined);
+  const patterns: Record<string, number> = {};
+  for (const c of unansweredStories) {
+    const key = c.decisions.length
+      ? [...new Set(c.decisions)].join('+')
+      : c.contactResults
+        ? 'contacts found, none decided (stale)'
+        : c.emptyResults
+          ? 'no contact found'
+          : 'no result';
+    patterns[key] = (patterns[key] ?? 0) + 1;
+  }
   const off = (xs: readonly ClickStory[]) =>
     quantile(
       xs.map((c) => c.offSpotM),
@@ -120,6 +140,7 @@ function storySummary(stories: readonly ClickStory[]): string[] {
       answered.map((c) => c.reactionAfterMs!),
       0.5,
     ).toFixed(0)} ms median after the first prediction)`,
+    `  the unanswered landed clicks by their decisions' patterns: ${JSON.stringify(patterns)}`,
     `  landed by quarter of the run: ${quarters.join(', ')}; VH off its spot (median) ${off(landed)} m when landed, ${off(stories.filter((c) => !c.landed))} m when not`,
   ];
 }
