@@ -10,6 +10,7 @@ import type { Vec3 } from '../math/vec';
 import { stepCommands } from '../mind/commands';
 import { avatarHandTarget, type AvatarHandPlan } from '../input/hand-plan';
 import type { Mind, MindSnapshot } from '../mind/mind';
+import type { ThreatTarget } from '../mind/trigger';
 import type { MindWorld } from '../mind/world-view';
 import { ContactLog, type TouchedPair } from '../physics/contact-log';
 import type { Mujoco } from '../physics/load-mujoco';
@@ -17,7 +18,6 @@ import type { HumanContact } from '../physics/sim';
 import { World } from '../world/world';
 import { FallWatch } from './fall-watch';
 import { Referee } from './referee';
-import { Stance, type StanceTargets } from './stance';
 
 export interface BodyState {
   pos: Vec3;
@@ -40,8 +40,8 @@ export class SimAlpha implements MindWorld {
   private readonly roles: Role[];
   /** Guard hand positions of each human, world, from the reset pose. */
   readonly guardHands: Record<HumanId, Record<Side, Vec3>>;
-  /** The VH's head and chest in the guard stance where it stands, with the fist's touching distance (stance.ts). */
-  private readonly stance: Stance;
+  /** The VH's head and chest in the guard stance, world, with the fist's touching distance (MindWorld.vhTargets). */
+  readonly vhTargets: Record<'head' | 'chest', ThreatTarget>;
   private punches: Punch[] = [];
   input: InputSource = IDLE_SOURCE;
   readonly stepMicros = new RollingStats(4096);
@@ -73,7 +73,7 @@ export class SimAlpha implements MindWorld {
     };
     const fist = Math.max(halfAxis('avatar', 'left_hand'), halfAxis('avatar', 'right_hand'));
     const target = (role: 'head' | 'chest') => ({ pos: this.bodyPos('vh', role), reachM: halfAxis('vh', role) + fist });
-    this.stance = new Stance({ head: target('head'), chest: target('chest') });
+    this.vhTargets = { head: target('head'), chest: target('chest') };
     this.fallWatch = new FallWatch(this.bodyPos('vh', 'waist')[2]);
   }
 
@@ -103,17 +103,8 @@ export class SimAlpha implements MindWorld {
     return this.world.getState();
   }
 
-  /** The VH's head and chest in the guard stance where it stands now (MindWorld.vhTargets). */
-  get vhTargets(): StanceTargets {
-    return this.stance.targets;
-  }
-  get vhGuardChest(): Vec3 {
-    return this.stance.guardChest;
-  }
-
   reset(): void {
     this.world.reset();
-    this.stance.reset();
     this.punches = [];
     this.referee.humansReset();
     this.touchedSinceReset.clear();
@@ -148,7 +139,6 @@ export class SimAlpha implements MindWorld {
       stepCommands(this.mind ? this.mind.update(this) : [], this.handPlans(now), now),
     );
     this.touchedSinceReset.record(t, contacts);
-    this.stance.follow(this.bodyPos('vh', 'chest'), this.world.timestep);
     const mindState = this.mind?.state;
     this.referee.vhAttacking((arm) => mindState?.[arm] === 'attack');
     for (const p of this.referee.contacts(contacts, this.punches)) this.stop(p);

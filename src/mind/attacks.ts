@@ -21,7 +21,7 @@ export const ATTACK_MAX_WAIST_SPEED_MPS = 0.15;
 /** Whether the VH stands where it can attack without losing its balance. */
 export function attackBalanced(w: MindWorld): boolean {
   const chest = w.bodyPos('vh', 'chest');
-  const guard = w.vhGuardChest;
+  const guard = w.vhTargets.chest.pos;
   const v = w.bodyVel('vh', 'waist');
   return (
     Math.hypot(chest[0] - guard[0], chest[1] - guard[1]) <= ATTACK_STANCE_M &&

@@ -16,8 +16,6 @@ export interface MindWorld {
    * threat is judged against them, not against where a dodge has taken the body.
    */
   readonly vhTargets: Readonly<Record<'head' | 'chest', ThreatTarget>>;
-  /** The VH's chest in the guard stance it was reset to, where it attacks from (attacks.ts: attackBalanced). */
-  readonly vhGuardChest: Vec3;
   readonly time: number;
   readonly timestep: number;
   bodyPos(human: 'vh' | 'avatar', role: Role): Vec3;
