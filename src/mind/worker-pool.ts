@@ -70,9 +70,6 @@ export class WorkerPool implements Predictor {
     );
   }
 
-  get size(): number {
-    return this.predictors.length;
-  }
   get workers(): number {
     return this.predictors.length;
   }
