@@ -93,14 +93,19 @@ export class PredictionBudget {
   /** The last result's wall time from request to arrival, ms. */
   lastRoundTripMs = 0;
 
-  /** A result arrived: its busiest worker ran `steps` steps in `wallMs`; it took `roundTripMs` against `deadlineMs`. */
-  record(steps: number, wallMs: number, roundTripMs: number, deadlineMs: number): void {
+  /**
+   * A result arrived: its busiest worker ran `steps` steps in `wallMs`; it took `roundTripMs` against `deadlineMs`.
+   * Returns whether it was late.
+   */
+  record(steps: number, wallMs: number, roundTripMs: number, deadlineMs: number): boolean {
     if (steps > 0 && Number.isFinite(wallMs) && wallMs >= 0) {
       const measured = wallMs / steps;
       this.stepMs = this.results ? this.stepMs + COST_SMOOTHING * (measured - this.stepMs) : measured;
     }
     this.results++;
     this.lastRoundTripMs = roundTripMs;
-    if (roundTripMs > deadlineMs) this.late++;
+    const late = roundTripMs > deadlineMs;
+    if (late) this.late++;
+    return late;
   }
 }

@@ -277,7 +277,7 @@ export class PredictionScheduler {
         this.betaSpeed = stats.speed;
         const tookMs = this.manualClock ? modelledCostMs(p, stats.steps) : performance.now() - pending.requestWallMs;
         if (this.manualClock) pending.dueS = Math.max(pending.dueS, t + tookMs / 1000 + p.reactionDelayS);
-        this.budget.record(stats.steps, stats.wallMs, tookMs, p.predictionDeadlineMs);
+        const late = this.budget.record(stats.steps, stats.wallMs, tookMs, p.predictionDeadlineMs);
         const contacts = r.contacts.length;
         this.log({
           t: w.time,
@@ -288,7 +288,7 @@ export class PredictionScheduler {
           contacts,
           wallMs: stats.wallMs,
           tookMs,
-          late: tookMs > p.predictionDeadlineMs,
+          late,
         });
         pending.arrived?.();
       },
