@@ -4,7 +4,7 @@
 import { SIDES, type Role, type Side } from '../body/roles';
 import { PUNCH_STOP_CONTACT_N, type Punch } from '../input/punch';
 import type { HumanContact } from '../physics/sim';
-import { EMPTY_SCORE, punchOutcome, touchOf, userFistOf, type Score, type Touch } from './score';
+import { EMPTY_SCORE, punchOutcome, touchOf, userFistOf, vhFistOf, type Score, type Touch } from './score';
 
 export class Referee {
   /** The round's score (rvh.score()); a reset of the humans keeps it. */
@@ -63,7 +63,8 @@ export class Referee {
       }
       const touch = this.touching.has(key) ? undefined : touchOf(c, (arm) => this.vhAttack[arm] !== undefined);
       if (!touch) continue;
-      const attack = touch.kind === 'on you' ? this.vhAttack[c.vhRole === 'left_hand' ? 'left' : 'right'] : undefined;
+      const fist = touch.kind === 'on you' ? vhFistOf(c) : undefined;
+      const attack = fist && this.vhAttack[fist];
       if (attack && !attack.landed) {
         attack.landed = true;
         this.score.landedOnYou++;

@@ -53,7 +53,7 @@ export function punchOutcome(touched: ReadonlySet<Role>): PunchOutcome {
 export function touchOf(c: HumanContact, attacking: (arm: Side) => boolean = () => true): Touch | undefined {
   const at = { vhRole: c.vhRole, avatarRole: c.avatarRole, pos: c.pos };
   if (isFist(c.avatarRole) && isTarget(c.vhRole)) return { kind: 'landed', ...at };
-  const vhFist = fistSide(c.vhRole);
+  const vhFist = vhFistOf(c);
   if (vhFist && isTarget(c.avatarRole)) return attacking(vhFist) ? { kind: 'on you', ...at } : undefined;
   if (isFist(c.avatarRole) && isArm(c.vhRole)) return { kind: 'blocked', ...at };
   return undefined;
@@ -63,3 +63,5 @@ const fistSide = (r: Role): Side | undefined => (r === 'left_hand' ? 'left' : r 
 
 /** Which of the avatar's fists a contact is of, if any. */
 export const userFistOf = (c: HumanContact): Side | undefined => fistSide(c.avatarRole);
+/** The VH's fist in a contact, if one of its bodies is a fist. */
+export const vhFistOf = (c: HumanContact): Side | undefined => fistSide(c.vhRole);
