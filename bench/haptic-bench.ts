@@ -7,6 +7,7 @@
 import type { Page } from '@playwright/test';
 import type { RvhApi } from '../src/app/automation';
 import { seededRandom } from '../src/math/random';
+import { quantileOfSorted } from '../src/math/rolling-stats';
 import { withChromium } from './chromium';
 import { PUNCH_PERIOD_S, punchAtVh } from './soak-bench';
 
@@ -81,8 +82,7 @@ type ForceRow = [number, number, number];
 
 export function spread(xs: readonly number[]): Spread {
   const s = [...xs].sort((a, b) => a - b);
-  const at = (q: number) => s[Math.min(s.length - 1, Math.floor(q * s.length))] ?? NaN;
-  return { n: s.length, p50: at(0.5), p99: at(0.99), max: s.length ? s[s.length - 1] : NaN };
+  return { n: s.length, p50: quantileOfSorted(s, 0.5), p99: quantileOfSorted(s, 0.99), max: quantileOfSorted(s, 1) };
 }
 
 /** Frames counted in each whole second from `fromMs` (times in ms), the partial last second left out. */

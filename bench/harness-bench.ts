@@ -3,6 +3,7 @@
 // simulated millisecond. Printed, never asserted.
 import type { Page } from '@playwright/test';
 import type { RvhApi } from '../src/app/automation';
+import { quantile } from '../src/math/rolling-stats';
 import { withChromium } from './chromium';
 
 declare global {
@@ -38,8 +39,7 @@ async function stepCalls(page: Page, calls: number): Promise<number[]> {
 }
 
 const summary = (xs: number[]) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return { median: s[Math.floor(s.length / 2)], mean: xs.reduce((a, b) => a + b, 0) / xs.length };
+  return { median: quantile(xs, 0.5), mean: xs.reduce((a, b) => a + b, 0) / xs.length };
 };
 
 export async function benchHarness(): Promise<HarnessFigures> {

@@ -7,6 +7,7 @@ import type { Page } from '@playwright/test';
 import type { RvhApi, RvhClock } from '../src/app/automation';
 import type { Score } from '../src/game/score';
 import { seededRandom } from '../src/math/random';
+import { quantile } from '../src/math/rolling-stats';
 import { withChromium } from './chromium';
 
 declare global {
@@ -57,11 +58,6 @@ export interface ClickStory {
   /** Results that found a contact (a later one may still have been dropped as stale). */
   contactResults: number;
 }
-
-const quantile = (xs: number[], q: number) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s.length ? s[Math.min(s.length - 1, Math.floor(q * s.length))] : NaN;
-};
 
 /** A process spinning one core until killed. */
 const cpuHog = (): ChildProcess => spawn(process.execPath, ['-e', 'for(;;){}'], { stdio: 'ignore' });

@@ -1,4 +1,16 @@
-// Mean and percentiles over the last N samples (step times for the HUD and the benchmark).
+// Mean and percentiles over the last N samples (step times for the HUD and the benchmark), and the one quantile rule
+// the benches use too.
+
+/** The q-quantile of ascending `sorted`: its element at ⌊q·n⌋ (the last for q = 1); NaN for none. */
+export const quantileOfSorted = (sorted: ArrayLike<number>, q: number): number =>
+  sorted.length ? sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] : NaN;
+
+/** The q-quantile of `xs` (quantileOfSorted of a sorted copy). */
+export const quantile = (xs: readonly number[], q: number): number =>
+  quantileOfSorted(
+    [...xs].sort((a, b) => a - b),
+    q,
+  );
 export class RollingStats {
   private readonly buf: Float64Array;
   private n = 0;
@@ -21,7 +33,7 @@ export class RollingStats {
   summary(): { mean: number; median: number; p99: number } {
     if (this.n === 0) return { mean: 0, median: 0, p99: 0 };
     const xs = Array.from(this.buf.subarray(0, this.n)).sort((a, b) => a - b);
-    const pick = (q: number) => xs[Math.min(xs.length - 1, Math.floor(q * xs.length))];
-    return { mean: xs.reduce((s, x) => s + x, 0) / xs.length, median: pick(0.5), p99: pick(0.99) };
+    const mean = xs.reduce((s, x) => s + x, 0) / xs.length;
+    return { mean, median: quantileOfSorted(xs, 0.5), p99: quantileOfSorted(xs, 0.99) };
   }
 }
