@@ -38,15 +38,24 @@ async function setUp(page: Page, participant: string): Promise<void> {
 /** The scripted participant's answer to trial i (keys 1–4): not always right, so the matrix has off-diagonals. */
 const keyFor = (i: number) => String((i % 4) + 1);
 
-test('a scripted participant does a short study with the keyboard; export, matrix and reload agree', async ({
+// One test, so that the 16 clips are recorded once (real Sim α runs, the longest part of it).
+test('a scripted participant does a short study with the keyboard; export, matrix and reload agree; a recorded clip replayed is the recording, frame by frame, and the avatar is not drawn', async ({
   page,
 }) => {
   const errors = await openStudy(page);
   await setUp(page, 'p, "1"');
   const trials = 16;
+  // The first clip waits for the set-up's recordings (real Sim α runs; slow on a busy machine).
+  await expect(page.locator('#answers button').first()).toBeEnabled({ timeout: 90_000 });
+  expect(await page.evaluate(() => window.study.clipCount())).toBe(trials);
+  for (const i of [0, trials - 1]) {
+    const r = await page.evaluate((i) => window.study.replayCheck(i), i);
+    expect(r.frames).toBeGreaterThan(30);
+    expect(r.maxDifference).toBeLessThan(1e-6);
+    expect(r.avatarMeshesDrawn).toBe(0);
+  }
   for (let i = 0; i < trials; i++) {
-    // The first clip waits for the set-up's recordings (real Sim α runs; slow on a busy machine).
-    await expect(page.locator('#trial-count')).toHaveText(`Clip ${i + 1} of ${trials}`, { timeout: 90_000 });
+    await expect(page.locator('#trial-count')).toHaveText(`Clip ${i + 1} of ${trials}`);
     await expect(page.locator('#answers button').first()).toBeEnabled({ timeout: 60_000 });
     await page.keyboard.press(keyFor(i));
   }
@@ -89,20 +98,6 @@ test('a scripted participant does a short study with the keyboard; export, matri
   expect(await readMatrix('reaction')).toHaveLength(4);
   expect(await page.evaluate(() => window.study.answers())).toEqual(stored);
   expect(errors).toEqual([]);
-});
-
-test('a recorded clip replayed is the recording, frame by frame, and the avatar is not drawn', async ({ page }) => {
-  await openStudy(page);
-  await setUp(page, 'replay');
-  await expect(page.locator('#answers button').first()).toBeEnabled({ timeout: 60_000 });
-  const count = await page.evaluate(() => window.study.clipCount());
-  expect(count).toBe(16);
-  for (const i of [0, count - 1]) {
-    const r = await page.evaluate((i) => window.study.replayCheck(i), i);
-    expect(r.frames).toBeGreaterThan(30);
-    expect(r.maxDifference).toBeLessThan(1e-6);
-    expect(r.avatarMeshesDrawn).toBe(0);
-  }
 });
 
 test('the study screens have every string in Japanese and English', async ({ page }) => {
