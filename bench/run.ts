@@ -29,6 +29,7 @@ import { benchHaptic, TARGET_FORCE_HZ, TARGET_MAX_FPS, type PerSecond, type Spre
 import { benchChaos } from './chaos-bench';
 import { benchHarness } from './harness-bench';
 import { benchVisitor, formatVisitor } from './visitor-bench';
+import { benchModelledVisitor, type ModelledVisitorRun } from './visitor-model-bench';
 import {
   benchLiveness,
   PUNCH_STEPS,
@@ -481,6 +482,42 @@ async function visitorBench(): Promise<void> {
   writeResult('visitor.json', { seconds, runs });
 }
 
+/**
+ * Issue 23's visitor in Node: the live bench's clicks under the modelled manual clock, over seeds (RVH_MODEL_S a
+ * seed, default 120; RVH_MODEL_COST_US a Sim α step, default 200; RVH_MODEL_SEEDS, comma-separated).
+ */
+async function visitorModelBench(): Promise<void> {
+  const seconds = Number(process.env.RVH_MODEL_S ?? 120);
+  const costUs = Number(process.env.RVH_MODEL_COST_US ?? 200);
+  const seeds = (process.env.RVH_MODEL_SEEDS ?? '7,11,13,17,19,23,29,31').split(',').map(Number);
+  console.log(
+    `\n== The visitor under the modelled manual clock (issue 23): a click every 3 s, ${seconds} s a seed, a step modelled at ${costUs} µs ==`,
+  );
+  const mj = await nodeMujoco();
+  const runs: ModelledVisitorRun[] = [];
+  for (const seed of seeds) runs.push(benchModelledVisitor(mj, seed, seconds, costUs));
+  const row = (name: string, rs: readonly ModelledVisitorRun[]) => {
+    const sum = (f: (r: ModelledVisitorRun) => number) => rs.reduce((a, r) => a + f(r), 0);
+    const clicks = sum((r) => r.clicks);
+    const landed = sum((r) => r.score.landed);
+    return [
+      name,
+      String(sum((r) => r.falls)),
+      `${landed} of ${clicks} (${fixed((100 * landed) / clicks, 1)} %)`,
+      `${sum((r) => r.score.blocked)} / ${sum((r) => r.score.dodged)}`,
+      `${sum((r) => r.score.vhAttacks)} / ${sum((r) => r.score.landedOnYou)}`,
+    ];
+  };
+  console.log(
+    table(
+      ['seed', 'falls', 'clicks landed', 'blocked / dodged', 'VH attacks / landed on you'],
+      [...runs.map((r) => row(String(r.seed), [r])), row('all', runs)],
+    ),
+  );
+  console.log('Targets (issue 23, live): 0 falls; ≤ 10 % of clicks land; VH landings ≤ VH attacks');
+  writeResult('visitor-model.json', { seconds, costUs, runs });
+}
+
 /** Median of the defined values, s → ms; '—' for none. */
 function medianMs(xs: readonly (number | undefined)[]): string {
   const v = xs.flatMap((x) => (x === undefined ? [] : [x * 1000])).sort((a, b) => a - b);
@@ -588,6 +625,7 @@ const BENCHES: Record<string, () => Promise<void>> = {
   liveness: livenessBench,
   harness: harnessBench,
   visitor: visitorBench,
+  'visitor-model': visitorModelBench,
   mocap: mocapBench,
 };
 

@@ -17,10 +17,10 @@ declare global {
 }
 
 /** Between clicks, and from the pointer's arrival to the click, ms. */
-const CLICK_EVERY_MS = 3000;
+export const CLICK_EVERY_MS = 3000;
 const ARRIVE_BEFORE_MS = 150;
 /** Clicked points scatter this far around the region's centre (VH frame: y left, z up), m. */
-const SCATTER_M = 0.04;
+export const SCATTER_M = 0.04;
 
 export interface VisitorFigures {
   hog: boolean;
