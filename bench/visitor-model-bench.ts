@@ -1,7 +1,7 @@
 // The visitor's clicks in Node under the modelled manual clock (issue 23): the live bench's click pattern (one
 // punch every 3 s, head and chest in turn, scattered ±4 cm), the default settings with spontaneous attacks, and
 // each prediction's result due after its rollout's modelled cost. Deterministic for a seed, two minutes of Sim α
-// in about one minute of wall time, so a change to the balance or the reactions can be judged on falls and
+// in about two minutes of wall time, so a change to the balance or the reactions can be judged on falls and
 // landings over many seeds before the 20 minutes of the live bench. Figures are printed, never asserted.
 import type { Score } from '../src/game/score';
 import { SimAlpha } from '../src/game/sim-alpha';
