@@ -5,7 +5,7 @@ import { expect, type Page } from '@playwright/test';
 import { test } from './helpers';
 import type { StudyApi } from '../src/study/page';
 import { REGIONS } from '../src/study/regions';
-import { fromCsv, type Answer } from '../src/study/results';
+import { fromCsv, toCsv, type Answer } from '../src/study/results';
 import { STRINGS } from '../src/study/strings';
 
 declare global {
@@ -111,4 +111,36 @@ test('the study screens have every string in Japanese and English', async ({ pag
     expect(texts.length).toBe(keys.length);
     for (const [i, text] of texts.entries()) expect(text, keys[i]).toBe(STRINGS[lang][keys[i] as 'setup.title']);
   }
+});
+
+test('an attacked region with no answers is an empty row of the matrix, not a row of 0.000', async ({ page }) => {
+  const errors = await openStudy(page);
+  await page.selectOption('#lang', 'en');
+  await page.click('#show-results');
+  // The screen is shown (and its import handler set) once the store has been read.
+  await expect(page.locator('#matrices')).toHaveText('No answers yet.');
+  // Two answers, both to head-left attacks: the other three rows have none.
+  const answers: Answer[] = [0, 1].map((trial) => ({
+    participant: 'p',
+    trial,
+    attack: { region: 'head-left', arm: 'right' },
+    condition: 'reaction',
+    occlusion: 1,
+    answer: trial ? 'head-right' : 'head-left',
+    correct: !trial,
+    responseMs: 900,
+    training: false,
+  }));
+  await page.setInputFiles('#import', {
+    name: 'two.csv',
+    mimeType: 'text/csv',
+    buffer: Buffer.from(toCsv(answers)),
+  });
+  const rows = page.locator('table.confusion[data-kind="ours"][data-condition="reaction"] tbody tr');
+  await expect(rows).toHaveCount(4);
+  const cells = await rows.evaluateAll((trs) =>
+    trs.map((r) => [...r.querySelectorAll('td')].map((td) => td.textContent)),
+  );
+  expect(cells).toEqual([['0.500', '0.500', '0.000', '0.000'], ...[1, 2, 3].map(() => ['', '', '', ''])]);
+  expect(errors).toEqual([]);
 });

@@ -43,13 +43,18 @@ export class ResultsScreen {
         const section = document.createElement('div');
         section.className = 'matrices';
         const occ = occlusion < 1 ? ` · ${say('results.occlusion', { percent: Math.round(occlusion * 100) })}` : '';
+        const matrix = confusionMatrix(mine);
         section.append(
           matrixBlock(
             `${conditionText(condition)}${occ}`,
-            confusionMatrix(mine).shares,
+            matrix.shares,
             accuracy(mine),
             condition,
             occlusion,
+            'ours',
+            {
+              rowsAnswered: matrix.answersPerRow.map((n) => n > 0),
+            },
           ),
         );
         if (occlusion === 1) {
@@ -105,7 +110,8 @@ export class ResultsScreen {
       const usable = clips.filter((c) => clips.filter((d) => d.condition === c.condition).length >= 2);
       for (const r of leaveOneOut(usable, window)) {
         const title = `${say(OBSERVER_WINDOW_TEXT[window])} · ${conditionText(r.condition)}`;
-        box.append(matrixBlock(title, r.matrix.shares, r.accuracy, r.condition, 1, 'observer'));
+        const rowsAnswered = r.matrix.answersPerRow.map((n) => n > 0);
+        box.append(matrixBlock(title, r.matrix.shares, r.accuracy, r.condition, 1, 'observer', { rowsAnswered }));
       }
     }
   }
@@ -119,6 +125,8 @@ function matrixBlock(
   condition: Condition,
   occlusion: number,
   kind: 'ours' | 'paper' | 'observer' = 'ours',
+  /** Which attacked regions have answers: a row without is left empty (a share of nothing is no 0.000). */
+  { rowsAnswered }: { rowsAnswered?: readonly boolean[] } = {},
 ): HTMLElement {
   const block = document.createElement('div');
   const table = document.createElement('table');
@@ -134,10 +142,11 @@ function matrixBlock(
   shares.forEach((row, i) => {
     const line = body.insertRow();
     line.append(cell('th', regionText[i]));
+    const answered = rowsAnswered?.[i] ?? true;
     for (const v of row) {
-      const td = cell('td', v.toFixed(3));
+      const td = cell('td', answered ? v.toFixed(3) : '');
       // Heat map: the share as the cell's warmth.
-      td.style.background = `rgba(224, 80, 48, ${(0.1 + 0.8 * v).toFixed(3)})`;
+      if (answered) td.style.background = `rgba(224, 80, 48, ${(0.1 + 0.8 * v).toFixed(3)})`;
       line.append(td);
     }
   });
