@@ -17,6 +17,13 @@ describe('study strings', () => {
   });
   it('label every region and confidence level', () => {
     expect(REGIONS.map((r) => STUDY_TEXT[`region.${r}`].ja)).toEqual(['左頭', '右頭', '左胸', '右胸']);
+    // Whose left: the VH's own (regions.ts), not the participant's, who faces it.
+    expect(REGIONS.map((r) => STUDY_TEXT[`region.${r}`].en)).toEqual([
+      'Head, the VH’s left',
+      'Head, the VH’s right',
+      'Chest, the VH’s left',
+      'Chest, the VH’s right',
+    ]);
     for (const level of [1, 2, 3, 4, 5]) expect(STUDY_TEXT[`confidence.${level}` as StudyKey]).toBeDefined();
   });
   it('fill in {params}', () => {
@@ -26,7 +33,7 @@ describe('study strings', () => {
     expect(fill(STUDY_TEXT['trial.progress'], { n: 3 }).en).toBe('Clip 3 of {total}');
     const region = STUDY_TEXT['region.chest-left'];
     expect(fill(STUDY_TEXT['feedback.incorrect'], { region })).toEqual({
-      en: 'Not this time: the attack was at Chest, left.',
+      en: 'Not this time: the attack was at Chest, the VH’s left.',
       ja: '不正解です。攻撃されたのは左胸でした。',
     });
   });
