@@ -52,9 +52,7 @@ export class ResultsScreen {
             condition,
             occlusion,
             'ours',
-            {
-              rowsAnswered: matrix.answersPerRow.map((n) => n > 0),
-            },
+            matrix.answersPerRow,
           ),
         );
         if (occlusion === 1) {
@@ -110,8 +108,8 @@ export class ResultsScreen {
       const usable = clips.filter((c) => clips.filter((d) => d.condition === c.condition).length >= 2);
       for (const r of leaveOneOut(usable, window)) {
         const title = `${say(OBSERVER_WINDOW_TEXT[window])} · ${conditionText(r.condition)}`;
-        const rowsAnswered = r.matrix.answersPerRow.map((n) => n > 0);
-        box.append(matrixBlock(title, r.matrix.shares, r.accuracy, r.condition, 1, 'observer', { rowsAnswered }));
+        const m = r.matrix;
+        box.append(matrixBlock(title, m.shares, r.accuracy, r.condition, 1, 'observer', m.answersPerRow));
       }
     }
   }
@@ -125,8 +123,8 @@ function matrixBlock(
   condition: Condition,
   occlusion: number,
   kind: 'ours' | 'paper' | 'observer' = 'ours',
-  /** Which attacked regions have answers: a row without is left empty (a share of nothing is no 0.000). */
-  { rowsAnswered }: { rowsAnswered?: readonly boolean[] } = {},
+  /** The answers per attacked region, where known: a row with none is left empty (a share of nothing is no 0.000). */
+  answersPerRow?: readonly number[],
 ): HTMLElement {
   const block = document.createElement('div');
   const table = document.createElement('table');
@@ -142,7 +140,7 @@ function matrixBlock(
   shares.forEach((row, i) => {
     const line = body.insertRow();
     line.append(cell('th', regionText[i]));
-    const answered = rowsAnswered?.[i] ?? true;
+    const answered = (answersPerRow?.[i] ?? 1) > 0;
     for (const v of row) {
       const td = cell('td', answered ? v.toFixed(3) : '');
       // Heat map: the share as the cell's warmth.
