@@ -45,10 +45,12 @@ export function benchModelledVisitor(
   world.onFallen = () => falls++;
   const random = seededRandom(23 + seed);
   const everySteps = Math.round(CLICK_EVERY_MS / 1000 / world.timestep);
+  // Half a period in, so the first click meets a VH that has stood a while (an odd period would never match ½).
+  const firstStep = Math.floor(everySteps / 2);
   const steps = Math.round(seconds / world.timestep);
   let clicks = 0;
   for (let i = 0; i < steps; i++) {
-    if (i % everySteps === everySteps / 2) {
+    if (i % everySteps === firstStep) {
       const c = world.bodyPos('vh', clicks % 2 ? 'chest' : 'head');
       const scatter = () => (2 * random() - 1) * SCATTER_M;
       world.punch({
