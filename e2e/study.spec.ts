@@ -100,6 +100,36 @@ test('a scripted participant does a short study with the keyboard; export, matri
   expect(errors).toEqual([]);
 });
 
+test('a session shows its clips’ recording progress, and one stopped part-way keeps the answers given', async ({
+  page,
+}) => {
+  const errors = await openStudy(page);
+  await page.selectOption('#lang', 'en');
+  await page.fill('#participant', 'stops early');
+  await page.fill('#clips', '8');
+  await page.uncheck('#cond-none');
+  await page.click('#start');
+  await expect(page.locator('#loading')).toBeVisible();
+  await expect(page.locator('#loading-text')).toHaveText(/^Recording the clips: \d of 8$/);
+  for (let i = 0; i < 3; i++) {
+    await expect(page.locator('#trial-count')).toHaveText(`Clip ${i + 1} of 8`);
+    await expect(page.locator('#answers button').first()).toBeEnabled({ timeout: 90_000 });
+    await page.keyboard.press(keyFor(i));
+  }
+  await expect(page.locator('#trial-count')).toHaveText('Clip 4 of 8');
+  await page.click('#stop-session');
+  await expect(page.locator('#results')).toBeVisible();
+  await expect(page.locator('#results-message')).toHaveText(
+    'The session was stopped after 3 of 8 clips. Its answers are kept.',
+  );
+  const kept = await page.evaluate(() => window.study.answers());
+  expect(kept.map((a) => a.trial)).toEqual([0, 1, 2]);
+  await page.reload();
+  await page.evaluate(() => window.study.ready);
+  expect(await page.evaluate(() => window.study.answers())).toEqual(kept);
+  expect(errors).toEqual([]);
+});
+
 test('the study screens have every string in Japanese and English', async ({ page }) => {
   const html = readFileSync(new URL('../study.html', import.meta.url), 'utf8');
   const keys = [...html.matchAll(/data-t="([^"]+)"/g)].map((m) => m[1]);

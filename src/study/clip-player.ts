@@ -18,6 +18,8 @@ export interface ReplayCheck {
 
 export class ClipPlayer {
   private readonly view: View;
+  /** The play() in progress; a newer one, or stop(), ends it. */
+  private playing = 0;
 
   constructor(mj: Mujoco) {
     // A world in its starting pose builds the meshes and places the camera; the clips then pose the meshes.
@@ -34,13 +36,15 @@ export class ClipPlayer {
     window.addEventListener('resize', () => this.view.render());
   }
 
-  /** Play a clip once, in real time, up to the trial's share of the punch. */
+  /** Play a clip once, in real time, up to the trial's share of the punch (or until stop()). */
   play(clip: RecordedClip, occlusion: number): Promise<void> {
     const endS = shownUntilS(clip, occlusion);
     const last = clip.frames.reduce((n, f, i) => (f.t <= endS ? i : n), 0);
+    const playing = ++this.playing;
     return new Promise((resolve) => {
       const t0 = performance.now();
       const draw = () => {
+        if (playing !== this.playing) return resolve();
         const i = Math.min(last, Math.floor((performance.now() - t0) / 1000 / clip.dtS));
         this.poseFrame(clip, i);
         this.view.render();
@@ -49,6 +53,11 @@ export class ClipPlayer {
       };
       requestAnimationFrame(draw);
     });
+  }
+
+  /** The clip playing stops where it is. */
+  stop(): void {
+    this.playing++;
   }
 
   /** Every frame of a clip drawn as a trial draws it, without the clock, each compared with its recording. */

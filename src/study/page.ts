@@ -53,8 +53,12 @@ class StudyPage {
       el('error').hidden = false;
       return;
     }
-    for (const trial of trials) {
+    for (const [done, trial] of trials.entries()) {
       const answer = await this.trials.run(design, trial, this.clips.of(trial), trials.length);
+      if (!answer) {
+        await this.results.show(say('study.stopped', { n: done, total: trials.length }));
+        return;
+      }
       try {
         await this.store.addAnswers([answer]);
       } catch (e) {

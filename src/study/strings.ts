@@ -40,6 +40,7 @@ export const STUDY_TEXT = defineCatalog('study', {
   'trial.progress': { en: 'Clip {n} of {total}', ja: '{n} / {total} 本目' },
   'trial.practice': { en: 'Practice', ja: '練習' },
   'trial.question': { en: 'Which region was attacked?', ja: 'どの領域が攻撃されましたか？' },
+  'trial.stop': { en: 'Stop the session', ja: 'セッションを中止' },
   'trial.keys': { en: 'Click a region or press 1–4.', ja: '領域をクリックするか、1〜4 のキーを押してください。' },
   'region.head-left': { en: 'Head, the VH’s left', ja: '左頭' },
   'region.head-right': { en: 'Head, the VH’s right', ja: '右頭' },
@@ -57,6 +58,10 @@ export const STUDY_TEXT = defineCatalog('study', {
     ja: '不正解です。攻撃されたのは{region}でした。',
   },
   'feedback.next': { en: 'Next', ja: '次へ' },
+  'study.stopped': {
+    en: 'The session was stopped after {n} of {total} clips. Its answers are kept.',
+    ja: '{total} 本中 {n} 本でセッションを中止しました。回答は保存されています。',
+  },
   'study.done': { en: 'Thank you. The study is over.', ja: 'ご協力ありがとうございました。実験は終了です。' },
   'results.title': { en: 'Results', ja: '結果' },
   'results.withReaction': { en: 'With reaction', ja: '反応動作を行う場合' },

@@ -15,14 +15,26 @@ const FEEDBACK_MS = 1200;
 export class TrialScreen {
   /** Set while a trial waits for its answer (or confidence). */
   private pendingKey: ((key: string) => void) | undefined;
+  /** Ends the wait for an answer without one (the session stopped). */
+  private cancelChoice: (() => void) | undefined;
+  private stopped = false;
 
   constructor(private readonly player: ClipPlayer) {
     window.addEventListener('keydown', (ev) => this.pendingKey?.(ev.key));
   }
 
-  /** Show the trial (one of `total` in the session), play its clip once and wait for the answer. */
-  async run(design: StudyDesign, trial: Trial, clip: RecordedClip, total: number): Promise<Answer> {
+  /**
+   * Show the trial (one of `total` in the session), play its clip once and wait for the answer; undefined if the
+   * session is stopped first (the stop button), the trial unanswered.
+   */
+  async run(design: StudyDesign, trial: Trial, clip: RecordedClip, total: number): Promise<Answer | undefined> {
     showScreen('trial');
+    this.stopped = false;
+    el('stop-session').onclick = () => {
+      this.stopped = true;
+      this.player.stop();
+      this.cancelChoice?.();
+    };
     const practice = trial.training ? `${say('trial.practice')} · ` : '';
     el('trial-count').textContent = practice + say('trial.progress', { n: trial.index + 1, total });
     el('feedback').textContent = '';
@@ -31,6 +43,7 @@ export class TrialScreen {
     const buttons = this.answerButtons();
     buttons.forEach((b) => (b.disabled = true));
     await this.player.play(clip, trial.occlusion);
+    if (this.stopped) return undefined;
     buttons.forEach((b) => (b.disabled = false));
     const shownMs = performance.now();
     const answer = await this.choose(
@@ -39,11 +52,14 @@ export class TrialScreen {
     );
     const responseMs = performance.now() - shownMs;
     buttons.forEach((b) => (b.disabled = true));
+    if (answer === undefined) return undefined;
     let confidence: number | undefined;
     if (design.confidence) {
       el('confidence-row').hidden = false;
       const levels = this.confidenceButtons();
-      confidence = CONFIDENCE_LEVELS[Number(await this.choose(levels, CONFIDENCE_LEVELS.map(String)))];
+      const level = await this.choose(levels, CONFIDENCE_LEVELS.map(String));
+      if (level === undefined) return undefined;
+      confidence = CONFIDENCE_LEVELS[Number(level)];
     }
     const region = REGIONS[Number(answer)];
     if (trial.training) {
@@ -57,14 +73,17 @@ export class TrialScreen {
     return answerTo(trial, { participant: design.participant, answer: region, responseMs, confidence });
   }
 
-  /** Resolves with the index of the button clicked or of the key pressed. */
-  private choose(buttons: HTMLButtonElement[], keys: string[]): Promise<string> {
+  /** Resolves with the index of the button clicked or of the key pressed; undefined if the session stops. */
+  private choose(buttons: HTMLButtonElement[], keys: string[]): Promise<string | undefined> {
     return new Promise((resolve) => {
-      const pick = (i: number) => {
+      const end = (choice: string | undefined) => {
         this.pendingKey = undefined;
+        this.cancelChoice = undefined;
         buttons.forEach((b) => (b.onclick = null));
-        resolve(String(i));
+        resolve(choice);
       };
+      const pick = (i: number) => end(String(i));
+      this.cancelChoice = () => end(undefined);
       buttons.forEach((b, i) => (b.onclick = () => pick(i)));
       this.pendingKey = (key) => {
         const i = keys.indexOf(key);

@@ -57,7 +57,9 @@ export function showFatal(text: string | Label): void {
   document.getElementById('loading')?.setAttribute('hidden', '');
 }
 
+/** Show the loading overlay (again, once loadingDone hid it: the study's clip recording) with its progress. */
 export function loadingProgress(text: string | Label, fraction?: number): void {
+  document.getElementById('loading')?.removeAttribute('hidden');
   show('loading-text', asLabel(text));
   const bar = document.getElementById('loading-bar') as HTMLProgressElement | null;
   if (bar) {
