@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Idempotent set-up behind the README's commands: npm packages from the lockfile; with --browser Debian's
-# Chromium for the e2e tests (unless RVH_CHROMIUM names another; never a downloaded browser); with --c the
+# Chromium for the e2e tests (unless RVH_CHROMIUM names another; never a downloaded browser) and the CJK fonts
+# its Japanese screens need; with --c the
 # C toolchains of the SPIDAR-H core (CMake, Debian's emscripten, gcc-arm-none-eabi).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,6 +22,11 @@ if [[ " $* " == *" --browser "* ]]; then
   if [[ -z "${RVH_CHROMIUM:-}" && ! -x /usr/bin/chromium ]]; then
     echo "setup: installing Debian's chromium for the browser tests"
     apt_install chromium
+  fi
+  # Japanese in screenshots and pixel tests as glyphs, not boxes.
+  if [[ ! -d /usr/share/fonts/opentype/noto ]] || ! ls /usr/share/fonts/opentype/noto/NotoSansCJK* >/dev/null 2>&1; then
+    echo "setup: installing fonts-noto-cjk for the browser tests' Japanese"
+    apt_install fonts-noto-cjk
   fi
 fi
 

@@ -112,10 +112,10 @@ test.describe(() => {
     await expect(page.locator('#hud')).toContainText('Score: you landed 0');
     await setLanguage(page, 'ja');
     await expect(page.locator('#help')).toContainText('あなたはアバター');
-    await expect(page.locator('#hud')).toContainText('VH: 構え');
-    await expect(page.locator('#hud')).toContainText('スコア: あなたの命中 0');
-    await expect(page.locator('#controls')).toContainText('クリック: カーソルの下の点にパンチ');
-    await expect(page.locator('#switch-hand')).toHaveText('操作する手: 右');
+    await expect(page.locator('#hud')).toContainText('VH：構え');
+    await expect(page.locator('#hud')).toContainText('スコア：あなたの命中 0');
+    await expect(page.locator('#controls')).toContainText('クリック：カーソルの下の点にパンチ');
+    await expect(page.locator('#switch-hand')).toHaveText('操作する手：右');
     await expect(page.locator('#settings-form legend').first()).toHaveText('ページ');
     await expect(page.locator('[data-key=camera] option[value=side]')).toHaveText('横から');
     expect(await page.evaluate(() => document.documentElement.lang)).toBe('ja');
@@ -179,9 +179,9 @@ test.describe(() => {
     expect(await typeInto(page, 'heightM', 'tall')).toBe('Height must be 1.2–2.2 m; got "tall"');
     await setLanguage(page, 'ja');
     await expect(page.locator('#settings-form [data-key=heightM] .field-error')).toHaveText(
-      '身長は 1.2〜2.2 m にしてください（入力: "tall"）',
+      '身長は 1.2〜2.2 m にしてください（入力："tall"）',
     );
-    expect(await typeInto(page, 'weightKg', '-5')).toBe('体重は 30〜150 kg にしてください（入力: -5）');
+    expect(await typeInto(page, 'weightKg', '-5')).toBe('体重は 30〜150 kg にしてください（入力：-5）');
     expect(
       await page.evaluate(() => {
         try {
@@ -191,7 +191,7 @@ test.describe(() => {
           return (e as Error).message;
         }
       }),
-    ).toBe('weightKg: 体重は 30〜150 kg にしてください（入力: -5）');
+    ).toBe('weightKg: 体重は 30〜150 kg にしてください（入力：-5）');
   });
 });
 

@@ -16,11 +16,11 @@ const LAST_GOOD_KEY = 'rvh.settings.lastGood.v1';
 export const DIVERGENCE_TEXT = defineCatalog('divergence', {
   reset: {
     en: 'The simulation diverged at t = {t} s; both humans were reset to guard. Settings that differ from their defaults: {changed}.',
-    ja: 'シミュレーションが t = {t} s で発散したため、二人とも構えに戻しました。初期値と異なる設定: {changed}。',
+    ja: 'シミュレーションが t = {t} s で発散したため、二人とも構えに戻しました。初期値と異なる設定：{changed}。',
   },
   reverted: {
     en: 'The simulation diverged {t} s after it started, with these settings differing from their defaults: {changed}. Back to {which}.',
-    ja: 'シミュレーションが開始 {t} s 後に発散しました（初期値と異なる設定: {changed}）。{which}に戻しました。',
+    ja: 'シミュレーションが開始 {t} s 後に発散しました（初期値と異なる設定：{changed}）。{which}に戻しました。',
   },
   lastGood: { en: 'the last settings that ran', ja: '前回正常に動いた設定' },
   defaults: { en: 'the defaults', ja: '初期値' },

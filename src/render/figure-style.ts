@@ -42,8 +42,8 @@ export const FIGURE_STYLES: Record<HumanId, FigureStyle> = {
 
 /** What the legend says for each figure. */
 const LEGEND: Record<HumanId, Label> = {
-  vh: { en: 'VH: the virtual human (red)', ja: 'VH:バーチャルヒューマン(赤)' },
-  avatar: { en: 'You: the avatar (blue)', ja: 'あなた:アバター(青)' },
+  vh: { en: 'VH: the virtual human (red)', ja: 'VH：バーチャルヒューマン（赤）' },
+  avatar: { en: 'You: the avatar (blue)', ja: 'あなた：アバター（青）' },
 };
 
 const css = (c: number) => `#${c.toString(16).padStart(6, '0')}`;

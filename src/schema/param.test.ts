@@ -56,18 +56,18 @@ describe('validation messages', () => {
   it('name the setting by its label, give the range with its unit, and say what was typed', () => {
     expect(validateValue(height, -1)).toEqual({
       en: 'Height must be 1.2–2.2 m; got -1',
-      ja: '身長は 1.2〜2.2 m にしてください（入力: -1）',
+      ja: '身長は 1.2〜2.2 m にしてください（入力：-1）',
     });
     expect(validateValue(height, 'tall')?.en).toBe('Height must be 1.2–2.2 m; got "tall"');
-    expect(validateValue(height, 'tall')?.ja).toBe('身長は 1.2〜2.2 m にしてください（入力: "tall"）');
-    expect(validateValue(height, '')?.ja).toBe('身長は 1.2〜2.2 m にしてください（入力: 空欄）');
-    expect(validateValue(steps, 2.5)?.ja).toBe('サンプル数は 1〜9 の整数にしてください（入力: 2.5）');
-    expect(validateValue(distance, 3)?.ja).toBe('対戦距離は 0.4〜2 m、または空欄（自動）にしてください（入力: 3）');
+    expect(validateValue(height, 'tall')?.ja).toBe('身長は 1.2〜2.2 m にしてください（入力："tall"）');
+    expect(validateValue(height, '')?.ja).toBe('身長は 1.2〜2.2 m にしてください（入力：空欄）');
+    expect(validateValue(steps, 2.5)?.ja).toBe('サンプル数は 1〜9 の整数にしてください（入力：2.5）');
+    expect(validateValue(distance, 3)?.ja).toBe('対戦距離は 0.4〜2 m、または空欄（自動）にしてください（入力：3）');
     expect(validateValue(camera, 'top')?.en).toBe('Camera must be one of user, side; got "top"');
-    expect(validateValue(shadows, 'yes')?.ja).toBe('影は true か false にしてください（入力: "yes"）');
+    expect(validateValue(shadows, 'yes')?.ja).toBe('影は true か false にしてください（入力："yes"）');
     expect(validateValue(filters, 'x1')).toEqual({
       en: 'USB filters: no x; got "x1"',
-      ja: 'USB フィルタ: x は不可（入力: "x1"）',
+      ja: 'USB フィルタ：x は不可（入力："x1"）',
     });
     expect(validateValue(filters, '0483')).toBeUndefined();
   });
@@ -87,9 +87,9 @@ describe('validation messages', () => {
     const [issue] = crossIssues(checks, { heightM: 2, n: 3 }, [height, steps]);
     expect(issue.message).toEqual({
       en: 'too tall; got Height = 2, Samples = 3',
-      ja: '高すぎ（入力: 身長 = 2、サンプル数 = 3）',
+      ja: '高すぎ（入力：身長 = 2、サンプル数 = 3）',
     });
-    expect(issueText(issue, 'ja')).toBe('heightM, n: 高すぎ（入力: 身長 = 2、サンプル数 = 3）');
+    expect(issueText(issue, 'ja')).toBe('heightM, n: 高すぎ（入力：身長 = 2、サンプル数 = 3）');
   });
 
   it('have every message in both languages with the same parameters', () => {

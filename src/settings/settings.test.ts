@@ -264,7 +264,7 @@ describe('persistence, export and import', () => {
     expect(loaded.settings).toEqual({ ...DEFAULT_SETTINGS, heightM: 1.75 });
     expect(loaded.warning).toEqual({
       en: 'Stored settings no longer valid, back to their defaults: Weight, retired.',
-      ja: '保存された設定のうち次のものは使えなくなったため、初期値に戻しました: 体重、retired。',
+      ja: '保存された設定のうち次のものは使えなくなったため、初期値に戻しました：体重、retired。',
     });
     storage.setItem('rvh.settings.v1', '{not json');
     expect(loadSettings(storage)).toEqual({ settings: DEFAULT_SETTINGS, warning: SETTINGS_TEXT.unreadable });

@@ -4,6 +4,7 @@ import { currentLang, LANGS, onLangChange, resolveLang, setLang, tr, type Lang }
 import { OCCLUSION_CHOICES, PAPER_DESIGN, validateDesign, type Condition, type StudyDesign } from './design';
 import { STUDY_TEXT, type StudyKey } from './strings';
 import { el, input, showScreen } from './study-dom';
+import { breakByPhrase } from '../ui/line-breaks';
 
 /** The design the set-up screen shows first (the last one started, else the paper's). */
 const DESIGN_KEY = 'rvh-study-design';
@@ -32,8 +33,10 @@ export function useStudyLanguage(lang: Lang): void {
   const show = (l: Lang) => {
     document.documentElement.lang = l;
     document.title = title;
-    for (const node of document.querySelectorAll<HTMLElement>('[data-t]'))
+    for (const node of document.querySelectorAll<HTMLElement>('[data-t]')) {
       node.textContent = tr(STUDY_TEXT[node.dataset.t as StudyKey], l);
+      breakByPhrase(node, l);
+    }
   };
   onLangChange(show);
   if (lang === currentLang()) show(lang);

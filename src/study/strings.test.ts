@@ -28,7 +28,7 @@ describe('study strings', () => {
   });
   it('fill in {params}', () => {
     expect(fill(STUDY_TEXT['trial.progress'], { n: 3, total: 32 }).en).toBe('Clip 3 of 32');
-    expect(fill(STUDY_TEXT['results.accuracy'], { value: '0.802' }).ja).toBe('識別正答率: 0.802');
+    expect(fill(STUDY_TEXT['results.accuracy'], { value: '0.802' }).ja).toBe('識別正答率：0.802');
     // @ts-expect-error: a template's {params} are the compiler's to check
     expect(fill(STUDY_TEXT['trial.progress'], { n: 3 }).en).toBe('Clip 3 of {total}');
     const region = STUDY_TEXT['region.chest-left'];

@@ -21,7 +21,7 @@ export const STUDY_TEXT = defineCatalog('study', {
     ja: 'フィードバック付きの練習試行数（0 = なし）',
   },
   'setup.trialCount': { en: '{count} trials, about {minutes} min', ja: '{count} 試行、約 {minutes} 分' },
-  'setup.recording': { en: 'Recording the clips: {done} of {total}', ja: 'クリップを記録中: {done} / {total}' },
+  'setup.recording': { en: 'Recording the clips: {done} of {total}', ja: 'クリップを記録中：{done} / {total}' },
   'setup.start': { en: 'Start', ja: '開始' },
   'instructions.title': { en: 'Instructions', ja: '説明' },
   'instructions.body': {
@@ -66,12 +66,12 @@ export const STUDY_TEXT = defineCatalog('study', {
   'results.title': { en: 'Results', ja: '結果' },
   'results.withReaction': { en: 'With reaction', ja: '反応動作を行う場合' },
   'results.withoutReaction': { en: 'Without reaction', ja: '反応動作を行わない場合' },
-  'results.accuracy': { en: 'Accuracy: {value}', ja: '識別正答率: {value}' },
+  'results.accuracy': { en: 'Accuracy: {value}', ja: '識別正答率：{value}' },
   'results.paper': { en: 'Paper (Fig. {figure})', ja: '論文（Fig. {figure}）' },
   'results.attacked': { en: 'Attacked region', ja: '正答' },
   'results.answered': { en: 'Answer', ja: '被験者の解答' },
   'results.answersPerRow': { en: '{count} answers', ja: '{count} 解答' },
-  'results.participants': { en: 'Participants: {count}', ja: '被験者数: {count}' },
+  'results.participants': { en: 'Participants: {count}', ja: '被験者数：{count}' },
   'results.occlusion': { en: '{percent} % of the punch shown', ja: '攻撃動作の {percent} % を提示' },
   'results.noAnswers': { en: 'No answers yet.', ja: 'まだ解答がありません。' },
   'results.exportCsv': { en: 'Export CSV', ja: 'CSV を書き出す' },
@@ -128,12 +128,12 @@ export const STUDY_TEXT = defineCatalog('study', {
     en: 'Practice trials must be a whole number, 0 or more.',
     ja: '練習試行数は 0 以上の整数にしてください。',
   },
-  'error.import': { en: 'Could not import {file}: {reason}', ja: '{file} を読み込めませんでした: {reason}' },
+  'error.import': { en: 'Could not import {file}: {reason}', ja: '{file} を読み込めませんでした：{reason}' },
   'error.storage': {
     en: 'The results could not be saved in this browser: {reason}',
-    ja: 'このブラウザに結果を保存できませんでした: {reason}',
+    ja: 'このブラウザに結果を保存できませんでした：{reason}',
   },
-  'error.clips': { en: 'The clips could not be recorded: {reason}', ja: 'クリップを記録できませんでした: {reason}' },
+  'error.clips': { en: 'The clips could not be recorded: {reason}', ja: 'クリップを記録できませんでした：{reason}' },
 } as const);
 
 export type StudyKey = keyof typeof STUDY_TEXT;

@@ -20,11 +20,11 @@ describe('the visitor HUD', () => {
     expect(moves).toEqual({ body: 'step back', left: 'parry', right: 'block' });
     expect(vhStateLabel({ body: 'wait', left: 'wait', right: 'wait' }, moves)).toEqual({
       en: 'VH: ready',
-      ja: 'VH: 構え',
+      ja: 'VH：構え',
     });
     expect(vhStateLabel({ body: 'dodge', left: 'guard', right: 'wait' }, { body: 'slip', left: 'block' })).toEqual({
       en: 'VH: dodging · guarding left',
-      ja: 'VH: よけている・左腕でガード',
+      ja: 'VH：よけている・左腕でガード',
     });
     expect(vhStateLabel({ body: 'dodge', left: 'guard', right: 'attack' }, moves).en).toBe(
       'VH: stepping back · parrying left · attacking right',
@@ -34,13 +34,13 @@ describe('the visitor HUD', () => {
   it('gives the decision contact in one line: who hits what, how soon, how likely', () => {
     expect(predictionLabel(decision(1, 'head', 'right_hand', 1.18), 1)).toEqual({
       en: 'VH predicts: your right hand will hit its head in 0.18 s (p 0.80)',
-      ja: 'VH の予測: あなたの右手が VH の頭に当たる（0.18 秒後、確率 0.80）',
+      ja: 'VH の予測：あなたの右手が VH の頭に当たる（0.18 秒後、確率 0.80）',
     });
     expect(predictionLabel(decision(3, 'left_forearm', 'right_hand', 1), 1.1).en).toBe(
       'VH predicts: its left forearm will block your right hand just now (p 0.80)',
     );
     expect(predictionLabel(decision(2, 'left_hand', 'chest', 1), 2).en).toBe('VH predicts: nothing coming');
-    expect(predictionLabel(undefined, 0).ja).toBe('VH の予測: 接触なし');
+    expect(predictionLabel(undefined, 0).ja).toBe('VH の予測：接触なし');
   });
 
   it('shows the score and whether time is paused or slowed, in the page’s language', () => {
@@ -59,8 +59,8 @@ describe('the visitor HUD', () => {
       'Slow motion 0.25×',
     ]);
     expect(formatVisitorHud({ ...f, clock: 'paused' }, 'ja')).toEqual([
-      'VH: 反応なし（予測オフ）',
-      'スコア: あなたの命中 1・ブロック 3・回避 4・VH の命中 2／5 回',
+      'VH：反応なし（予測オフ）',
+      'スコア：あなたの命中 1・ブロック 3・回避 4・VH の命中 2／5 回',
       '一時停止中（Space で再開、. で 1 フレーム）',
     ]);
   });

@@ -11,40 +11,40 @@ import type { MindSnapshot } from '../mind/mind';
 
 export const HUD_TEXT = defineCatalog('hud', {
   // The visitor HUD.
-  vhIs: { en: 'VH: {states}', ja: 'VH: {states}' },
+  vhIs: { en: 'VH: {states}', ja: 'VH：{states}' },
   ready: { en: 'ready', ja: '構え' },
   dodging: { en: 'dodging', ja: 'よけている' },
   steppingBack: { en: 'stepping back', ja: '下がっている' },
   guarding: { en: 'guarding {side}', ja: '{side}腕でガード' },
   parrying: { en: 'parrying {side}', ja: '{side}腕で受け流し' },
   attacking: { en: 'attacking {side}', ja: '{side}手で攻撃' },
-  noReaction: { en: 'VH: no reaction (prediction off)', ja: 'VH: 反応なし（予測オフ）' },
-  predictsNothing: { en: 'VH predicts: nothing coming', ja: 'VH の予測: 接触なし' },
+  noReaction: { en: 'VH: no reaction (prediction off)', ja: 'VH：反応なし（予測オフ）' },
+  predictsNothing: { en: 'VH predicts: nothing coming', ja: 'VH の予測：接触なし' },
   predicts1: {
     en: 'VH predicts: your {avatar} will hit its {vh} {when} (p {p})',
-    ja: 'VH の予測: あなたの{avatar}が VH の{vh}に当たる（{when}、確率 {p}）',
+    ja: 'VH の予測：あなたの{avatar}が VH の{vh}に当たる（{when}、確率 {p}）',
   },
   predicts2: {
     en: 'VH predicts: its {vh} will hit your {avatar} {when} (p {p})',
-    ja: 'VH の予測: VH の{vh}があなたの{avatar}に当たる（{when}、確率 {p}）',
+    ja: 'VH の予測：VH の{vh}があなたの{avatar}に当たる（{when}、確率 {p}）',
   },
   predicts3: {
     en: 'VH predicts: its {vh} will block your {avatar} {when} (p {p})',
-    ja: 'VH の予測: VH の{vh}であなたの{avatar}を防ぐ（{when}、確率 {p}）',
+    ja: 'VH の予測：VH の{vh}であなたの{avatar}を防ぐ（{when}、確率 {p}）',
   },
   predicts4: {
     en: 'VH predicts: your {avatar} will block its {vh} {when} (p {p})',
-    ja: 'VH の予測: あなたの{avatar}で VH の{vh}を防がれる（{when}、確率 {p}）',
+    ja: 'VH の予測：あなたが{avatar}で VH の{vh}を防ぐ（{when}、確率 {p}）',
   },
   predicts5: {
     en: 'VH predicts: its {vh} will touch your {avatar} {when} (p {p})',
-    ja: 'VH の予測: VH の{vh}とあなたの{avatar}が触れる（{when}、確率 {p}）',
+    ja: 'VH の予測：VH の{vh}とあなたの{avatar}が触れる（{when}、確率 {p}）',
   },
   inSeconds: { en: 'in {s} s', ja: '{s} 秒後' },
   justNow: { en: 'just now', ja: 'たった今' },
   score: {
     en: 'Score: you landed {landed} · blocked {blocked} · dodged {dodged} · VH landed {onYou} of {vhAttacks}',
-    ja: 'スコア: あなたの命中 {landed}・ブロック {blocked}・回避 {dodged}・VH の命中 {onYou}／{vhAttacks} 回',
+    ja: 'スコア：あなたの命中 {landed}・ブロック {blocked}・回避 {dodged}・VH の命中 {onYou}／{vhAttacks} 回',
   },
   paused: { en: 'Paused (Space resumes, . steps)', ja: '一時停止中（Space で再開、. で 1 フレーム）' },
   slowMotion: { en: 'Slow motion {scale}×', ja: 'スロー再生 {scale} 倍' },
@@ -63,13 +63,13 @@ export const HUD_TEXT = defineCatalog('hud', {
   },
   budget: {
     en: 'budget: step {stepUs} µs   plan {horizon} ms × K {members} ≈ {expected} ms   last {took} ms   late {late} of {results}   stale {stale}',
-    ja: '予算: 1 ステップ {stepUs} µs   計画 {horizon} ms × K {members} ≈ {expected} ms   直近 {took} ms   遅延 {late}／{results}   失効 {stale}',
+    ja: '予算：1 ステップ {stepUs} µs   計画 {horizon} ms × K {members} ≈ {expected} ms   直近 {took} ms   遅延 {late}／{results}   失効 {stale}',
   },
   input: { en: 'input {input}', ja: '入力 {input}' },
   mouseInput: { en: 'mouse ({hand} hand, plane {depth} m)', ja: 'マウス（{hand}手、手の平面 {depth} m）' },
   devScore: {
     en: 'score: you landed {landed}   blocked {blocked}   dodged {dodged}   VH landed {onYou} of {vhAttacks}',
-    ja: 'スコア: あなたの命中 {landed}   ブロック {blocked}   回避 {dodged}   VH の命中 {onYou}／{vhAttacks} 回',
+    ja: 'スコア：あなたの命中 {landed}   ブロック {blocked}   回避 {dodged}   VH の命中 {onYou}／{vhAttacks} 回',
   },
   mindOff: { en: 'VH mind off (no reaction)', ja: 'VH の予測オフ（反応なし）' },
   states: {
@@ -89,7 +89,7 @@ export const HUD_TEXT = defineCatalog('hud', {
   noDecision: { en: 'decision —', ja: '決定接触 —' },
   noSerial: {
     en: 'SPIDAR-H: no Web Serial in this browser',
-    ja: 'SPIDAR-H: このブラウザーには Web Serial がありません',
+    ja: 'SPIDAR-H：このブラウザーには Web Serial がありません',
   },
   notConnected: { en: 'SPIDAR-H not connected', ja: 'SPIDAR-H 未接続' },
   mouseInCharge: { en: ' (mouse in charge)', ja: '（マウスで操作中）' },
@@ -99,7 +99,7 @@ export const HUD_TEXT = defineCatalog('hud', {
   },
   linkErrors: {
     en: '  frame errors {errors} (device rx {rx})   watchdog trips {trips}   clamped: {clamped}',
-    ja: '  フレームエラー {errors}（デバイス受信 {rx}）   ウォッチドッグ作動 {trips}   力の制限: {clamped}',
+    ja: '  フレームエラー {errors}（デバイス受信 {rx}）   ウォッチドッグ作動 {trips}   力の制限：{clamped}',
   },
   clampedHand: { en: '{side} {why}{grip}', ja: '{side} {why}{grip}' },
   clampedMax: { en: 'max force', ja: '最大力' },

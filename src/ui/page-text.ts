@@ -5,6 +5,7 @@ import { BODY_TEXT } from '../body/role-labels';
 import type { Side } from '../body/roles';
 import { defineCatalog, fill, type Catalog } from '../i18n/catalog';
 import { currentLang, onLangChange, resolveLang, setLang, type LanguageChoice, type Lang } from '../i18n/lang';
+import { breakByPhrase } from './line-breaks';
 
 export const PAGE_TEXT = defineCatalog('page', {
   'page.title': { en: 'Reactive Virtual Human', ja: 'Reactive Virtual Human' },
@@ -26,27 +27,27 @@ export const PAGE_TEXT = defineCatalog('page', {
   },
   'help.keys': {
     en: 'Wheel: the hand plane nearer or farther. <kbd>H</kbd>: the other hand. <kbd>R</kbd>: reset.',
-    ja: 'ホイール: 手の平面を近く／遠くへ。<kbd>H</kbd>: 反対の手に切り替え。<kbd>R</kbd>: リセット。',
+    ja: 'ホイール：手の平面を近く／遠くへ。<kbd>H</kbd>：反対の手に切り替え。<kbd>R</kbd>：リセット。',
   },
   'help.views': {
     en: '<kbd>V</kbd>: user, side and life-size projector views. <kbd>F</kbd>: fullscreen.',
-    ja: '<kbd>V</kbd>: ユーザー視点・横からの視点・等身大のプロジェクター視点を切り替え。<kbd>F</kbd>: 全画面。',
+    ja: '<kbd>V</kbd>：ユーザー視点・横からの視点・等身大のプロジェクター視点を切り替え。<kbd>F</kbd>：全画面。',
   },
   'help.time': {
     en: '<kbd>P</kbd>: present (HUD and panel hidden), <kbd>Esc</kbd> to end. <kbd>Space</kbd>: pause; <kbd>.</kbd> one frame.',
-    ja: '<kbd>P</kbd>: 発表モード（HUD とパネルを隠す）、<kbd>Esc</kbd> で終了。<kbd>Space</kbd>: 一時停止、<kbd>.</kbd>: 1 フレーム進める。',
+    ja: '<kbd>P</kbd>：発表モード（HUD とパネルを隠す）、<kbd>Esc</kbd> で終了。<kbd>Space</kbd>：一時停止、<kbd>.</kbd>：1 フレーム進める。',
   },
   'help.replay': {
     en: '<kbd>L</kbd>: replay the last exchange with what the VH predicted, from any camera (<kbd>V</kbd>).',
-    ja: '<kbd>L</kbd>: 直前の攻防を、VH の予測と一緒にどのカメラからでも再生（<kbd>V</kbd>）。',
+    ja: '<kbd>L</kbd>：直前の攻防を、VH の予測と一緒にどのカメラからでも再生（<kbd>V</kbd>）。',
   },
   'replay.banner': {
     en: 'Replay of the last exchange. <kbd>Esc</kbd>: back to live',
-    ja: '直前の攻防を再生中。<kbd>Esc</kbd>: ライブに戻る',
+    ja: '直前の攻防を再生中。<kbd>Esc</kbd>：ライブに戻る',
   },
   'help.colours': {
     en: 'Yellow lines: the predicted paths of your hand; the red dot: where the VH expects the first contact.',
-    ja: '黄色の線: VH が予測したあなたの手の軌道。赤い点: VH が最初の接触を予想する位置。',
+    ja: '黄色の線：VH が予測したあなたの手の軌道。赤い点：VH が最初の接触を予想する位置。',
   },
   'help.close': { en: 'Close', ja: '閉じる' },
   'hud.label': { en: 'HUD', ja: 'HUD' },
@@ -58,16 +59,16 @@ export const PAGE_TEXT = defineCatalog('page', {
   'controls.title': { en: 'Mouse controls', ja: 'マウス操作' },
   'controls.move': {
     en: 'Move: the active hand follows the pointer',
-    ja: '動かす: 操作中の手がポインターについてくる',
+    ja: '動かす：操作中の手がポインターについてくる',
   },
-  'controls.click': { en: 'Click: punch at the point under the cursor', ja: 'クリック: カーソルの下の点にパンチ' },
-  'controls.wheel': { en: 'Wheel: hand plane nearer / farther', ja: 'ホイール: 手の平面を近く／遠くへ' },
-  'controls.hand': { en: '<kbd>H</kbd> or the button: switch hands', ja: '<kbd>H</kbd> またはボタン: 手を切り替え' },
+  'controls.click': { en: 'Click: punch at the point under the cursor', ja: 'クリック：カーソルの下の点にパンチ' },
+  'controls.wheel': { en: 'Wheel: hand plane nearer / farther', ja: 'ホイール：手の平面を近く／遠くへ' },
+  'controls.hand': { en: '<kbd>H</kbd> or the button: switch hands', ja: '<kbd>H</kbd> またはボタン：手を切り替え' },
   'controls.view': {
     en: '<kbd>V</kbd>: user / side / life-size projector view',
-    ja: '<kbd>V</kbd>: ユーザー視点／横から／等身大プロジェクター',
+    ja: '<kbd>V</kbd>：ユーザー視点／横から／等身大プロジェクター',
   },
-  'controls.reset': { en: '<kbd>R</kbd>: reset both humans', ja: '<kbd>R</kbd>: 二人ともリセット' },
+  'controls.reset': { en: '<kbd>R</kbd>: reset both humans', ja: '<kbd>R</kbd>：二人ともリセット' },
   'controls.pause': {
     en: '<kbd>Space</kbd> pause, <kbd>.</kbd> one frame while paused',
     ja: '<kbd>Space</kbd> 一時停止、停止中は <kbd>.</kbd> で 1 フレーム進める',
@@ -78,13 +79,13 @@ export const PAGE_TEXT = defineCatalog('page', {
   },
   'controls.replay': {
     en: '<kbd>L</kbd>: replay the last exchange (<kbd>Esc</kbd> ends it)',
-    ja: '<kbd>L</kbd>: 直前の攻防を再生（<kbd>Esc</kbd> で終了）',
+    ja: '<kbd>L</kbd>：直前の攻防を再生（<kbd>Esc</kbd> で終了）',
   },
   'controls.touch': {
     en: 'Touch: drag moves the hand, a tap punches',
-    ja: 'タッチ: ドラッグで手が動き、タップでパンチ',
+    ja: 'タッチ：ドラッグで手が動き、タップでパンチ',
   },
-  'button.activeHand': { en: 'Active hand: {hand}', ja: '操作する手: {hand}' },
+  'button.activeHand': { en: 'Active hand: {hand}', ja: '操作する手：{hand}' },
   'button.reset': { en: 'Reset', ja: 'リセット' },
   'button.pause': { en: 'Pause', ja: '一時停止' },
   'button.resetScore': { en: 'Reset score', ja: 'スコアをリセット' },
@@ -132,7 +133,9 @@ export function renderPageText(root: ParentNode, doc: Document, lang: Lang, cata
   };
   for (const el of root.querySelectorAll<HTMLElement>('[data-text]')) {
     const text = lookup(el.dataset.text);
-    if (text !== undefined) el.replaceChildren(...textNodes(text, doc));
+    if (text === undefined) continue;
+    el.replaceChildren(...textNodes(text, doc));
+    breakByPhrase(el, lang);
   }
   for (const el of root.querySelectorAll<HTMLElement>('[data-aria-label]')) {
     const text = lookup(el.dataset.ariaLabel);

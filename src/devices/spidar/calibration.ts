@@ -85,7 +85,7 @@ export const CALIBRATION_TEXT = defineCatalog('spidar calibration', {
   restarted: { en: 'calibration restarted', ja: 'キャリブレーションをやり直しました' },
   outOfRange: {
     en: '{field} must be {range}; got {got}',
-    ja: '{field} は{range}でなければなりません（値: {got}）',
+    ja: '{field} は{range}でなければなりません（値：{got}）',
   },
   // A field's path with which one it is: English in both languages, as the file's field names are.
   anchorExtent: {

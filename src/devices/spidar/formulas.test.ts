@@ -191,7 +191,7 @@ describe('calibration: physical ranges', () => {
     expect(metres.en).toBe(
       'geometry.metresPerCount must be from 3.9e-7 to 3.9e-4 m per count (a 5–50 mm pulley, 400–40000 counts a turn); got 1e+300',
     );
-    expect(metres.ja).toMatch(/^geometry\.metresPerCount は.*（値: 1e\+300）$/);
+    expect(metres.ja).toMatch(/^geometry\.metresPerCount は.*（値：1e\+300）$/);
     const far = GEOMETRY.anchors.map((h) => h.map((a) => [...a])) as Vec3[][];
     far[1][2] = [1e300, -1, 1];
     expect(refusal({ ...cal, geometry: { ...GEOMETRY, anchors: far } }).en).toBe(
