@@ -87,3 +87,27 @@ describe('a VH that falls', () => {
     w.dispose();
   });
 });
+
+describe('the threat targets', () => {
+  it('are the guard over the VH’s feet where they now stand: a balance step takes them along', () => {
+    const w = new SimAlpha(mj, { ...DEFAULT_SCENE, vhControl: 'torque' });
+    w.run(300);
+    const feet = () => {
+      const l = w.bodyPos('vh', 'left_foot');
+      const r = w.bodyPos('vh', 'right_foot');
+      return [(l[0] + r[0]) / 2, (l[1] + r[1]) / 2];
+    };
+    const feet0 = feet();
+    const head0 = w.vhTargets.head.pos;
+    // 40 N·s backwards in 10 ms: one balance step back, then the other foot beside it (torque-controller.test.ts).
+    for (let i = 0; i < 10; i++) w.world.step(() => NO_COMMANDS, { human: 'vh', role: 'chest', forceN: [-4000, 0, 0] });
+    w.run(4000);
+    const moved = [feet()[0] - feet0[0], feet()[1] - feet0[1]];
+    expect(Math.hypot(moved[0], moved[1])).toBeGreaterThan(0.05);
+    const head = w.vhTargets.head.pos;
+    expect(head[0] - head0[0]).toBeCloseTo(moved[0], 6);
+    expect(head[1] - head0[1]).toBeCloseTo(moved[1], 6);
+    expect(head[2]).toBe(head0[2]);
+    w.dispose();
+  });
+});

@@ -40,8 +40,10 @@ export class SimAlpha implements MindWorld {
   private readonly roles: Role[];
   /** Guard hand positions of each human, world, from the reset pose. */
   readonly guardHands: Record<HumanId, Record<Side, Vec3>>;
-  /** The VH's head and chest in the guard stance, world, with the fist's touching distance (MindWorld.vhTargets). */
-  readonly vhTargets: Record<'head' | 'chest', ThreatTarget>;
+  /** The VH's head and chest in the guard stance at its start, world, with the fist's touching distance. */
+  private readonly guardTargets: Record<'head' | 'chest', ThreatTarget>;
+  /** The middle of the VH's feet at its start, world, m (none for an upper body). */
+  private readonly homeFeet: Vec3 | undefined;
   private punches: Punch[] = [];
   input: InputSource = IDLE_SOURCE;
   readonly stepMicros = new RollingStats(4096);
@@ -73,8 +75,30 @@ export class SimAlpha implements MindWorld {
     };
     const fist = Math.max(halfAxis('avatar', 'left_hand'), halfAxis('avatar', 'right_hand'));
     const target = (role: 'head' | 'chest') => ({ pos: this.bodyPos('vh', role), reachM: halfAxis('vh', role) + fist });
-    this.vhTargets = { head: target('head'), chest: target('chest') };
+    this.guardTargets = { head: target('head'), chest: target('chest') };
+    this.homeFeet = scene.upperBody ? undefined : this.feetMiddle();
     this.fallWatch = new FallWatch(this.bodyPos('vh', 'waist')[2]);
+  }
+
+  /**
+   * The VH's head and chest in the guard stance over its feet where they now stand, with the fist's touching distance
+   * (MindWorld.vhTargets). A dodge does not move them; a step does: a VH that stepped 0.4 m forwards and stood there
+   * was not threatened by punches at its own head.
+   */
+  get vhTargets(): Record<'head' | 'chest', ThreatTarget> {
+    if (!this.homeFeet) return this.guardTargets;
+    const f = this.feetMiddle();
+    const moved = (t: ThreatTarget): ThreatTarget => ({
+      ...t,
+      pos: [t.pos[0] + f[0] - this.homeFeet![0], t.pos[1] + f[1] - this.homeFeet![1], t.pos[2]],
+    });
+    return { head: moved(this.guardTargets.head), chest: moved(this.guardTargets.chest) };
+  }
+
+  private feetMiddle(): Vec3 {
+    const l = this.bodyPos('vh', 'left_foot');
+    const r = this.bodyPos('vh', 'right_foot');
+    return [(l[0] + r[0]) / 2, (l[1] + r[1]) / 2, 0];
   }
 
   get sim() {

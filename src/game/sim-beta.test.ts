@@ -117,6 +117,37 @@ describe('Sim β', () => {
     beta.dispose();
   });
 
+  it('leaves out a pair already touching when it starts: a glove resting on the VH is Sim α’s present', () => {
+    const alpha = new SimAlpha(mj, DEFAULT_SCENE);
+    alpha.run(200);
+    // The avatar's left glove pressed against the VH's right glove, and held there.
+    const rest = alpha.bodyPos('vh', 'right_hand');
+    alpha.input = { name: 'test', handTarget: (side) => (side === 'left' ? { pos: rest, vel: [0, 0, 0] } : undefined) };
+    alpha.run(300);
+    const touching = new Set(alpha.contacts.map((c) => `${c.vhRole}|${c.avatarRole}`));
+    expect(touching.has('right_hand|left_hand')).toBe(true);
+    const head = alpha.bodyPos('vh', 'head');
+    const punch = alpha.punch({ hand: 'right', target: [head[0] + 0.05, head[1], head[2]], duration: 0.25 });
+    const beta = new World(mj, { ...DEFAULT_SCENE, timestepS: 0.002 });
+    const r = runRollout(beta, {
+      id: 3,
+      state: alpha.getState(),
+      realTimeS: alpha.time,
+      vhReaches: [],
+      handPlans: {
+        left: { kind: 'hold', pos: rest },
+        right: { kind: 'punch', punch, home: alpha.guardHands.avatar.right },
+      },
+      horizonS: 0.5,
+      mediumWindowS: 0.15,
+    });
+    expect(r.contacts.filter((c) => touching.has(`${c.vhRole}|${c.userRole}`))).toEqual([]);
+    expect(r.decision).toMatchObject({ vhRole: 'head', userRole: 'right_hand', pattern: 1 });
+    expect(r.decision!.predictedTimeS).toBeGreaterThan(alpha.time);
+    alpha.dispose();
+    beta.dispose();
+  });
+
   it('refuses a state from a different model', () => {
     const beta = new World(mj, DEFAULT_SCENE);
     expect(() =>

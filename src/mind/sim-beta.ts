@@ -95,6 +95,9 @@ export function* rollout(world: World, req: PredictionRequest): Generator<Predic
         const key = `${c.vhRole}|${c.avatarRole}`;
         if (seen.has(key)) continue;
         seen.add(key);
+        // A pair already touching at the first step is Sim α's present, not a prediction: a glove resting on the
+        // avatar's arm was the earliest contact of every rollout, and each decision on it was already past.
+        if (steps === 1) continue;
         const pc: PredictedContact = {
           vhRole: c.vhRole,
           userRole: c.avatarRole,

@@ -12,8 +12,8 @@ export interface MindWorld {
    */
   userHand(side: Side): { pos: Vec3; vel: Vec3 };
   /**
-   * The VH's head and chest in the guard stance, with the distance at which the user's fist touches each: a
-   * threat is judged against them, not against where a dodge has taken the body.
+   * The VH's head and chest in the guard stance over its feet where they stand, with the distance at which the
+   * user's fist touches each: a threat is judged against them, not against where a dodge has taken the body.
    */
   readonly vhTargets: Readonly<Record<'head' | 'chest', ThreatTarget>>;
   readonly time: number;
