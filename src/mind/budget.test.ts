@@ -19,14 +19,15 @@ describe('the prediction budget', () => {
   });
 
   it('takes as many members as fit the deadline, and at least one', () => {
-    // 0.25 s at 4 ms: 63 steps a member; at 0.1 ms a step, 2 + 63 × k × 0.1 ≤ 20 holds for k ≤ 2.
-    const plan = planPrediction(0.1, 0.1, limits);
+    // A 0.25 s horizon at 4 ms: 63 steps a member; at 0.1 ms a step, 2 + 63 × k × 0.1 ≤ 20 holds for k ≤ 2.
+    const ttc = 0.25 - HORIZON_MARGIN_S;
+    const plan = planPrediction(ttc, 0.1, limits);
     expect(plan.members).toBe(2);
     expect(plan.expectedMs).toBeCloseTo(ROUND_TRIP_MS + 2 * 63 * 0.1, 9);
-    expect(planPrediction(0.1, 10, limits).members).toBe(1);
-    expect(planPrediction(0.1, 0, limits).members).toBe(4);
+    expect(planPrediction(ttc, 10, limits).members).toBe(1);
+    expect(planPrediction(ttc, 0, limits).members).toBe(4);
     // Two workers share the members.
-    expect(planPrediction(0.1, 0.1, { ...limits, workers: 2 }).members).toBe(4);
+    expect(planPrediction(ttc, 0.1, { ...limits, workers: 2 }).members).toBe(4);
   });
 
   it('counts steps of the busiest worker', () => {

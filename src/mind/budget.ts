@@ -4,10 +4,13 @@
 // and as many ensemble members as fit. A result that arrives after its deadline is late, and counted.
 import type { MindParams } from './params';
 
-/** The horizon reaches this far past the trigger's time to contact (the fist's contact, then the decision's), s. */
-export const HORIZON_MARGIN_S = 0.15;
-/** The shortest horizon planned, s. */
-export const HORIZON_MIN_S = 0.15;
+/**
+ * The horizon reaches this far past the trigger's time to contact (the fist's contact, then the decision's), s, and
+ * is at least HORIZON_MIN_S. At 0.15 s and 0.15 s a live step cost (300–450 µs at Δt1 = 4 ms) made most results late:
+ * under the modelled clock at 450 µs, 32 of 80 clicks landed, 4 at these (issue 23's closing note).
+ */
+export const HORIZON_MARGIN_S = 0.08;
+export const HORIZON_MIN_S = 0.1;
 /** A worker round trip's cost beyond its steps (posting the state, the reply), ms. */
 export const ROUND_TRIP_MS = 2;
 /** Until measured, one Sim β step of one member is taken to cost this (Chromium, this 2-core machine), ms. */
