@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import {
   busiestSteps,
+  HORIZON_LEAST_MARGIN_S,
+  HORIZON_LEAST_MIN_S,
   HORIZON_MARGIN_S,
   HORIZON_MIN_S,
   planPrediction,
@@ -16,6 +18,14 @@ describe('the prediction budget', () => {
     expect(planPrediction(0, 0, limits).horizonS).toBe(HORIZON_MIN_S);
     expect(planPrediction(2, 0, limits).horizonS).toBe(0.5);
     expect(planPrediction(Infinity, 0, limits).horizonS).toBe(0.5);
+  });
+
+  it('takes the least margin on a machine too slow for the full one within the deadline', () => {
+    // ttc 0.05 s: the full horizon 0.2 s, 50 steps of 4 ms; at 0.45 ms a step 2 + 22.5 ms > 20.
+    expect(planPrediction(0.05, 0.45, limits).horizonS).toBeCloseTo(0.05 + HORIZON_LEAST_MARGIN_S, 9);
+    expect(planPrediction(0, 5, limits).horizonS).toBe(HORIZON_LEAST_MIN_S);
+    // At 0.2 ms, 2 + 10 ms fits.
+    expect(planPrediction(0.05, 0.2, limits).horizonS).toBeCloseTo(0.05 + HORIZON_MARGIN_S, 9);
   });
 
   it('takes as many members as fit the deadline, and at least one', () => {

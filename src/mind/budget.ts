@@ -6,11 +6,14 @@ import type { MindParams } from './params';
 
 /**
  * The horizon reaches this far past the trigger's time to contact (the fist's contact, then the decision's), s, and
- * is at least HORIZON_MIN_S. At 0.15 s and 0.15 s a live step cost (300–450 µs at Δt1 = 4 ms) made most results late:
- * under the modelled clock at 450 µs, 32 of 80 clicks landed, 4 at these (issue 23's closing note).
+ * is at least HORIZON_MIN_S; when one member's steps for that miss the deadline, the least margin and floor instead.
+ * Under the modelled clock, 4 seeds × 120 s of clicks: at 200 µs a step the full margin landed 1 of 160 (the least
+ * always, 10), at 450 µs this rule 38 (the least always 12; the full always 32 of 80 on two seeds).
  */
-export const HORIZON_MARGIN_S = 0.08;
-export const HORIZON_MIN_S = 0.1;
+export const HORIZON_MARGIN_S = 0.15;
+export const HORIZON_MIN_S = 0.15;
+export const HORIZON_LEAST_MARGIN_S = 0.08;
+export const HORIZON_LEAST_MIN_S = 0.1;
 /** A worker round trip's cost beyond its steps (posting the state, the reply), ms. */
 export const ROUND_TRIP_MS = 2;
 /** Until measured, one Sim β step of one member is taken to cost this (Chromium, this 2-core machine), ms. */
@@ -47,12 +50,15 @@ export const busiestSteps = (horizonS: number, timestepS: number, members: numbe
   Math.ceil(members / Math.max(1, workers)) * Math.ceil(horizonS / timestepS - 1e-9);
 
 /**
- * The plan for a threat `timeToContactS` away: the horizon the contact needs (within its limits), then the most
- * members whose expected wall time fits the deadline (at least one: a late prediction beats none).
+ * The plan for a threat `timeToContactS` away: the horizon the contact needs (within its limits, shorter on a slow
+ * machine), then the most members whose expected wall time fits the deadline (at least one: a late prediction beats
+ * none).
  */
 export function planPrediction(timeToContactS: number, stepMs: number, lim: BudgetLimits): PredictionPlan {
   const ttc = Number.isFinite(timeToContactS) ? Math.max(0, timeToContactS) : lim.horizonS;
-  const horizonS = Math.min(lim.horizonS, Math.max(HORIZON_MIN_S, ttc + HORIZON_MARGIN_S));
+  const full = Math.min(lim.horizonS, Math.max(HORIZON_MIN_S, ttc + HORIZON_MARGIN_S));
+  const fits = resultCostMs(busiestSteps(full, lim.timestepS, 1, 1), stepMs) <= lim.deadlineMs;
+  const horizonS = fits ? full : Math.min(lim.horizonS, Math.max(HORIZON_LEAST_MIN_S, ttc + HORIZON_LEAST_MARGIN_S));
   const expected = (k: number) => resultCostMs(busiestSteps(horizonS, lim.timestepS, k, lim.workers), stepMs);
   let members = Math.max(1, lim.ensembleSize);
   while (members > 1 && expected(members) > lim.deadlineMs) members--;
