@@ -29,6 +29,7 @@ import { benchHaptic, TARGET_FORCE_HZ, TARGET_MAX_FPS, type PerSecond, type Spre
 import { benchChaos } from './chaos-bench';
 import { benchHarness } from './harness-bench';
 import { benchVisitor, formatVisitor } from './visitor-bench';
+import { PRESET_IDS, type PresetId } from '../src/settings/presets';
 import { benchModelledVisitor, type ModelledVisitorRun } from './visitor-model-bench';
 import {
   benchLiveness,
@@ -484,18 +485,22 @@ async function visitorBench(): Promise<void> {
 
 /**
  * Issue 23's visitor in Node: the live bench's clicks under the modelled manual clock, over seeds (RVH_MODEL_S a
- * seed, default 120; RVH_MODEL_COST_US a Sim α step, default 200; RVH_MODEL_SEEDS, comma-separated).
+ * seed, default 120; RVH_MODEL_COST_US a Sim β step, default 200; RVH_MODEL_SEEDS, comma-separated;
+ * RVH_MODEL_PRESET an opponent preset, default master).
  */
 async function visitorModelBench(): Promise<void> {
   const seconds = Number(process.env.RVH_MODEL_S ?? 120);
   const costUs = Number(process.env.RVH_MODEL_COST_US ?? 200);
   const seeds = (process.env.RVH_MODEL_SEEDS ?? '7,11,13,17,19,23,29,31').split(',').map(Number);
+  const preset = (process.env.RVH_MODEL_PRESET ?? 'master') as PresetId;
+  if (!PRESET_IDS.includes(preset))
+    throw new Error(`RVH_MODEL_PRESET: no preset "${preset}" (${PRESET_IDS.join(', ')})`);
   console.log(
-    `\n== The visitor under the modelled manual clock (issue 23): a click every 3 s, ${seconds} s a seed, a step modelled at ${costUs} µs ==`,
+    `\n== The visitor under the modelled manual clock (issue 23): a click every 3 s, ${seconds} s a seed, a step modelled at ${costUs} µs, the ${preset} preset ==`,
   );
   const mj = await nodeMujoco();
   const runs: ModelledVisitorRun[] = [];
-  for (const seed of seeds) runs.push(benchModelledVisitor(mj, seed, seconds, costUs));
+  for (const seed of seeds) runs.push(benchModelledVisitor(mj, seed, seconds, costUs, preset));
   const row = (name: string, rs: readonly ModelledVisitorRun[]) => {
     const sum = (f: (r: ModelledVisitorRun) => number) => rs.reduce((a, r) => a + f(r), 0);
     const clicks = sum((r) => r.clicks);

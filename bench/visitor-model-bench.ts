@@ -11,6 +11,7 @@ import { LocalPredictor } from '../src/mind/predictor';
 import { simBetaScene } from '../src/mind/sim-beta-scene';
 import type { Mujoco } from '../src/physics/load-mujoco';
 import { controlGainsOf, DEFAULT_SETTINGS, mindParamsOf, sceneOptionsOf } from '../src/settings/settings';
+import { PRESETS, type PresetId } from '../src/settings/presets';
 import { CLICK_EVERY_MS, SCATTER_M } from './visitor-bench';
 
 /** A click's punch aims this far in front of the region's centre, towards the user (about its surface), m. */
@@ -23,14 +24,18 @@ export interface ModelledVisitorRun {
   score: Score;
 }
 
-/** One seed's run: `seconds` of Sim α, a Sim α step modelled to cost `stepCostUs` (the due time of each result). */
+/**
+ * One seed's run: `seconds` of Sim α, a Sim β step modelled to cost `stepCostUs` (the due time of each result), at
+ * the default settings or an opponent preset's.
+ */
 export function benchModelledVisitor(
   mj: Mujoco,
   seed: number,
   seconds: number,
   stepCostUs: number,
+  preset: PresetId = 'master',
 ): ModelledVisitorRun {
-  const s = DEFAULT_SETTINGS;
+  const s = { ...DEFAULT_SETTINGS, ...PRESETS[preset] };
   const scene = sceneOptionsOf(s);
   const world = new SimAlpha(mj, scene, controlGainsOf(s));
   const predictor = new LocalPredictor(mj, simBetaScene(scene, s.simBetaTimestepS), controlGainsOf(s));

@@ -1,4 +1,5 @@
 import { expect } from '@playwright/test';
+import { PRESET_IDS, PRESET_KEYS, PRESETS } from '../src/settings/presets';
 import { distance, openApp, shareApp, test } from './helpers';
 
 // Sim α alone: the VH's mind is off (predict=off), so nothing but the controllers moves the humans.
@@ -22,6 +23,24 @@ test.describe(() => {
     expect(Object.keys(s.avatar)).toHaveLength(17);
     await expect(page.locator('#hud')).toContainText('Sim α step');
     await expect(page.locator('#controls')).toContainText('Click: punch');
+    expect(errors).toEqual([]);
+  });
+
+  test('each opponent preset applies its bundle; a bundle key set on its own shows as own settings', async () => {
+    const { page, errors } = app;
+    await expect(page.locator('#preset')).toHaveValue('master');
+    for (const id of PRESET_IDS) {
+      await page.selectOption('#preset', id);
+      const s = await page.evaluate(() => ({ ...window.rvh.settings }));
+      for (const k of PRESET_KEYS) expect(s[k], `${id}: ${k}`).toBe(PRESETS[id][k]);
+      await expect(page.locator('#preset')).toHaveValue(id);
+    }
+    await page.evaluate(() => {
+      window.rvh.settings.reactionDelayS = 0.05;
+    });
+    await expect(page.locator('#preset')).toHaveValue('custom');
+    await page.selectOption('#preset', 'master');
+    expect(await page.evaluate(() => window.rvh.settings.reactionDelayS)).toBe(PRESETS.master.reactionDelayS);
     expect(errors).toEqual([]);
   });
 

@@ -19,6 +19,7 @@ import { loadEngineWithProgress } from '../ui/load-engine';
 import { loadingDone, loadingProgress, logForDevelopers, notify, showFatal } from '../ui/messages';
 import { useLanguage, wireLanguageSwitch } from '../ui/page-text';
 import { buildProjectorSetup } from '../ui/projector-setup';
+import { wirePresetSwitch } from '../ui/preset-switch';
 import { buildSettingsForm } from '../ui/settings-form';
 import { showTouch } from '../ui/touch-feedback';
 import { WORKER_SILENCE_MS } from '../mind/worker-predictor';
@@ -156,7 +157,8 @@ class App {
     const settings = { get: () => this.store.value, apply, replaceAll: apply };
     const form = buildSettingsForm(document.getElementById('settings-form') as HTMLFormElement, settings);
     const projector = buildProjectorSetup(document, { ...settings, storage: localStorage });
-    this.store.subscribe(() => (form(), projector()));
+    const preset = wirePresetSwitch(document, settings);
+    this.store.subscribe(() => (form(), projector(), preset()));
     wireLanguageSwitch((language) => apply({ language }));
     const legend = () => fillLegend(document.getElementById('legend'), currentLang());
     legend();
