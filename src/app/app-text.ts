@@ -34,7 +34,7 @@ export const APP_TEXT = defineCatalog('app', {
   },
   stepCount: {
     en: 'rvh.step(n) needs a whole number of steps from 0 to {max}, got {got}',
-    ja: 'rvh.step（n） のステップ数は 0〜{max} の整数にしてください（入力：{got}）',
+    ja: 'rvh.step(n) のステップ数は 0〜{max} の整数にしてください（入力：{got}）',
   },
   punchObject: {
     en: 'rvh.punch needs an object, got {got}',
@@ -42,27 +42,27 @@ export const APP_TEXT = defineCatalog('app', {
   },
   punchHand: {
     en: 'rvh.punch: hand must be "left" or "right", got {got}',
-    ja: 'rvh.punch：hand は "left" か "right" にしてください（入力：{got}）',
+    ja: 'rvh.punch: hand は "left" か "right" にしてください（入力：{got}）',
   },
   punchNumber: {
     en: 'rvh.punch: {name} must be a number in {interval}, got {got}',
-    ja: 'rvh.punch：{name} は {interval} の数にしてください（入力：{got}）',
+    ja: 'rvh.punch: {name} は {interval} の数にしてください（入力：{got}）',
   },
   punchPoint: {
     en: 'rvh.punch: {name} must be [x, y, z], three finite numbers in metres, got {got}',
-    ja: 'rvh.punch：{name} は [x, y, z]（メートル単位の有限な数 3 つ）にしてください（入力：{got}）',
+    ja: 'rvh.punch: {name} は [x, y, z]（メートル単位の有限な数 3 つ）にしてください（入力：{got}）',
   },
   punchOutside: {
     en: 'rvh.punch: {name} {got} is outside the scene (|x|, |y| ≤ {half} m, 0 ≤ z ≤ {top} m)',
-    ja: 'rvh.punch：{name} {got} がシーンの外です（|x|, |y| ≤ {half} m、0 ≤ z ≤ {top} m）',
+    ja: 'rvh.punch: {name} {got} がシーンの外です（|x|, |y| ≤ {half} m、0 ≤ z ≤ {top} m）',
   },
   punchShape: {
     en: 'rvh.punch: shape must be "straight", "hook" or "uppercut", got {got}',
-    ja: 'rvh.punch：shape は "straight"、"hook"、"uppercut" のいずれかにしてください（入力：{got}）',
+    ja: 'rvh.punch: shape は "straight"、"hook"、"uppercut" のいずれかにしてください（入力：{got}）',
   },
   punchRetarget: {
     en: 'rvh.punch: retarget must be { atShare, target }, got {got}',
-    ja: 'rvh.punch：retarget は { atShare, target } にしてください（入力：{got}）',
+    ja: 'rvh.punch: retarget は { atShare, target } にしてください（入力：{got}）',
   },
   notReady: { en: 'rvh is not ready yet: await rvh.ready', ja: 'rvh の準備がまだです：rvh.ready を待ってください' },
   fidelityMindOn: {

@@ -55,7 +55,7 @@ export const SETTINGS_TEXT = defineCatalog('settings', {
   },
   pdStep: {
     en: 'the {link} PD must keep (kp·Δt0² + 2·kd·Δt0)/m below 4 (m = {massKg} kg), else it diverges: lower its gains or Sim α Δt0',
-    ja: '{link} の PD は （kp·Δt0² + 2·kd·Δt0）/m を 4 未満にしてください（m = {massKg} kg）。超えると発散します。ゲインか Sim α Δt0 を下げてください',
+    ja: '{link} の PD は (kp·Δt0² + 2·kd·Δt0)/m を 4 未満にしてください（m = {massKg} kg）。超えると発散します。ゲインか Sim α Δt0 を下げてください',
   },
   tensions: {
     en: 'SPIDAR-H t_min must be below t_max',
