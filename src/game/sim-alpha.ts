@@ -86,11 +86,12 @@ export class SimAlpha implements MindWorld {
    * was not threatened by punches at its own head.
    */
   get vhTargets(): Record<'head' | 'chest', ThreatTarget> {
-    if (!this.homeFeet) return this.guardTargets;
+    const home = this.homeFeet;
+    if (!home) return this.guardTargets;
     const f = this.feetMiddle();
     const moved = (t: ThreatTarget): ThreatTarget => ({
       ...t,
-      pos: [t.pos[0] + f[0] - this.homeFeet![0], t.pos[1] + f[1] - this.homeFeet![1], t.pos[2]],
+      pos: [t.pos[0] + f[0] - home[0], t.pos[1] + f[1] - home[1], t.pos[2]],
     });
     return { head: moved(this.guardTargets.head), chest: moved(this.guardTargets.chest) };
   }
