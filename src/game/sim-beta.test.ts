@@ -22,6 +22,26 @@ const RECORD: { human: HumanId; role: Role }[] = [
   { human: 'avatar', role: 'head' },
 ];
 
+/** A right-hand punch at the VH's head from Sim α's state now, predicted by a Sim β at Δt1 = 2 ms. */
+function predictHeadPunch(alpha: SimAlpha, id: number, otherHands: PredictionRequest['handPlans'] = {}) {
+  const head = alpha.bodyPos('vh', 'head');
+  const punch = alpha.punch({ hand: 'right', target: [head[0] + 0.05, head[1], head[2]], duration: 0.25 });
+  const beta = new World(mj, { ...DEFAULT_SCENE, timestepS: 0.002 });
+  try {
+    return runRollout(beta, {
+      id,
+      state: alpha.getState(),
+      realTimeS: alpha.time,
+      vhReaches: [],
+      handPlans: { ...otherHands, right: { kind: 'punch', punch, home: alpha.guardHands.avatar.right } },
+      horizonS: 0.5,
+      mediumWindowS: 0.15,
+    });
+  } finally {
+    beta.dispose();
+  }
+}
+
 describe('Sim β', () => {
   it.each([
     ['the pelvis hold', DEFAULT_SCENE],
@@ -77,18 +97,7 @@ describe('Sim β', () => {
   it('finds and classifies the contact of a punch and stops at the high one', () => {
     const alpha = new SimAlpha(mj, DEFAULT_SCENE);
     alpha.run(200);
-    const head = alpha.bodyPos('vh', 'head');
-    const punch = alpha.punch({ hand: 'right', target: [head[0] + 0.05, head[1], head[2]], duration: 0.25 });
-    const beta = new World(mj, { ...DEFAULT_SCENE, timestepS: 0.002 });
-    const r = runRollout(beta, {
-      id: 7,
-      state: alpha.getState(),
-      realTimeS: alpha.time,
-      vhReaches: [],
-      handPlans: { right: { kind: 'punch', punch, home: alpha.guardHands.avatar.right } },
-      horizonS: 0.5,
-      mediumWindowS: 0.15,
-    });
+    const r = predictHeadPunch(alpha, 7);
     expect(r.stoppedBy).toBe('high');
     expect(r.decision).toMatchObject({ vhRole: 'head', userRole: 'right_hand', pattern: 1, importance: 'high' });
     expect(r.decision!.predictedTimeS).toBeGreaterThan(alpha.time);
@@ -114,7 +123,6 @@ describe('Sim β', () => {
     expect(bad((x) => (x.id = 8))).toMatch(/request 8/);
     expect(bad((x) => x.handPath.push([0, NaN, 0]))).toMatch(/hand path/);
     alpha.dispose();
-    beta.dispose();
   });
 
   it('leaves out a pair already touching when it starts: a glove resting on the VH is Sim α’s present', () => {
@@ -126,26 +134,11 @@ describe('Sim β', () => {
     alpha.run(300);
     const touching = new Set(alpha.contacts.map((c) => `${c.vhRole}|${c.avatarRole}`));
     expect(touching.has('right_hand|left_hand')).toBe(true);
-    const head = alpha.bodyPos('vh', 'head');
-    const punch = alpha.punch({ hand: 'right', target: [head[0] + 0.05, head[1], head[2]], duration: 0.25 });
-    const beta = new World(mj, { ...DEFAULT_SCENE, timestepS: 0.002 });
-    const r = runRollout(beta, {
-      id: 3,
-      state: alpha.getState(),
-      realTimeS: alpha.time,
-      vhReaches: [],
-      handPlans: {
-        left: { kind: 'hold', pos: rest },
-        right: { kind: 'punch', punch, home: alpha.guardHands.avatar.right },
-      },
-      horizonS: 0.5,
-      mediumWindowS: 0.15,
-    });
+    const r = predictHeadPunch(alpha, 3, { left: { kind: 'hold', pos: rest } });
     expect(r.contacts.filter((c) => touching.has(`${c.vhRole}|${c.userRole}`))).toEqual([]);
     expect(r.decision).toMatchObject({ vhRole: 'head', userRole: 'right_hand', pattern: 1 });
     expect(r.decision!.predictedTimeS).toBeGreaterThan(alpha.time);
     alpha.dispose();
-    beta.dispose();
   });
 
   it('refuses a state from a different model', () => {
