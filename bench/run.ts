@@ -520,7 +520,7 @@ async function visitorModelBench(): Promise<void> {
     ),
   );
   console.log('Targets (issue 23, live): 0 falls; ≤ 10 % of clicks land; VH landings ≤ VH attacks');
-  writeResult('visitor-model.json', { seconds, costUs, runs });
+  writeResult('visitor-model.json', { seconds, costUs, preset, runs });
 }
 
 /** Median of the defined values, s → ms; '—' for none. */
